@@ -1,0 +1,296 @@
+//! The push-off family: for a start speed wᵢ and a target wᵢ₊₁, the push-off P(θ) that makes
+//! a step of half-angle θ land exactly on the target (Eqns 5 and 9 solved for P).
+//!
+//! Every one-step question reduces to this one function of θ: push-off control evaluates it
+//! at θ₀, step-length control solves P(θ) = P₀, reachability asks where 0 ≤ P(θ) ≤ P_max
+//! with the force margins held, and the optimal controller minimises over that set.
+//!
+//! # Shape
+//! On (0, arccos(2/3)), P(θ) increases when wᵢ₊₁ ≤ wᵢ (from −∞, or from 0 when equal) and,
+//! when wᵢ₊₁ > wᵢ, falls from +∞ to a single minimum and rises after it. (A dense scan of
+//! 0 < wᵢ, wᵢ₊₁ < 1 shows no other shape; the property tests check it.) So the set where P
+//! lies in a band is at most two intervals, each found by one bracketed root per end.
+
+use super::numeric::brent_with;
+use super::step::rise;
+use super::{Limits, MAX_FEASIBLE_HALF_ANGLE, tol};
+
+/// The push-off that takes a walker from mid-stance speed `wi` to `wt` in one step of
+/// half-angle `theta`.
+///
+/// # Formula
+/// With A = √(wᵢ² + 4 sin²(θ/2)) = v⁻ and B = √(wᵢ₊₁² + 4 sin²(θ/2)) the required v⁺,
+/// `P(θ) = (B − A cos 2θ) / sin 2θ` (Eqn 5), written
+/// `((wᵢ₊₁² − wᵢ²)/(A + B) + 2A sin²θ) / sin 2θ` so that it stays accurate when wᵢ ≈ wᵢ₊₁.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::required_push_off;
+/// // On the steady gait P(θ₀) = P₀ = tan θ₀ · v (Eqn 13).
+/// let (w, th): (f64, f64) = (0.37, 0.375);
+/// let p0 = th.tan() * (w * w + 4.0 * (th / 2.0).sin().powi(2)).sqrt();
+/// assert!((required_push_off(w, w, th) - p0).abs() < 1e-15);
+/// ```
+#[must_use]
+pub fn required_push_off(wi: f64, wt: f64, theta: f64) -> f64 {
+    Family::new(wi, wt).p(theta)
+}
+
+/// A maximal interval of half-angles over which one step takes wᵢ to wᵢ₊₁ within the limits,
+/// and the push-off range needed over it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HalfAngleInterval {
+    /// The smallest θ (0 means the interval reaches down to arbitrarily small steps).
+    pub min_half_angle: f64,
+    /// The largest θ.
+    pub max_half_angle: f64,
+    /// The least push-off over the interval.
+    pub min_push_off: f64,
+    /// The largest push-off over the interval; `None` when it is unbounded (P → ∞ as θ → 0).
+    pub max_push_off: Option<f64>,
+}
+
+/// P(θ) for one (wᵢ, wᵢ₊₁).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Family {
+    wi: f64,
+    wt: f64,
+}
+
+impl Family {
+    pub(crate) fn new(wi: f64, wt: f64) -> Self {
+        Family { wi, wt }
+    }
+
+    /// P(θ); at θ = 0 its limit: +∞, −∞ or 0 as wᵢ₊₁ is above, below or equal to wᵢ.
+    pub(crate) fn p(&self, theta: f64) -> f64 {
+        let (wi, wt) = (self.wi, self.wt);
+        if theta == 0.0 {
+            return if wt > wi {
+                f64::INFINITY
+            } else if wt < wi {
+                f64::NEG_INFINITY
+            } else {
+                0.0
+            };
+        }
+        let r = rise(theta);
+        let a = (wi * wi + r).sqrt();
+        let b = (wt * wt + r).sqrt();
+        let sin_t = theta.sin();
+        let n = (wt - wi) * (wt + wi) / (a + b) + 2.0 * a * sin_t * sin_t;
+        n / (2.0 * theta).sin()
+    }
+
+    /// A function with the sign of dP/dθ: `N′S − NS′` for P = N/S.
+    fn slope_sign(&self, theta: f64) -> f64 {
+        let (wi, wt) = (self.wi, self.wt);
+        let r = rise(theta);
+        let a = (wi * wi + r).sqrt();
+        let b = (wt * wt + r).sqrt();
+        let (sin_t, _) = theta.sin_cos();
+        let (sin2, cos2) = (2.0 * theta).sin_cos();
+        let n = (wt - wi) * (wt + wi) / (a + b) + 2.0 * a * sin_t * sin_t;
+        // dA/dθ = sin θ / A, dB/dθ = sin θ / B.
+        let dn = sin_t / b - sin_t / a * cos2 + 2.0 * a * sin2;
+        dn * sin2 - n * 2.0 * cos2
+    }
+
+    /// dP/dθ.
+    pub(crate) fn dp(&self, theta: f64) -> f64 {
+        let s = (2.0 * theta).sin();
+        self.slope_sign(theta) / (s * s)
+    }
+
+    /// The half-angle of P's minimum in (lo, hi), when it has one there (only if wᵢ₊₁ > wᵢ).
+    pub(crate) fn critical(&self, lo: f64, hi: f64) -> Option<f64> {
+        if self.wt <= self.wi || hi <= lo {
+            return None;
+        }
+        let g = |t: f64| self.slope_sign(t);
+        let mut lo_eval = if lo > 0.0 { lo } else { hi * 1e-9 };
+        // With lo = 0, P falls from +∞ near 0; step down until the slope shows it (the minimum
+        // sits at θ ~ √(wᵢ₊₁ − wᵢ), so only a hair's difference needs more than one step).
+        while lo == 0.0 && g(lo_eval) >= 0.0 && lo_eval > 1e-290 {
+            lo_eval *= 1e-6;
+        }
+        let (g_lo, g_hi) = (g(lo_eval), g(hi));
+        if !(g_lo < 0.0 && g_hi > 0.0) {
+            return None;
+        }
+        brent_with(g, lo_eval, g_lo, hi, g_hi).ok()
+    }
+
+    /// Splits [lo, hi] at P's minimum into pieces on which P is monotone.
+    pub(crate) fn monotone_pieces(&self, lo: f64, hi: f64) -> Vec<(f64, f64)> {
+        match self.critical(lo, hi) {
+            Some(c) => vec![(lo, c), (c, hi)],
+            None => vec![(lo, hi)],
+        }
+    }
+
+    /// The θ in the monotone piece [a, b] where P(θ) = level, if any.
+    pub(crate) fn level_in(&self, a: f64, b: f64, level: f64) -> Option<f64> {
+        let f = |t: f64| self.p(t) - level;
+        let (fa, fb) = (f(a), f(b));
+        if fa == 0.0 {
+            return Some(a);
+        }
+        if fb == 0.0 {
+            return Some(b);
+        }
+        if fa.signum() == fb.signum() || fa.is_nan() || fb.is_nan() {
+            return None;
+        }
+        brent_with(f, a, fa, b, fb).ok()
+    }
+
+    /// Every θ in (0, hi] with P(θ) = level.
+    pub(crate) fn levels(&self, hi: f64, level: f64) -> Vec<f64> {
+        self.monotone_pieces(0.0, hi)
+            .into_iter()
+            .filter_map(|(a, b)| self.level_in(a, b, level))
+            .filter(|&t| t > 0.0)
+            .collect()
+    }
+
+    /// The largest θ at which both margins (Eqns 3 and 7) are at least `required`, in closed
+    /// form: `3 cos θ − 2 − max(wᵢ, wᵢ₊₁)² = required`. `None` when no θ > 0 satisfies it.
+    pub(crate) fn force_bound(&self, required: f64) -> Option<f64> {
+        let w = self.wi.max(self.wt);
+        // 1 − 6 sin²(θ/2) − w² = F  ⇔  sin(θ/2) = √((1 − w² − F)/6).
+        let s_sq = (1.0 - w * w - required) / 6.0;
+        if !(s_sq > 0.0) {
+            return None;
+        }
+        let theta = 2.0 * s_sq.sqrt().min(1.0).asin() * (1.0 - tol::BOUNDARY_PULLBACK);
+        (theta > 0.0).then_some(theta.min(MAX_FEASIBLE_HALF_ANGLE))
+    }
+
+    /// The half-angle range [lo, hi] that the limits and the force margins allow, before the
+    /// push-off bounds are applied; `None` when it is empty.
+    pub(crate) fn admissible_range(&self, limits: &Limits) -> Option<(f64, f64)> {
+        let bound = self.force_bound(limits.required_margin())?;
+        let (lo, hi) = limits.half_angle_range();
+        let hi = hi.min(bound);
+        (hi > lo).then_some((lo, hi))
+    }
+
+    /// The maximal intervals of θ in [lo, hi] where `0 ≤ P(θ) ≤ p_max`, with the push-off
+    /// range over each.
+    pub(crate) fn band_intervals(&self, lo: f64, hi: f64, p_max: Option<f64>) -> Vec<HalfAngleInterval> {
+        let top = p_max.unwrap_or(f64::INFINITY);
+        let mut out: Vec<HalfAngleInterval> = Vec::with_capacity(2);
+        for (a, b) in self.monotone_pieces(lo, hi) {
+            let (pa, pb) = (self.p(a), self.p(b));
+            let increasing = pb >= pa;
+            let (p_low_end, p_high_end) = if increasing { (pa, pb) } else { (pb, pa) };
+            if p_high_end < 0.0 || p_low_end > top {
+                continue;
+            }
+            // The θ where P enters the band [0, top] and where it leaves it.
+            let at_zero = if p_low_end < 0.0 { self.level_in(a, b, 0.0) } else { None };
+            let at_top = if p_high_end > top { self.level_in(a, b, top) } else { None };
+            let (mut s, mut e) = (a, b);
+            if increasing {
+                if let Some(t) = at_zero {
+                    s = t;
+                }
+                if let Some(t) = at_top {
+                    e = t;
+                }
+            } else {
+                if let Some(t) = at_top {
+                    s = t;
+                }
+                if let Some(t) = at_zero {
+                    e = t;
+                }
+            }
+            if e < s {
+                continue;
+            }
+            let (ps, pe) = (snap(self.p(s), top), snap(self.p(e), top));
+            let (min_p, max_p) = if ps <= pe { (ps, pe) } else { (pe, ps) };
+            let interval = HalfAngleInterval {
+                min_half_angle: s,
+                max_half_angle: e,
+                min_push_off: min_p,
+                max_push_off: max_p.is_finite().then_some(max_p),
+            };
+            match out.last_mut() {
+                // Two pieces that meet at the minimum form one interval.
+                Some(prev) if prev.max_half_angle == s => {
+                    prev.max_half_angle = e;
+                    prev.min_push_off = prev.min_push_off.min(interval.min_push_off);
+                    prev.max_push_off = match (prev.max_push_off, interval.max_push_off) {
+                        (Some(x), Some(y)) => Some(x.max(y)),
+                        _ => None,
+                    };
+                }
+                _ => out.push(interval),
+            }
+        }
+        out
+    }
+
+    /// The feasible intervals for the limits: [`Self::admissible_range`] cut to the push-off band.
+    pub(crate) fn feasible_intervals(&self, limits: &Limits) -> Vec<HalfAngleInterval> {
+        match self.admissible_range(limits) {
+            Some((lo, hi)) => self.band_intervals(lo, hi, limits.max_push_off()),
+            None => Vec::new(),
+        }
+    }
+}
+
+/// A push-off on a band edge up to rounding is put on the edge.
+pub(crate) fn snap(p: f64, top: f64) -> f64 {
+    if p.abs() < tol::PUSH_OFF_SNAP {
+        0.0
+    } else if p > top && p < top + tol::PUSH_OFF_SNAP {
+        top
+    } else {
+        p
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gait::step::margin;
+
+    #[test]
+    fn p_is_monotone_on_each_piece() {
+        for &(wi, wt) in &[(0.2, 0.6), (0.6, 0.2), (0.37, 0.37), (0.05, 0.9), (0.369, 0.371)] {
+            let f = Family::new(wi, wt);
+            for (a, b) in f.monotone_pieces(0.0, MAX_FEASIBLE_HALF_ANGLE) {
+                let n = 400;
+                let ps: Vec<f64> = (1..n).map(|k| f.p(a + (b - a) * f64::from(k) / f64::from(n))).collect();
+                let up = ps.windows(2).all(|w| w[1] >= w[0] - 1e-12);
+                let down = ps.windows(2).all(|w| w[1] <= w[0] + 1e-12);
+                assert!(up || down, "P not monotone on ({a}, {b}) for wi={wi}, wt={wt}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_band_intervals_hold_exactly_the_band() {
+        let f = Family::new(0.3, 0.5);
+        let limits = Limits::new(Some(0.6), None, None, None).unwrap();
+        let intervals = f.feasible_intervals(&limits);
+        assert!(!intervals.is_empty());
+        for i in &intervals {
+            let mid = 0.5 * (i.min_half_angle + i.max_half_angle);
+            let p = f.p(mid);
+            assert!((0.0..=0.6).contains(&p));
+            assert!(i.max_push_off.unwrap() <= 0.6 + 1e-12);
+        }
+    }
+
+    #[test]
+    fn force_bound_puts_the_margin_on_the_floor() {
+        let f = Family::new(0.4, 0.6);
+        let t = f.force_bound(0.05).unwrap();
+        assert!((margin(0.6, t) - 0.05).abs() < 1e-11);
+    }
+}

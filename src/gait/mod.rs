@@ -1,0 +1,421 @@
+//! The solver: gait computations of a point-mass compass-gait walker with ankle push-off and
+//! foot placement (Bhounsule, *Control of a compass gait walker based on energy regulation
+//! using ankle push-off and foot placement*; `MODEL.md` restates it and corrects Eqn 14).
+//!
+//! Everything here is non-dimensional (length / ℓ, time / √(ℓ/g), speed / √(gℓ), impulse /
+//! (M√(gℓ)), energy / (Mgℓ), force / (Mg)) except [`units`], which converts. The module knows
+//! nothing of HTTP: plain functions and types, typed errors, no panics, no NaN out.
+//!
+//! # Layout
+//! - [`numeric`]: Carlson's R_F, Brent's root finder, golden-section minimum.
+//! - [`step`]: the step map (Eqns 1–12), ground-force margins, energy, [`step::take_step`].
+//! - [`steady`]: steady (periodic) gaits from any two quantities (§5.1, §5.2, Eqn 13).
+//! - [`family`]: the push-off family P(θ) that takes wᵢ to wᵢ₊₁, its monotone pieces and the
+//!   feasible half-angle intervals (§5.4).
+//! - [`control`]: push-off, step-length, switching and optimal one-step control (§5.3).
+//! - [`reach`]: one-step reachability (§5.4, Fig 5) and [`capture`]: the capture point (§5.5).
+
+pub mod capture;
+pub mod control;
+pub mod family;
+pub mod numeric;
+pub mod reach;
+pub mod steady;
+pub mod step;
+pub mod units;
+
+use std::fmt;
+
+pub use capture::{Capture, capture};
+pub use control::{Control, Objective, OtherRoot, Strategy, control};
+pub use family::{HalfAngleInterval, required_push_off};
+pub use reach::{Reachability, reachability};
+pub use steady::{GaitSpec, Quantity, SteadyGait};
+pub use step::{Energy, GroundForce, Step, half_step_time, take_step};
+pub use units::Units;
+
+/// Tolerances and iteration limits, in one place.
+pub mod tol {
+    /// Carlson's stopping factor `(3ε)^(-1/8)` for the seventh-order R_F series.
+    pub const RF_SERIES_FACTOR: f64 = 78.895_969_078_640_8;
+    /// R_F never needs more than about 12 duplications for arguments within 1e±300 of each
+    /// other; this bound only stops a runaway loop.
+    pub const RF_MAX_ITERATIONS: usize = 64;
+    /// Absolute tolerance of bracketed root finding (added to 4ε relative).
+    pub const ROOT_ABS_TOL: f64 = 1e-300;
+    /// Iteration limit of Brent's method and golden-section search.
+    pub const ROOT_MAX_ITERATIONS: usize = 200;
+    /// Relative tolerance in the argument of a one-dimensional minimisation. A minimum is flat,
+    /// so the objective there is accurate to about the square of this.
+    pub const MIN_REL_TOL: f64 = 1e-10;
+    /// A ground-force margin counts as positive only from this value up: it keeps answers
+    /// off the take-off boundary, where rounding would decide the sign.
+    pub const FORCE_FLOOR: f64 = 1e-9;
+    /// Half-angle bounds found in closed form are pulled inside by this relative amount, so
+    /// that a step placed on the bound passes its own margin check despite rounding.
+    pub const BOUNDARY_PULLBACK: f64 = 1e-12;
+    /// A push-off computed as within this of 0 (or just above `max_push_off`) is taken as on
+    /// the bound: it is the rounding of a root there, not a real push-off or violation. It
+    /// moves the next speed by less than 1e-14.
+    pub const PUSH_OFF_SNAP: f64 = 1e-15;
+    /// The largest magnitude of a non-dimensional input (speed, time, impulse): far beyond any
+    /// walking (every feasible speed is below 1), small enough that squares cannot overflow.
+    pub const INPUT_CEILING: f64 = 1e6;
+    /// Sample points per monotone piece when scanning a smooth objective for its stationary
+    /// points (nearest-nominal control).
+    pub const OBJECTIVE_SCAN_POINTS: usize = 24;
+}
+
+/// The largest half-angle any step can have: at θ ≥ arccos(2/3) even a walker at rest at
+/// mid-stance would leave the ground before heel-strike (Eqn 3 with wᵢ = 0).
+pub const MAX_FEASIBLE_HALF_ANGLE: f64 = 0.841_068_670_567_930_3;
+
+/// The machine-readable reason a well-formed request has no physical answer.
+#[non_exhaustive]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Reason {
+    /// The step would need a negative push-off (a tensional leg force).
+    NegativePushOff,
+    /// The walker does not reach the next mid-stance: it stops short or rolls back.
+    FallsBack,
+    /// The ground force vanishes before heel-strike (Eqn 3) or at mid-stance: take-off.
+    TakeoffBeforeHeelStrike,
+    /// The ground force vanishes just after heel-strike (Eqn 7): take-off.
+    TakeoffAfterHeelStrike,
+    /// The walker comes to rest (a speed of zero: the step would take unbounded time).
+    AtRest,
+    /// A physical answer exists but not within the caller's limits.
+    OutsideLimits,
+    /// No step or gait has the requested values at all.
+    NoSolution,
+}
+
+impl Reason {
+    /// Every reason, in declaration order.
+    pub const ALL: [Reason; 7] = [
+        Reason::NegativePushOff,
+        Reason::FallsBack,
+        Reason::TakeoffBeforeHeelStrike,
+        Reason::TakeoffAfterHeelStrike,
+        Reason::AtRest,
+        Reason::OutsideLimits,
+        Reason::NoSolution,
+    ];
+
+    /// The `snake_case` code callers match on.
+    #[must_use]
+    pub const fn code(self) -> &'static str {
+        match self {
+            Reason::NegativePushOff => "negative_push_off",
+            Reason::FallsBack => "falls_back",
+            Reason::TakeoffBeforeHeelStrike => "takeoff_before_heel_strike",
+            Reason::TakeoffAfterHeelStrike => "takeoff_after_heel_strike",
+            Reason::AtRest => "at_rest",
+            Reason::OutsideLimits => "outside_limits",
+            Reason::NoSolution => "no_solution",
+        }
+    }
+
+    /// A one-line human description.
+    #[must_use]
+    pub const fn title(self) -> &'static str {
+        match self {
+            Reason::NegativePushOff => "The step needs a negative push-off",
+            Reason::FallsBack => "The walker falls back before the next mid-stance",
+            Reason::TakeoffBeforeHeelStrike => "The walker leaves the ground before heel-strike",
+            Reason::TakeoffAfterHeelStrike => "The walker leaves the ground after heel-strike",
+            Reason::AtRest => "The walker comes to rest",
+            Reason::OutsideLimits => "No answer within the limits",
+            Reason::NoSolution => "No solution",
+        }
+    }
+}
+
+impl fmt::Display for Reason {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.code())
+    }
+}
+
+/// One of the three ground-force margins of a step (MODEL.md, "Ground-reaction constraints").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Margin {
+    /// `1 − wᵢ²`, at mid-stance.
+    Midstance,
+    /// `cos θ − v⁻²`, just before heel-strike (Eqn 3).
+    BeforeHeelStrike,
+    /// `cos θ − v⁺²`, just after heel-strike (Eqn 7).
+    AfterHeelStrike,
+}
+
+impl Margin {
+    /// The `snake_case` name, as in a `ground_force` object.
+    #[must_use]
+    pub const fn code(self) -> &'static str {
+        match self {
+            Margin::Midstance => "midstance",
+            Margin::BeforeHeelStrike => "before_heel_strike",
+            Margin::AfterHeelStrike => "after_heel_strike",
+        }
+    }
+}
+
+/// The step that was tried when no feasible one was found: its controls and margins, and
+/// which margins fell short of what was required.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Attempt {
+    /// θ of the step tried.
+    pub half_angle: f64,
+    /// P of the step tried.
+    pub push_off: f64,
+    /// Its three ground-force margins.
+    pub ground_force: GroundForce,
+    /// The margins below the required minimum.
+    pub failed_margins: Vec<Margin>,
+}
+
+/// What went wrong, for a human, and the step tried, for a program.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// One sentence, with the numbers that matter.
+    pub detail: String,
+    /// The step tried, when there was one.
+    pub attempt: Option<Attempt>,
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.detail)
+    }
+}
+
+/// Every way a solver call can fail. Nothing here panics; every function returns one of these.
+#[non_exhaustive]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GaitError {
+    /// An argument is outside its domain (NaN, infinite, negative, out of range).
+    #[error("invalid {quantity}: {detail}")]
+    InvalidInput {
+        /// The argument's name, as in the API (`measured_speed`, `half_angle`, ...).
+        quantity: &'static str,
+        /// What it must be.
+        detail: &'static str,
+    },
+    /// See [`Reason::NegativePushOff`].
+    #[error("{0}")]
+    NegativePushOff(Failure),
+    /// See [`Reason::FallsBack`].
+    #[error("{0}")]
+    FallsBack(Failure),
+    /// See [`Reason::TakeoffBeforeHeelStrike`].
+    #[error("{0}")]
+    TakeoffBeforeHeelStrike(Failure),
+    /// See [`Reason::TakeoffAfterHeelStrike`].
+    #[error("{0}")]
+    TakeoffAfterHeelStrike(Failure),
+    /// See [`Reason::AtRest`].
+    #[error("{0}")]
+    AtRest(Failure),
+    /// See [`Reason::OutsideLimits`].
+    #[error("{0}")]
+    OutsideLimits(Failure),
+    /// See [`Reason::NoSolution`].
+    #[error("{0}")]
+    NoSolution(Failure),
+}
+
+impl GaitError {
+    /// The error for `reason`, with a detail sentence and the step tried.
+    #[must_use]
+    pub fn physical(reason: Reason, detail: String, attempt: Option<Attempt>) -> Self {
+        let failure = Failure { detail, attempt };
+        match reason {
+            Reason::NegativePushOff => GaitError::NegativePushOff(failure),
+            Reason::FallsBack => GaitError::FallsBack(failure),
+            Reason::TakeoffBeforeHeelStrike => GaitError::TakeoffBeforeHeelStrike(failure),
+            Reason::TakeoffAfterHeelStrike => GaitError::TakeoffAfterHeelStrike(failure),
+            Reason::AtRest => GaitError::AtRest(failure),
+            Reason::OutsideLimits => GaitError::OutsideLimits(failure),
+            Reason::NoSolution => GaitError::NoSolution(failure),
+        }
+    }
+
+    /// A [`Reason::NoSolution`] error with no step tried.
+    #[must_use]
+    pub fn no_solution(detail: String) -> Self {
+        Self::physical(Reason::NoSolution, detail, None)
+    }
+
+    /// The reason, for a physical failure; `None` for invalid input.
+    #[must_use]
+    pub fn reason(&self) -> Option<Reason> {
+        Some(match self {
+            GaitError::InvalidInput { .. } => return None,
+            GaitError::NegativePushOff(_) => Reason::NegativePushOff,
+            GaitError::FallsBack(_) => Reason::FallsBack,
+            GaitError::TakeoffBeforeHeelStrike(_) => Reason::TakeoffBeforeHeelStrike,
+            GaitError::TakeoffAfterHeelStrike(_) => Reason::TakeoffAfterHeelStrike,
+            GaitError::AtRest(_) => Reason::AtRest,
+            GaitError::OutsideLimits(_) => Reason::OutsideLimits,
+            GaitError::NoSolution(_) => Reason::NoSolution,
+        })
+    }
+
+    /// The failure, for a physical failure; `None` for invalid input.
+    #[must_use]
+    pub fn failure(&self) -> Option<&Failure> {
+        match self {
+            GaitError::InvalidInput { .. } => None,
+            GaitError::NegativePushOff(f)
+            | GaitError::FallsBack(f)
+            | GaitError::TakeoffBeforeHeelStrike(f)
+            | GaitError::TakeoffAfterHeelStrike(f)
+            | GaitError::AtRest(f)
+            | GaitError::OutsideLimits(f)
+            | GaitError::NoSolution(f) => Some(f),
+        }
+    }
+}
+
+/// `Ok(x)` when `x` is in (0, [`tol::INPUT_CEILING`]], else the error for `quantity`.
+pub(crate) fn positive(quantity: &'static str, x: f64) -> Result<f64, GaitError> {
+    if x > 0.0 && x <= tol::INPUT_CEILING {
+        Ok(x)
+    } else {
+        Err(GaitError::InvalidInput { quantity, detail: "must be a number in (0, 1e6]" })
+    }
+}
+
+/// `Ok(θ)` when θ is a half-angle in (0, π/2), else the error for `quantity`.
+pub(crate) fn half_angle(quantity: &'static str, theta: f64) -> Result<f64, GaitError> {
+    if theta.is_finite() && theta > 0.0 && theta < std::f64::consts::FRAC_PI_2 {
+        Ok(theta)
+    } else {
+        Err(GaitError::InvalidInput { quantity, detail: "must be a half-angle in (0, π/2) rad" })
+    }
+}
+
+/// Actuator and safety limits on a step (MODEL.md, "Beyond one step"). Every field is optional.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Limits {
+    max_push_off: Option<f64>,
+    min_half_angle: Option<f64>,
+    max_half_angle: Option<f64>,
+    min_ground_force: Option<f64>,
+}
+
+impl Limits {
+    /// No limits beyond the physics.
+    pub const NONE: Limits = Limits {
+        max_push_off: None,
+        min_half_angle: None,
+        max_half_angle: None,
+        min_ground_force: None,
+    };
+
+    /// Validated limits: `max_push_off ≥ 0`; half-angles in [0, π/2) with min ≤ max;
+    /// `min_ground_force` in [0, 1) (a margin never exceeds 1).
+    ///
+    /// # Errors
+    /// [`GaitError::InvalidInput`] naming the first field out of its domain.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Limits;
+    /// assert!(Limits::new(Some(0.3), Some(0.1), Some(0.5), Some(0.05)).is_ok());
+    /// assert!(Limits::new(None, Some(0.5), Some(0.1), None).is_err());
+    /// assert!(Limits::new(Some(-1.0), None, None, None).is_err());
+    /// ```
+    pub fn new(
+        max_push_off: Option<f64>,
+        min_half_angle: Option<f64>,
+        max_half_angle: Option<f64>,
+        min_ground_force: Option<f64>,
+    ) -> Result<Self, GaitError> {
+        let bad = |quantity, detail| Err(GaitError::InvalidInput { quantity, detail });
+        if let Some(p) = max_push_off
+            && !(p.is_finite() && p >= 0.0)
+        {
+            return bad("max_push_off", "must be a finite number of at least 0");
+        }
+        let angle_ok = |t: f64| t.is_finite() && (0.0..std::f64::consts::FRAC_PI_2).contains(&t);
+        if let Some(t) = min_half_angle
+            && !angle_ok(t)
+        {
+            return bad("min_half_angle", "must be a half-angle in [0, π/2) rad");
+        }
+        if let Some(t) = max_half_angle
+            && !(angle_ok(t) && t > 0.0)
+        {
+            return bad("max_half_angle", "must be a half-angle in (0, π/2) rad");
+        }
+        if let (Some(lo), Some(hi)) = (min_half_angle, max_half_angle)
+            && lo > hi
+        {
+            return bad("min_half_angle", "must not exceed max_half_angle");
+        }
+        if let Some(f) = min_ground_force
+            && !(f.is_finite() && (0.0..1.0).contains(&f))
+        {
+            return bad("min_ground_force", "must be a finite number in [0, 1)");
+        }
+        Ok(Limits { max_push_off, min_half_angle, max_half_angle, min_ground_force })
+    }
+
+    /// The largest push-off allowed, if limited.
+    #[must_use]
+    pub fn max_push_off(&self) -> Option<f64> {
+        self.max_push_off
+    }
+    /// The smallest half-angle allowed, if limited.
+    #[must_use]
+    pub fn min_half_angle(&self) -> Option<f64> {
+        self.min_half_angle
+    }
+    /// The largest half-angle allowed, if limited.
+    #[must_use]
+    pub fn max_half_angle(&self) -> Option<f64> {
+        self.max_half_angle
+    }
+    /// The caller's minimum ground-force margin, if any.
+    #[must_use]
+    pub fn min_ground_force(&self) -> Option<f64> {
+        self.min_ground_force
+    }
+    /// The margin every force check requires: the caller's minimum, and never less than
+    /// [`tol::FORCE_FLOOR`].
+    #[must_use]
+    pub fn required_margin(&self) -> f64 {
+        self.min_ground_force.unwrap_or(0.0).max(tol::FORCE_FLOOR)
+    }
+    /// The half-angle range the limits allow, `[min, max]` (defaults 0 and π/2).
+    #[must_use]
+    pub fn half_angle_range(&self) -> (f64, f64) {
+        (
+            self.min_half_angle.unwrap_or(0.0),
+            self.max_half_angle.unwrap_or(std::f64::consts::FRAC_PI_2),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn max_feasible_half_angle_is_arccos_two_thirds() {
+        assert_eq!(MAX_FEASIBLE_HALF_ANGLE, (2.0f64 / 3.0).acos());
+    }
+
+    #[test]
+    fn rf_series_factor_is_carlsons_bound() {
+        let want = (3.0 * f64::EPSILON).powf(-1.0 / 8.0);
+        assert!((tol::RF_SERIES_FACTOR - want).abs() < 1e-9 * want);
+    }
+
+    #[test]
+    fn every_reason_has_a_distinct_code() {
+        let codes: std::collections::HashSet<_> = Reason::ALL.iter().map(|r| r.code()).collect();
+        assert_eq!(codes.len(), Reason::ALL.len());
+    }
+}

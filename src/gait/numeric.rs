@@ -1,0 +1,279 @@
+//! Numerical kernels: Carlson's symmetric elliptic integral R_F and a bracketed root finder.
+//!
+//! Both are self-contained and deterministic; their tolerances and iteration limits are the
+//! named constants of [`super::tol`].
+
+use super::tol;
+
+/// Carlson's symmetric elliptic integral of the first kind,
+/// `R_F(x, y, z) = ½ ∫₀^∞ dt / √((t+x)(t+y)(t+z))`.
+///
+/// # Formula
+/// The duplication algorithm of Carlson (1995, *Numerical Algorithms* 10, 13–26) with the
+/// seventh-order series of the same paper, as in Boost.Math `ellint_rf`: iterate
+/// `λ = √x√y + √x√z + √y√z`, `(x, y, z) ← (x + λ, y + λ, z + λ)/4` until the arguments agree
+/// to within the series' truncation error, then sum the series in the normalised deviations.
+/// The relative error is at the level of a few ulps.
+///
+/// Returns `None` when an argument is negative or not finite, or when two arguments are zero
+/// (the integral diverges).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::numeric::carlson_rf;
+/// // R_F(0, 1, 2) = 1.3110287771460599... (DLMF 19.36.ii)
+/// let v = carlson_rf(0.0, 1.0, 2.0).unwrap();
+/// assert!((v - 1.311_028_777_146_059_9).abs() < 1e-15);
+/// // R_F(x, x, x) = 1/√x
+/// assert!((carlson_rf(4.0, 4.0, 4.0).unwrap() - 0.5).abs() < 1e-16);
+/// assert!(carlson_rf(0.0, 0.0, 1.0).is_none());
+/// ```
+#[must_use]
+pub fn carlson_rf(x: f64, y: f64, z: f64) -> Option<f64> {
+    let finite_non_negative = |v: f64| v.is_finite() && v >= 0.0;
+    if !(finite_non_negative(x) && finite_non_negative(y) && finite_non_negative(z)) {
+        return None;
+    }
+    let zeros = [x, y, z].iter().filter(|&&v| v == 0.0).count();
+    if zeros >= 2 {
+        return None;
+    }
+    let (mut xn, mut yn, mut zn) = (x, y, z);
+    let a0 = (x + y + z) / 3.0;
+    let mut an = a0;
+    // Carlson's bound: stop once 4^-n · Q < |A_n|, with Q = (3ε)^(-1/8) · max|A₀ − x₀|.
+    let mut q = tol::RF_SERIES_FACTOR * (a0 - x).abs().max((a0 - y).abs()).max((a0 - z).abs());
+    let mut fn_ = 1.0;
+    for _ in 0..tol::RF_MAX_ITERATIONS {
+        if q < an.abs() {
+            break;
+        }
+        let (rx, ry, rz) = (xn.sqrt(), yn.sqrt(), zn.sqrt());
+        let lambda = rx * ry + rx * rz + ry * rz;
+        an = (an + lambda) * 0.25;
+        xn = (xn + lambda) * 0.25;
+        yn = (yn + lambda) * 0.25;
+        zn = (zn + lambda) * 0.25;
+        q *= 0.25;
+        fn_ *= 4.0;
+    }
+    // Deviations from the mean, computed from the initial values to avoid cancellation.
+    let dx = (a0 - x) / (an * fn_);
+    let dy = (a0 - y) / (an * fn_);
+    let dz = -dx - dy;
+    let e2 = dx * dy - dz * dz;
+    let e3 = dx * dy * dz;
+    let series = 1.0
+        + e3 * (1.0 / 14.0 + 3.0 * e3 / 104.0)
+        + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 * e3 / 44.0 - 5.0 * e2 * e2 / 208.0 + e2 * e3 / 16.0);
+    let value = series / an.sqrt();
+    value.is_finite().then_some(value)
+}
+
+/// Why a bracketed root search did not return a root.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RootError {
+    /// `f(lo)` and `f(hi)` have the same sign (or one is NaN): no root is bracketed.
+    NotBracketed,
+    /// The iteration limit was reached before the bracket shrank to the tolerance.
+    NoConvergence,
+}
+
+/// Finds a root of `f` in `[lo, hi]` by Brent's method (Brent 1973, *Algorithms for
+/// Minimization without Derivatives*, ch. 4), which never leaves the bracket.
+///
+/// `f(lo)` and `f(hi)` must have opposite signs (either may be `±∞`: such an end only steers
+/// the search, by bisection). The result `x` satisfies `|x − x*| ≤ 4ε|x| + tol::ROOT_ABS_TOL`
+/// for a root `x*`, or `f(x) == 0`.
+///
+/// # Errors
+/// [`RootError::NotBracketed`] when the signs at the ends agree, [`RootError::NoConvergence`]
+/// after [`tol::ROOT_MAX_ITERATIONS`] iterations.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::numeric::brent;
+/// let r = brent(|x| x * x - 2.0, 0.0, 2.0).unwrap();
+/// assert!((r - 2f64.sqrt()).abs() < 1e-15);
+/// assert!(brent(|x| x * x + 1.0, 0.0, 2.0).is_err());
+/// ```
+pub fn brent(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64) -> Result<f64, RootError> {
+    let (fa0, fb0) = (f(lo), f(hi));
+    brent_with(&mut f, lo, fa0, hi, fb0)
+}
+
+/// [`brent`] with the end values already known (saves two evaluations when the caller has
+/// them from a scan).
+///
+/// # Errors
+/// As [`brent`].
+pub fn brent_with(
+    mut f: impl FnMut(f64) -> f64,
+    lo: f64,
+    f_lo: f64,
+    hi: f64,
+    f_hi: f64,
+) -> Result<f64, RootError> {
+    let (mut a, mut b, mut fa, mut fb) = (lo, hi, f_lo, f_hi);
+    if fa.is_nan() || fb.is_nan() || !(a.is_finite() && b.is_finite()) {
+        return Err(RootError::NotBracketed);
+    }
+    if fa == 0.0 {
+        return Ok(a);
+    }
+    if fb == 0.0 {
+        return Ok(b);
+    }
+    if fa.signum() == fb.signum() {
+        return Err(RootError::NotBracketed);
+    }
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    for _ in 0..tol::ROOT_MAX_ITERATIONS {
+        if fb.signum() == fc.signum() {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol1 = 2.0 * f64::EPSILON * b.abs() + 0.5 * tol::ROOT_ABS_TOL;
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol1 || fb == 0.0 {
+            return Ok(b);
+        }
+        let interpolate = e.abs() >= tol1 && fa.abs() > fb.abs() && fa.is_finite() && fc.is_finite();
+        let mut bisect = true;
+        if interpolate {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a == c {
+                // Secant.
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                // Inverse quadratic interpolation.
+                let qa = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qa * (qa - r) - (b - a) * (r - 1.0));
+                q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if p.is_finite()
+                && q.is_finite()
+                && 2.0 * p < (3.0 * m * q - (tol1 * q).abs()).min((e * q).abs())
+            {
+                e = d;
+                d = p / q;
+                bisect = false;
+            }
+        }
+        if bisect {
+            d = m;
+            e = m;
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol1 { d } else { tol1.copysign(m) };
+        fb = f(b);
+        if fb.is_nan() {
+            return Err(RootError::NotBracketed);
+        }
+    }
+    Err(RootError::NoConvergence)
+}
+
+/// Minimises a unimodal `f` on `[lo, hi]` by golden-section search, to
+/// [`tol::MIN_REL_TOL`] relative in the argument. Returns `(x, f(x))`.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::numeric::golden_min;
+/// let (x, fx) = golden_min(|x| (x - 0.3) * (x - 0.3), 0.0, 1.0);
+/// assert!((x - 0.3).abs() < 1e-7 && fx < 1e-14);
+/// ```
+pub fn golden_min(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
+    const INV_PHI: f64 = 0.618_033_988_749_894_9;
+    let (mut a, mut b) = (lo, hi);
+    let mut x1 = b - INV_PHI * (b - a);
+    let mut x2 = a + INV_PHI * (b - a);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..tol::ROOT_MAX_ITERATIONS {
+        if (b - a).abs() <= tol::MIN_REL_TOL * (a.abs() + b.abs()) + tol::ROOT_ABS_TOL {
+            break;
+        }
+        if f1 <= f2 {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - INV_PHI * (b - a);
+            f1 = f(x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + INV_PHI * (b - a);
+            f2 = f(x2);
+        }
+    }
+    if f1 <= f2 { (x1, f1) } else { (x2, f2) }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn carlson_rf_matches_published_values() {
+        // Carlson (1995) §3 test values.
+        let cases = [
+            ((1.0, 2.0, 0.0), 1.311_028_777_146_059_9),
+            ((2.0, 3.0, 4.0), 0.584_082_841_677_151_7),
+            ((0.5, 1.0, 0.0), 1.854_074_677_301_371_9),
+        ];
+        for ((x, y, z), want) in cases {
+            let got = carlson_rf(x, y, z).unwrap();
+            assert!(((got - want) / want).abs() < 2e-16, "R_F({x},{y},{z}) = {got}, want {want}");
+        }
+    }
+
+    #[test]
+    fn carlson_rf_is_homogeneous_of_degree_minus_half() {
+        let (x, y, z) = (0.3, 1.7, 0.9);
+        let lambda: f64 = 1e-6;
+        let a = carlson_rf(lambda * x, lambda * y, lambda * z).unwrap();
+        let b = carlson_rf(x, y, z).unwrap() / lambda.sqrt();
+        assert!(((a - b) / b).abs() < 1e-15);
+    }
+
+    #[test]
+    fn carlson_rf_rejects_bad_arguments() {
+        assert!(carlson_rf(-1.0, 1.0, 1.0).is_none());
+        assert!(carlson_rf(f64::NAN, 1.0, 1.0).is_none());
+        assert!(carlson_rf(f64::INFINITY, 1.0, 1.0).is_none());
+    }
+
+    #[test]
+    fn brent_handles_an_infinite_end() {
+        let r = brent(|x| if x == 0.0 { f64::INFINITY } else { 1.0 / x - 2.0 }, 0.0, 1.0).unwrap();
+        assert!((r - 0.5).abs() < 1e-15);
+    }
+
+    #[test]
+    fn brent_reports_an_unbracketed_interval() {
+        assert_eq!(brent(|x| x + 1.0, 0.0, 1.0), Err(RootError::NotBracketed));
+        assert_eq!(brent(|_| f64::NAN, 0.0, 1.0), Err(RootError::NotBracketed));
+    }
+}

@@ -1,0 +1,58 @@
+//! One-step reachability of a pair of mid-stance speeds (§5.4, Fig 5).
+
+use super::control::{Objective, optimal_control, unreachable};
+use super::family::Family;
+use super::{GaitError, HalfAngleInterval, Limits, Step, positive};
+
+/// Which half-angles take the walker from one mid-stance speed to another in one step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reachability {
+    /// The maximal intervals of θ that work (at most two), each with its push-off range.
+    pub intervals: Vec<HalfAngleInterval>,
+    /// A recommended step: the least push-off work (see [`Objective::LeastWork`]).
+    pub choice: Option<Step>,
+    /// Why the pair is not reachable, when it is not.
+    pub unreachable: Option<GaitError>,
+}
+
+impl Reachability {
+    /// Whether some step works.
+    #[must_use]
+    pub fn reachable(&self) -> bool {
+        !self.intervals.is_empty()
+    }
+}
+
+/// Every θ for which some push-off `0 ≤ P ≤ max_push_off` takes `from_speed` to `to_speed`
+/// with every margin at least the required one, found from the closed form of P(θ).
+///
+/// # Formula
+/// θ must satisfy `3 cos θ − 2 − max(wᵢ, wᵢ₊₁)² ≥ F` (Eqns 3 and 7, closed form) and the
+/// half-angle limits; on what is left, P(θ) (see [`super::required_push_off`]) is monotone on
+/// at most two pieces, so the band `0 ≤ P ≤ P_max` is cut out by one root per end.
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] for a speed outside (0, 1e6]. An unreachable pair is not an
+/// error: it has no intervals and says why.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{reachability, Limits};
+/// // Speeding up is always possible (small step, big push-off) ...
+/// assert!(reachability(0.2, 0.8, &Limits::NONE).unwrap().reachable());
+/// // ... slowing down hard is not: the long step it needs leaves the ground (Eqn 3).
+/// assert!(!reachability(0.95, 0.05, &Limits::NONE).unwrap().reachable());
+/// ```
+pub fn reachability(from_speed: f64, to_speed: f64, limits: &Limits) -> Result<Reachability, GaitError> {
+    let wi = positive("from_speed", from_speed)?;
+    let wt = positive("to_speed", to_speed)?;
+    let family = Family::new(wi, wt);
+    let intervals = family.feasible_intervals(limits);
+    if intervals.is_empty() {
+        return Ok(Reachability { intervals, choice: None, unreachable: Some(unreachable(&family, wi, wt, limits)) });
+    }
+    match optimal_control(wi, wt, Objective::LeastWork, None, limits) {
+        Ok(c) => Ok(Reachability { intervals, choice: Some(c.step), unreachable: None }),
+        Err(e) => Ok(Reachability { intervals, choice: None, unreachable: Some(e) }),
+    }
+}

@@ -1,0 +1,504 @@
+//! Steady (periodic) gaits: wᵢ₊₁ = wᵢ = w₀, θ = θ₀, P = P₀ (§5.1, §5.2, Eqn 13).
+//!
+//! A gait is fixed by two independent quantities; [`GaitSpec::solve`] finds the rest by the
+//! closed forms of MODEL.md or by a bracketed root in one variable, on an interval where the
+//! function is monotone (so the root is unique).
+
+use std::f64::consts::FRAC_PI_2;
+
+use super::numeric::{brent, brent_with, golden_min};
+use super::step::{margin, rise};
+use super::units::Units;
+use super::{Attempt, Energy, GaitError, GroundForce, Reason, half_angle, positive, tol};
+
+/// One quantity of a steady gait, as a caller names it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Quantity {
+    /// θ₀, half the inter-leg angle at heel-strike, in (0, π/2).
+    HalfAngle(f64),
+    /// 2θ₀, in (0, π).
+    InterlegAngle(f64),
+    /// D₀ = 2 sin θ₀, in (0, 2).
+    StepLength(f64),
+    /// w₀, the mid-stance speed.
+    MidstanceSpeed(f64),
+    /// P₀, the push-off impulse.
+    PushOff(f64),
+    /// V₀ = D₀ / T₀, the average forward speed.
+    Speed(f64),
+    /// T₀, the step time.
+    StepTime(f64),
+}
+
+impl Quantity {
+    /// The API name of the quantity.
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Quantity::HalfAngle(_) => "half_angle",
+            Quantity::InterlegAngle(_) => "interleg_angle",
+            Quantity::StepLength(_) => "step_length",
+            Quantity::MidstanceSpeed(_) => "midstance_speed",
+            Quantity::PushOff(_) => "push_off",
+            Quantity::Speed(_) => "speed",
+            Quantity::StepTime(_) => "step_time",
+        }
+    }
+
+    const fn is_angle(self) -> bool {
+        matches!(self, Quantity::HalfAngle(_) | Quantity::InterlegAngle(_) | Quantity::StepLength(_))
+    }
+
+    /// The quantity if its value is in its domain.
+    ///
+    /// # Errors
+    /// [`GaitError::InvalidInput`] naming it.
+    pub fn validate(self) -> Result<Self, GaitError> {
+        let name = self.name();
+        let bad = |detail| Err(GaitError::InvalidInput { quantity: name, detail });
+        match self {
+            Quantity::HalfAngle(x) => half_angle(name, x).map(|_| self),
+            Quantity::InterlegAngle(x) => {
+                if x.is_finite() && x > 0.0 && x < std::f64::consts::PI {
+                    Ok(self)
+                } else {
+                    bad("must be an angle in (0, π) rad")
+                }
+            }
+            Quantity::StepLength(x) => {
+                if x.is_finite() && x > 0.0 && x < 2.0 {
+                    Ok(self)
+                } else {
+                    bad("must be a number in (0, 2) leg lengths")
+                }
+            }
+            Quantity::MidstanceSpeed(x) | Quantity::PushOff(x) | Quantity::Speed(x) | Quantity::StepTime(x) => {
+                positive(name, x).map(|_| self)
+            }
+        }
+    }
+}
+
+/// Two independent quantities that fix a steady gait: at most one of θ₀, 2θ₀, D₀, and any of
+/// w₀, P₀, V₀, T₀.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GaitSpec {
+    first: Quantity,
+    second: Quantity,
+}
+
+impl GaitSpec {
+    /// A validated pair.
+    ///
+    /// # Errors
+    /// [`GaitError::InvalidInput`] when a value is out of its domain, when both are angles
+    /// (θ₀, 2θ₀ and D₀ are one quantity), or when both are the same quantity.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::{GaitSpec, Quantity};
+    /// let spec = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap();
+    /// let gait = spec.solve().unwrap();
+    /// assert!((gait.step_time - 0.73 / 0.41).abs() < 1e-12);
+    /// assert!(GaitSpec::new(Quantity::HalfAngle(0.3), Quantity::StepLength(0.5)).is_err());
+    /// ```
+    pub fn new(first: Quantity, second: Quantity) -> Result<Self, GaitError> {
+        let (first, second) = (first.validate()?, second.validate()?);
+        if first.is_angle() && second.is_angle() {
+            return Err(GaitError::InvalidInput {
+                quantity: second.name(),
+                detail: "half_angle, interleg_angle and step_length fix the same quantity: give at most one",
+            });
+        }
+        if std::mem::discriminant(&first) == std::mem::discriminant(&second) {
+            return Err(GaitError::InvalidInput {
+                quantity: second.name(),
+                detail: "a gait needs two different quantities",
+            });
+        }
+        Ok(GaitSpec { first, second })
+    }
+
+    /// The §5.1 human gait at a walking speed `v` in m/s: V₀ = v/√(gℓ) and, by Alexander and
+    /// Maloiy's fit, D₀ = 1.25 V₀^0.6.
+    ///
+    /// # Errors
+    /// [`GaitError::InvalidInput`] when `v` is not positive and finite; [`Reason::NoSolution`]
+    /// when the fit gives a step of two leg lengths or more.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::{GaitSpec, Units};
+    /// let units = Units::new(1.0, 10.0, 1.0).unwrap();
+    /// let gait = GaitSpec::human(1.3, &units).unwrap().solve().unwrap();
+    /// // §5.1: 2θ₀ = 0.7508, w₀ = 0.3702, P₀ = 0.2072, T₀ = 1.78.
+    /// assert_eq!(format!("{:.4}", gait.interleg_angle()), "0.7508");
+    /// assert_eq!(format!("{:.4}", gait.midstance_speed), "0.3702");
+    /// assert_eq!(format!("{:.4}", gait.push_off), "0.2072");
+    /// assert_eq!(format!("{:.2}", gait.step_time), "1.78");
+    /// ```
+    pub fn human(speed_mps: f64, units: &Units) -> Result<Self, GaitError> {
+        let speed_mps = positive("human_speed_mps", speed_mps)?;
+        let v0 = positive("human_speed_mps", units.speed_from_mps(speed_mps))?;
+        let d0 = 1.25 * v0.powf(0.6);
+        if d0 >= 2.0 {
+            return Err(GaitError::no_solution(format!(
+                "at {speed_mps} m/s the human step-length fit D₀ = 1.25 V₀^0.6 gives {d0} leg lengths, not below 2"
+            )));
+        }
+        GaitSpec::new(Quantity::StepLength(d0), Quantity::Speed(v0))
+    }
+
+    /// The two quantities, as given.
+    #[must_use]
+    pub fn quantities(&self) -> (Quantity, Quantity) {
+        (self.first, self.second)
+    }
+
+    /// Solves for the whole gait and checks it is feasible (corrected Eqn 14:
+    /// 3 cos θ₀ − 2 > w₀², 0 < w₀ < 1).
+    ///
+    /// # Errors
+    /// [`Reason::TakeoffBeforeHeelStrike`] (with the gait's margins) when the gait exists but
+    /// leaves the ground; [`Reason::FallsBack`] when P₀ is too small for θ₀; [`Reason::AtRest`]
+    /// when it would take unbounded time; [`Reason::NoSolution`] when no gait has both values.
+    pub fn solve(&self) -> Result<SteadyGait, GaitError> {
+        let (mut theta, mut w, mut p, mut v, mut t) = (None, None, None, None, None);
+        for q in [self.first, self.second] {
+            match q {
+                Quantity::HalfAngle(x) => theta = Some(x),
+                Quantity::InterlegAngle(x) => theta = Some(0.5 * x),
+                Quantity::StepLength(d) => theta = Some((0.5 * d).asin()),
+                Quantity::MidstanceSpeed(x) => w = Some(x),
+                Quantity::PushOff(x) => p = Some(x),
+                Quantity::Speed(x) => v = Some(x),
+                Quantity::StepTime(x) => t = Some(x),
+            }
+        }
+        match (theta, w, p, v, t) {
+            (Some(th), Some(w), ..) => SteadyGait::from_half_angle_and_midstance_speed(th, w),
+            (Some(th), None, Some(p), ..) => from_angle_push_off(th, p),
+            (Some(th), None, None, Some(v), _) => from_angle_time(th, 2.0 * th.sin() / v),
+            (Some(th), None, None, None, Some(t)) => from_angle_time(th, t),
+            (None, Some(w), Some(p), ..) => from_speed_push_off(w, p),
+            (None, Some(w), None, Some(v), _) => from_speed_speed(w, v),
+            (None, Some(w), None, None, Some(t)) => from_speed_time(w, t),
+            (None, None, Some(p), Some(v), _) => from_push_off_speed(p, v),
+            (None, None, Some(p), None, Some(t)) => from_push_off_time(p, t),
+            (None, None, None, Some(v), Some(t)) => from_speed_and_time(v, t),
+            _ => Err(GaitError::InvalidInput {
+                quantity: self.second.name(),
+                detail: "a gait needs two independent quantities",
+            }),
+        }
+    }
+}
+
+/// A steady gait: every quantity, its energy and its ground-force margins.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteadyGait {
+    /// θ₀.
+    pub half_angle: f64,
+    /// w₀.
+    pub midstance_speed: f64,
+    /// P₀ (Eqn 13).
+    pub push_off: f64,
+    /// v₀ = v⁻ = v⁺, the stance-leg speed at heel-strike.
+    pub heel_strike_speed: f64,
+    /// D₀ = 2 sin θ₀.
+    pub step_length: f64,
+    /// T₀ = 2 T½(w₀, θ₀).
+    pub step_time: f64,
+    /// V₀ = D₀ / T₀.
+    pub speed: f64,
+    /// The energy books: in a steady gait the collision loss equals the push-off work.
+    pub energy: Energy,
+    /// The margins; before and after heel-strike they are equal (v⁺ = v⁻).
+    pub ground_force: GroundForce,
+}
+
+impl SteadyGait {
+    /// 2θ₀.
+    #[must_use]
+    pub fn interleg_angle(&self) -> f64 {
+        2.0 * self.half_angle
+    }
+
+    /// The gait with half-angle θ₀ and mid-stance speed w₀, in closed form.
+    ///
+    /// # Formula
+    /// `P₀ = tan θ₀ · √(w₀² + 4 sin²(θ₀/2))` (Eqn 13), `D₀ = 2 sin θ₀`, `T₀ = 2 T½(w₀, θ₀)`.
+    ///
+    /// # Errors
+    /// [`GaitError::InvalidInput`] for values out of domain; [`Reason::TakeoffBeforeHeelStrike`]
+    /// when `3 cos θ₀ − 2 ≤ w₀²` (the corrected Eqn 14); [`Reason::AtRest`] when T₀ is unbounded.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::SteadyGait;
+    /// let g = SteadyGait::from_half_angle_and_midstance_speed(0.3754, 0.3702).unwrap();
+    /// assert!((g.push_off - 0.2072).abs() < 1e-4);
+    /// // The paper's printed Eqn 14 is reversed: this gait breaks it and is feasible.
+    /// assert!(0.3754f64.cos() > (0.3702f64.powi(2) + 2.0) / 3.0);
+    /// assert!(SteadyGait::from_half_angle_and_midstance_speed(0.82, 0.3).is_err());
+    /// ```
+    pub fn from_half_angle_and_midstance_speed(theta: f64, w: f64) -> Result<Self, GaitError> {
+        assemble(half_angle("half_angle", theta)?, positive("midstance_speed", w)?, None)
+    }
+}
+
+/// Builds the gait from θ₀, w₀ (and P₀ when the caller fixed it) and checks feasibility.
+fn assemble(theta: f64, w: f64, push_off: Option<f64>) -> Result<SteadyGait, GaitError> {
+    let v = (w * w + rise(theta)).sqrt();
+    let p = push_off.unwrap_or_else(|| theta.tan() * v);
+    let m = margin(w, theta);
+    let ground_force = GroundForce { midstance: 1.0 - w * w, before_heel_strike: m, after_heel_strike: m };
+    let failed = ground_force.below(tol::FORCE_FLOOR);
+    if !failed.is_empty() {
+        let detail = format!(
+            "the steady gait with θ₀ = {theta}, w₀ = {w} leaves the ground (margin {m:.6}): feasible gaits need 3 cos θ₀ − 2 > w₀² (Eqn 14, corrected)"
+        );
+        let attempt = Attempt { half_angle: theta, push_off: p, ground_force, failed_margins: failed };
+        return Err(GaitError::physical(Reason::TakeoffBeforeHeelStrike, detail, Some(attempt)));
+    }
+    let Some(half) = super::half_step_time(w, theta) else {
+        return Err(GaitError::physical(
+            Reason::AtRest,
+            format!("a steady gait with mid-stance speed {w:e} never finishes a step"),
+            None,
+        ));
+    };
+    let step_length = 2.0 * theta.sin();
+    let step_time = 2.0 * half;
+    Ok(SteadyGait {
+        half_angle: theta,
+        midstance_speed: w,
+        push_off: p,
+        heel_strike_speed: v,
+        step_length,
+        step_time,
+        speed: step_length / step_time,
+        energy: Energy::of(p, v, v, step_length),
+        ground_force,
+    })
+}
+
+/// The root-finder failed where the interval was bracketed by construction; report it as
+/// "no solution" rather than panic.
+fn numeric_failure(what: &str) -> GaitError {
+    GaitError::no_solution(format!("the root search for {what} did not converge"))
+}
+
+/// (θ₀, P₀): `w₀ = √((P₀ / tan θ₀)² − 4 sin²(θ₀/2))` when positive.
+fn from_angle_push_off(theta: f64, p: f64) -> Result<SteadyGait, GaitError> {
+    let v = p / theta.tan();
+    let two_s = 2.0 * (0.5 * theta).sin();
+    let w_sq = (v - two_s) * (v + two_s);
+    if !(w_sq > 0.0) {
+        let reason = if w_sq == 0.0 { Reason::AtRest } else { Reason::FallsBack };
+        return Err(GaitError::physical(
+            reason,
+            format!(
+                "with θ₀ = {theta} a push-off of {p} leaves the walker {} at mid-stance: a steady gait needs P₀ > {}",
+                if w_sq == 0.0 { "at rest" } else { "short of" },
+                theta.tan() * two_s
+            ),
+            None,
+        ));
+    }
+    assemble(theta, w_sq.sqrt(), Some(p))
+}
+
+/// (θ₀, T₀): w₀ solves `2 T½(w₀, θ₀) = T₀`; T½ decreases in w, bounded by
+/// `θ/√(w² + 4 sin²(θ/2)) ≤ T½ ≤ θ/w`. Solved in ln w, where T½ is nearly linear for small w.
+fn from_angle_time(theta: f64, t: f64) -> Result<SteadyGait, GaitError> {
+    let tau = 0.5 * t;
+    if !(tau.is_finite() && tau > 0.0) {
+        return Err(GaitError::no_solution(format!("no steady gait has step time {t}")));
+    }
+    let f = |u: f64| super::half_step_time(u.exp(), theta).map_or(f64::INFINITY, |h| h - tau);
+    let w_hi = (theta / tau).min(tol::INPUT_CEILING);
+    let w_lo_sq = (theta / tau).powi(2) - rise(theta);
+    let f_hi = f(w_hi.ln());
+    if f_hi > 0.0 {
+        return Err(GaitError::physical(
+            Reason::TakeoffBeforeHeelStrike,
+            format!("a steady gait with θ₀ = {theta} and T₀ = {t} would need a mid-stance speed above 1e6"),
+            None,
+        ));
+    }
+    let mut lo = if w_lo_sq > 0.0 { w_lo_sq.sqrt() } else { w_hi };
+    let mut f_lo = f(lo.ln());
+    while f_lo <= 0.0 && lo > 0.0 {
+        // T½ grows like 2 ln(1/w) as w → 0: a factor 1e-3 adds about 14 to it.
+        if lo < 1e-290 {
+            return Err(GaitError::physical(
+                Reason::AtRest,
+                format!("a step time of {t} with θ₀ = {theta} needs a mid-stance speed below 1e-290: at rest"),
+                None,
+            ));
+        }
+        lo *= 1e-3;
+        f_lo = f(lo.ln());
+    }
+    let u = brent_with(f, lo.ln(), f_lo, w_hi.ln(), f_hi).map_err(|_| numeric_failure("w₀"))?;
+    assemble(theta, u.exp(), None)
+}
+
+/// (w₀, P₀): θ₀ is the one root of `tan θ · √(w₀² + 4 sin²(θ/2)) = P₀` (increasing in θ),
+/// bracketed by `atan(P₀/√(w₀² + 2)) ≤ θ₀ ≤ atan(P₀/w₀)`.
+fn from_speed_push_off(w: f64, p: f64) -> Result<SteadyGait, GaitError> {
+    let f = |th: f64| th.tan() * (w * w + rise(th)).sqrt() - p;
+    let (lo, hi) = ((p / (w * w + 2.0).sqrt()).atan(), (p / w).atan());
+    let theta = brent(f, lo, hi).map_err(|_| numeric_failure("θ₀"))?;
+    assemble(theta, w, Some(p))
+}
+
+/// (w₀, T₀): θ₀ solves `2 T½(w₀, θ) = T₀`, increasing in θ, bracketed by
+/// `w₀ T₀/2 ≤ θ₀ ≤ (T₀/2) √(w₀² + 2)`.
+fn from_speed_time(w: f64, t: f64) -> Result<SteadyGait, GaitError> {
+    let tau = 0.5 * t;
+    let top = FRAC_PI_2 * (1.0 - f64::EPSILON);
+    let f = |th: f64| super::half_step_time(w, th).map_or(f64::INFINITY, |h| h - tau);
+    let lo = (w * tau).min(top);
+    let hi = (tau * (w * w + 2.0).sqrt()).min(top);
+    let (f_lo, f_hi) = (f(lo), f(hi));
+    if f_hi < 0.0 {
+        return Err(GaitError::no_solution(format!(
+            "a steady gait at w₀ = {w} with T₀ = {t} would need legs past horizontal (θ₀ ≥ π/2)"
+        )));
+    }
+    let theta = brent_with(f, lo, f_lo, hi, f_hi).map_err(|_| numeric_failure("θ₀"))?;
+    assemble(theta, w, None)
+}
+
+/// (w₀, V₀): V(θ) = sin θ / T½(w₀, θ) increases from V(0⁺) = w₀ on the feasible range
+/// θ ≤ arccos((w₀² + 2)/3); past it V has one maximum, searched only to report margins.
+fn from_speed_speed(w: f64, v: f64) -> Result<SteadyGait, GaitError> {
+    let speed_at = |th: f64| {
+        if th == 0.0 {
+            w
+        } else {
+            super::half_step_time(w, th).map_or(0.0, |h| th.sin() / h)
+        }
+    };
+    if v <= w {
+        return Err(GaitError::no_solution(format!(
+            "every steady gait with w₀ = {w} is faster than V₀ = {v} (V₀ → w₀ only as the step length → 0)"
+        )));
+    }
+    let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR) / 3.0;
+    let theta_f = if cos_f < 1.0 { cos_f.acos() * (1.0 - tol::BOUNDARY_PULLBACK) } else { 0.0 };
+    let f = |th: f64| speed_at(th) - v;
+    let f_f = f(theta_f);
+    if theta_f > 0.0 && f_f >= 0.0 {
+        let theta = brent_with(f, 0.0, w - v, theta_f, f_f).map_err(|_| numeric_failure("θ₀"))?;
+        return assemble(theta, w, None);
+    }
+    // Past the feasible range: find the gait anyway, to say which margins it breaks.
+    let top = FRAC_PI_2 * (1.0 - f64::EPSILON);
+    let (th_max, neg_v_max) = golden_min(|th| -speed_at(th), theta_f, top);
+    if -neg_v_max >= v {
+        let theta = brent(f, theta_f, th_max).map_err(|_| numeric_failure("θ₀"))?;
+        return assemble(theta, w, None);
+    }
+    Err(GaitError::no_solution(format!(
+        "no steady gait with w₀ = {w} is as fast as V₀ = {v} (the fastest, at θ₀ = {th_max:.6}, has V₀ = {:.6})",
+        -neg_v_max
+    )))
+}
+
+/// With P₀ fixed, w₀(θ) = √((P₀/tan θ)² − 4 sin²(θ/2)) is real on (0, θ_P), where θ_P solves
+/// `P₀ cos θ = 2 sin(θ/2) sin θ`; along it T₀ increases from 0 to ∞ and V₀ falls from ∞ to 0.
+fn push_off_branch(p: f64) -> Result<(f64, impl Fn(f64) -> Option<f64>), GaitError> {
+    let theta_p = brent(|th| p * th.cos() - 2.0 * (0.5 * th).sin() * th.sin(), 0.0, FRAC_PI_2)
+        .map_err(|_| numeric_failure("θ_P"))?;
+    let w_of = move |th: f64| {
+        let v = p / th.tan();
+        let two_s = 2.0 * (0.5 * th).sin();
+        let w_sq = (v - two_s) * (v + two_s);
+        (w_sq > 0.0 && w_sq.is_finite()).then(|| w_sq.sqrt())
+    };
+    Ok((theta_p, w_of))
+}
+
+/// (P₀, T₀): the one θ on the push-off branch with `2 T½(w₀(θ), θ) = T₀`.
+fn from_push_off_time(p: f64, t: f64) -> Result<SteadyGait, GaitError> {
+    let (theta_p, w_of) = push_off_branch(p)?;
+    let f = |th: f64| {
+        w_of(th).and_then(|w| super::half_step_time(w, th)).map_or(f64::INFINITY, |h| 2.0 * h - t)
+    };
+    let theta = brent_with(f, 0.0, -t, theta_p, f64::INFINITY).map_err(|_| numeric_failure("θ₀"))?;
+    let w = w_of(theta).ok_or_else(|| numeric_failure("w₀"))?;
+    assemble(theta, w, Some(p))
+}
+
+/// (P₀, V₀): the one θ on the push-off branch with `sin θ / T½(w₀(θ), θ) = V₀`.
+fn from_push_off_speed(p: f64, v: f64) -> Result<SteadyGait, GaitError> {
+    let (theta_p, w_of) = push_off_branch(p)?;
+    let f = |th: f64| {
+        w_of(th).and_then(|w| super::half_step_time(w, th)).map_or(-v, |h| th.sin() / h - v)
+    };
+    let theta = brent_with(f, 0.0, f64::INFINITY, theta_p, -v).map_err(|_| numeric_failure("θ₀"))?;
+    let w = w_of(theta).ok_or_else(|| numeric_failure("w₀"))?;
+    assemble(theta, w, Some(p))
+}
+
+/// (V₀, T₀): D₀ = V₀T₀ fixes θ₀; then (θ₀, T₀).
+fn from_speed_and_time(v: f64, t: f64) -> Result<SteadyGait, GaitError> {
+    let d = v * t;
+    if !(d < 2.0) {
+        return Err(GaitError::no_solution(format!(
+            "V₀ · T₀ = {d} leg lengths: a step is shorter than 2 leg lengths"
+        )));
+    }
+    from_angle_time((0.5 * d).asin(), t)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn human() -> SteadyGait {
+        GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap()).unwrap().solve().unwrap()
+    }
+
+    #[test]
+    fn every_route_to_the_human_gait_agrees() {
+        let g = human();
+        let quantities = [
+            Quantity::HalfAngle(g.half_angle),
+            Quantity::InterlegAngle(g.interleg_angle()),
+            Quantity::StepLength(g.step_length),
+            Quantity::MidstanceSpeed(g.midstance_speed),
+            Quantity::PushOff(g.push_off),
+            Quantity::Speed(g.speed),
+            Quantity::StepTime(g.step_time),
+        ];
+        for (i, &a) in quantities.iter().enumerate() {
+            for &b in &quantities[i + 1..] {
+                let Ok(spec) = GaitSpec::new(a, b) else { continue };
+                let h = spec.solve().unwrap_or_else(|e| panic!("{a:?} {b:?}: {e}"));
+                for (x, y, what) in [
+                    (h.half_angle, g.half_angle, "θ₀"),
+                    (h.midstance_speed, g.midstance_speed, "w₀"),
+                    (h.push_off, g.push_off, "P₀"),
+                    (h.step_time, g.step_time, "T₀"),
+                ] {
+                    assert!(((x - y) / y).abs() < 1e-12, "{a:?} {b:?}: {what} {x} vs {y}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn an_infeasible_gait_reports_its_margins() {
+        let err = GaitSpec::new(Quantity::HalfAngle(0.7), Quantity::MidstanceSpeed(0.6))
+            .unwrap()
+            .solve()
+            .unwrap_err();
+        assert_eq!(err.reason(), Some(Reason::TakeoffBeforeHeelStrike));
+        let attempt = err.failure().unwrap().attempt.as_ref().unwrap();
+        assert!(attempt.ground_force.before_heel_strike < 0.0);
+    }
+}

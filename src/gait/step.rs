@@ -1,0 +1,352 @@
+//! One step, mid-stance to mid-stance (Eqns 1–12): speeds, ground-force margins, time, energy.
+
+use super::numeric::carlson_rf;
+use super::{Attempt, GaitError, Limits, Margin, Reason, half_angle, positive, tol};
+
+/// The three ground-force margins `F = cos φ − φ̇²` of a step, each at the point of its arc
+/// where it is smallest (MODEL.md). A step is feasible when all three are positive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GroundForce {
+    /// `1 − wᵢ²`, at mid-stance.
+    pub midstance: f64,
+    /// `cos θ − v⁻² = 3 cos θ − 2 − wᵢ²`, just before heel-strike (Eqn 3).
+    pub before_heel_strike: f64,
+    /// `cos θ − v⁺²`, just after heel-strike (Eqn 7).
+    pub after_heel_strike: f64,
+}
+
+impl GroundForce {
+    /// The margins below `required`, in the order the walker meets them.
+    #[must_use]
+    pub fn below(&self, required: f64) -> Vec<Margin> {
+        [
+            (Margin::Midstance, self.midstance),
+            (Margin::BeforeHeelStrike, self.before_heel_strike),
+            (Margin::AfterHeelStrike, self.after_heel_strike),
+        ]
+        .into_iter()
+        .filter(|&(_, m)| m < required)
+        .map(|(which, _)| which)
+        .collect()
+    }
+
+    /// The smallest of the three.
+    #[must_use]
+    pub fn min(&self) -> f64 {
+        self.midstance.min(self.before_heel_strike).min(self.after_heel_strike)
+    }
+}
+
+/// The energy books of a step, per M g ℓ (MODEL.md, "Energy per step").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Energy {
+    /// `Wₚ = P²/2`: the push-off impulse is orthogonal to the velocity it acts on.
+    pub push_off_work: f64,
+    /// `C = ½(v⁻² + P² − v⁺²)`, lost at heel-strike.
+    pub collision_loss: f64,
+    /// `Wₚ / D`: positive work per weight per distance.
+    pub cost_of_transport: f64,
+}
+
+impl Energy {
+    /// The books of a step with push-off `p`, speeds `v⁻`, `v⁺` and length `d`.
+    #[must_use]
+    pub fn of(p: f64, v_minus: f64, v_plus: f64, d: f64) -> Self {
+        let push_off_work = 0.5 * p * p;
+        // ½(v⁻² + P² − v⁺²) = ½((v⁻ − v⁺)(v⁻ + v⁺) + P²): no cancellation when v⁺ ≈ v⁻.
+        let collision_loss = 0.5 * ((v_minus - v_plus) * (v_minus + v_plus) + p * p);
+        Energy { push_off_work, collision_loss, cost_of_transport: push_off_work / d }
+    }
+}
+
+/// One feasible step of the walker: its controls, the speeds it passes through, its length,
+/// time and speed, its energy and its ground-force margins.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// wᵢ, the mid-stance speed the step starts from.
+    pub measured_speed: f64,
+    /// θ, half the inter-leg angle at heel-strike.
+    pub half_angle: f64,
+    /// P, the push-off impulse.
+    pub push_off: f64,
+    /// v⁻, the stance-leg angular speed just before heel-strike (Eqn 1).
+    pub before_heel_strike_speed: f64,
+    /// v⁺, just after heel-strike (Eqn 5).
+    pub after_heel_strike_speed: f64,
+    /// wᵢ₊₁, the next mid-stance speed (Eqn 9).
+    pub next_speed: f64,
+    /// D = 2 sin θ (Eqn 10).
+    pub step_length: f64,
+    /// T½(wᵢ, θ), mid-stance to heel-strike (Eqn 4).
+    pub first_half_time: f64,
+    /// T½(wᵢ₊₁, θ), heel-strike to the next mid-stance (Eqn 8).
+    pub second_half_time: f64,
+    /// T, the sum of the two (Eqn 11).
+    pub step_time: f64,
+    /// V = D / T (Eqn 12).
+    pub speed: f64,
+    /// The energy books.
+    pub energy: Energy,
+    /// The three margins.
+    pub ground_force: GroundForce,
+}
+
+impl Step {
+    /// 2θ.
+    #[must_use]
+    pub fn interleg_angle(&self) -> f64 {
+        2.0 * self.half_angle
+    }
+}
+
+/// The time from mid-stance at speed `w` to a stance angle `θ` (Eqns 4 and 8), in closed form.
+///
+/// # Formula
+/// `T½(w, θ) = ∫₀^θ dx / √(w² + 4 sin²(x/2)) = 2 sin φ · R_F(w² cos² φ, w² + 4 sin² φ, w²)`
+/// with φ = θ/2 (MODEL.md), Carlson's R_F from [`carlson_rf`].
+///
+/// Returns `None` when `w ≤ 0`, `θ < 0` or either is not finite, and when the time is
+/// unbounded (w so small that w² underflows: the walker is at rest).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::half_step_time;
+/// // The §5.1 human gait: T₀ = 2 T½(w₀, θ₀) = 1.78.
+/// let t0 = 2.0 * half_step_time(0.370_176, 0.375_400).unwrap();
+/// assert!((t0 - 1.78).abs() < 0.005);
+/// // Small angles: T½ ≈ θ / w.
+/// assert!((half_step_time(0.5, 1e-8).unwrap() - 2e-8).abs() < 1e-20);
+/// assert!(half_step_time(0.0, 0.3).is_none());
+/// ```
+#[must_use]
+pub fn half_step_time(w: f64, theta: f64) -> Option<f64> {
+    if !(w.is_finite() && w > 0.0 && theta.is_finite() && theta >= 0.0) {
+        return None;
+    }
+    let (s, c) = (0.5 * theta).sin_cos();
+    let w2 = w * w;
+    let t = 2.0 * s * carlson_rf(w2 * c * c, w2 + 4.0 * s * s, w2)?;
+    t.is_finite().then_some(t)
+}
+
+/// `4 sin²(θ/2) = 2(1 − cos θ)`, the drop in v² from mid-stance to θ (Eqn 1), accurate for small θ.
+#[inline]
+pub(crate) fn rise(theta: f64) -> f64 {
+    let s = (0.5 * theta).sin();
+    4.0 * s * s
+}
+
+/// The margin `3 cos θ − 2 − w²` of Eqns 3 and 7, written `1 − 6 sin²(θ/2) − w²` so that
+/// it stays accurate for small θ.
+#[inline]
+pub(crate) fn margin(w: f64, theta: f64) -> f64 {
+    1.0 - 1.5 * rise(theta) - w * w
+}
+
+/// Evaluates the step map (Eqns 1, 5, 9) and checks it: returns the step when it reaches the
+/// next mid-stance with every margin at least `limits.required_margin()`, a push-off in
+/// `[0, max_push_off]` and a half-angle within the limits.
+///
+/// # Formula
+/// `v⁻ = √(wᵢ² + 4 sin²(θ/2))`, `v⁺ = P sin 2θ + v⁻ cos 2θ`,
+/// `wᵢ₊₁ = √((v⁺ − 2 sin(θ/2))(v⁺ + 2 sin(θ/2)))`, `D = 2 sin θ`,
+/// `T = T½(wᵢ, θ) + T½(wᵢ₊₁, θ)`, `V = D/T`.
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] for wᵢ outside (0, 1e6], θ outside (0, π/2) or a NaN P; then,
+/// in the order the walker meets them: [`Reason::TakeoffBeforeHeelStrike`],
+/// [`Reason::NegativePushOff`], [`Reason::FallsBack`] (v⁺ < 2 sin(θ/2): it stops short of
+/// mid-stance, or rolls back at once when v⁺ ≤ 0), [`Reason::TakeoffAfterHeelStrike`],
+/// [`Reason::AtRest`] (it stops exactly at mid-stance), and last [`Reason::OutsideLimits`].
+/// [`Reason::NoSolution`] when |P| > 1e6 or the numbers overflow.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{take_step, Limits};
+/// // A steady step of the §5.1 gait returns to its own speed.
+/// let (w0, th0, p0) = (0.370_176_4, 0.375_400_6, 0.207_153);
+/// let s = take_step(w0, th0, p0, &Limits::NONE).unwrap();
+/// assert!((s.next_speed - w0).abs() < 1e-4);
+/// // Energy balances: ½(wᵢ₊₁² − wᵢ²) = Wₚ − C.
+/// let lhs = 0.5 * (s.next_speed.powi(2) - w0 * w0);
+/// assert!((lhs - (s.energy.push_off_work - s.energy.collision_loss)).abs() < 1e-15);
+/// // Without push-off a long step cannot reach the next mid-stance.
+/// assert!(take_step(0.2, 0.6, 0.0, &Limits::NONE).is_err());
+/// ```
+pub fn take_step(
+    measured_speed: f64,
+    theta: f64,
+    push_off: f64,
+    limits: &Limits,
+) -> Result<Step, GaitError> {
+    let wi = positive("measured_speed", measured_speed)?;
+    let theta = half_angle("half_angle", theta)?;
+    let p = push_off;
+    if p.is_nan() {
+        return Err(GaitError::InvalidInput { quantity: "push_off", detail: "must be a number" });
+    }
+    if p.abs() > tol::INPUT_CEILING {
+        let reason = if p < 0.0 { Reason::NegativePushOff } else { Reason::NoSolution };
+        let detail = format!("the step needs a push-off of {p:e}, beyond the model's range (|P| ≤ 1e6)");
+        return Err(GaitError::physical(reason, detail, None));
+    }
+    let s = (0.5 * theta).sin();
+    let two_s = 2.0 * s;
+    let v_minus = (wi * wi + two_s * two_s).sqrt();
+    let (sin2, cos2) = (2.0 * theta).sin_cos();
+    let v_plus = p * sin2 + v_minus * cos2;
+    let cos_theta = 1.0 - 2.0 * s * s;
+    let ground_force = GroundForce {
+        midstance: 1.0 - wi * wi,
+        before_heel_strike: margin(wi, theta),
+        after_heel_strike: cos_theta - v_plus * v_plus,
+    };
+    let required = limits.required_margin();
+    let attempt = |required: f64| Attempt {
+        half_angle: theta,
+        push_off: p,
+        ground_force,
+        failed_margins: ground_force.below(required),
+    };
+    let fail = |reason, detail: String| {
+        Err(GaitError::physical(reason, detail, Some(attempt(tol::FORCE_FLOOR))))
+    };
+
+    if ground_force.midstance < tol::FORCE_FLOOR || ground_force.before_heel_strike < tol::FORCE_FLOOR {
+        return fail(
+            Reason::TakeoffBeforeHeelStrike,
+            format!(
+                "from mid-stance speed {wi} the ground force vanishes before heel-strike at half-angle {theta} (margin {:.6}; Eqn 3 needs 3 cos θ − 2 > wᵢ²)",
+                ground_force.before_heel_strike.min(ground_force.midstance)
+            ),
+        );
+    }
+    if p < 0.0 {
+        return fail(
+            Reason::NegativePushOff,
+            format!("the step needs a push-off of {p}, a pull on the trailing leg"),
+        );
+    }
+    if v_plus <= 0.0 {
+        return fail(
+            Reason::FallsBack,
+            format!("after heel-strike the speed is {v_plus} ≤ 0: the walker rolls back at once"),
+        );
+    }
+    // wᵢ₊₁² = v⁺² − 4 sin²(θ/2), factored to keep the difference accurate.
+    let next_sq = (v_plus - two_s) * (v_plus + two_s);
+    if next_sq < 0.0 {
+        return fail(
+            Reason::FallsBack,
+            format!(
+                "after heel-strike the speed {v_plus} is below 2 sin(θ/2) = {two_s}: the walker stops short of mid-stance and falls back"
+            ),
+        );
+    }
+    if ground_force.after_heel_strike < tol::FORCE_FLOOR {
+        return fail(
+            Reason::TakeoffAfterHeelStrike,
+            format!(
+                "the ground force vanishes just after heel-strike (margin {:.6}; Eqn 7 needs cos θ > v⁺²)",
+                ground_force.after_heel_strike
+            ),
+        );
+    }
+    let next_speed = next_sq.sqrt();
+    let (Some(first_half_time), Some(second_half_time)) =
+        (half_step_time(wi, theta), half_step_time(next_speed, theta))
+    else {
+        return fail(
+            Reason::AtRest,
+            format!("the walker comes to rest at the next mid-stance (speed {next_speed:e}): the step never ends"),
+        );
+    };
+    if let Some(detail) = limit_violation(theta, p, &ground_force, limits) {
+        return Err(GaitError::physical(Reason::OutsideLimits, detail, Some(attempt(required))));
+    }
+
+    let step_length = 2.0 * theta.sin();
+    let step_time = first_half_time + second_half_time;
+    let step = Step {
+        measured_speed: wi,
+        half_angle: theta,
+        push_off: p,
+        before_heel_strike_speed: v_minus,
+        after_heel_strike_speed: v_plus,
+        next_speed,
+        step_length,
+        first_half_time,
+        second_half_time,
+        step_time,
+        speed: step_length / step_time,
+        energy: Energy::of(p, v_minus, v_plus, step_length),
+        ground_force,
+    };
+    let e = &step.energy;
+    if [step.step_time, step.speed, e.push_off_work, e.collision_loss, e.cost_of_transport]
+        .iter()
+        .all(|x| x.is_finite())
+    {
+        Ok(step)
+    } else {
+        Err(GaitError::no_solution(format!(
+            "a step of half-angle {theta:e} with push-off {p:e} is beyond the model's numeric range"
+        )))
+    }
+}
+
+/// Which limit a step with these controls and margins breaks, as a sentence.
+pub(crate) fn limit_violation(
+    theta: f64,
+    p: f64,
+    ground_force: &GroundForce,
+    limits: &Limits,
+) -> Option<String> {
+    if let Some(max) = limits.max_push_off()
+        && p > max
+    {
+        return Some(format!("the step needs a push-off of {p}, above max_push_off = {max}"));
+    }
+    let (lo, hi) = limits.half_angle_range();
+    if theta < lo {
+        return Some(format!("the step needs a half-angle of {theta}, below min_half_angle = {lo}"));
+    }
+    if theta > hi {
+        return Some(format!("the step needs a half-angle of {theta}, above max_half_angle = {hi}"));
+    }
+    if let Some(min) = limits.min_ground_force()
+        && ground_force.min() < min
+    {
+        return Some(format!(
+            "the step's smallest ground-force margin is {:.6}, below min_ground_force = {min}",
+            ground_force.min()
+        ));
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn half_step_time_matches_the_small_angle_limit() {
+        // T½ = θ/w − θ³/(24 w³)(…) for small θ: at θ = 1e-6 the first term is exact to 1e-12.
+        let t = half_step_time(0.3, 1e-6).unwrap();
+        assert!((t - 1e-6 / 0.3).abs() < 1e-17);
+    }
+
+    #[test]
+    fn a_huge_push_off_is_a_take_off_not_an_overflow() {
+        let err = take_step(0.3, 0.3, 1e5, &Limits::NONE).unwrap_err();
+        assert_eq!(err.reason(), Some(Reason::TakeoffAfterHeelStrike));
+        let err = take_step(0.3, 0.3, f64::MAX, &Limits::NONE).unwrap_err();
+        assert_eq!(err.reason(), Some(Reason::NoSolution));
+    }
+
+    #[test]
+    fn margins_below_lists_the_failing_ones_in_order() {
+        let g = GroundForce { midstance: 0.5, before_heel_strike: -0.1, after_heel_strike: 0.01 };
+        assert_eq!(g.below(0.05), vec![Margin::BeforeHeelStrike, Margin::AfterHeelStrike]);
+    }
+}
