@@ -1,1 +1,5 @@
+//! Integration tests, one binary: the solver against independent references and properties,
+//! and the HTTP service driven over a real socket.
 
+mod properties;
+mod reference;

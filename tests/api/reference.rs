@@ -1,0 +1,1 @@
+//! The solver against reference values computed independently (tests/reference/).
