@@ -2,6 +2,136 @@
 //! ankle push-off and foot placement, as a library and an HTTP/JSON service.
 //!
 //! # Layout
-//! - [`gait`]: the solver. Pure and exact; no HTTP.
+//! - [`gait`]: the solver. Pure and exact: plain functions and types, typed errors, no HTTP.
+//! - [`api`]: the HTTP layer. Routes, request/response types, the error type, the extractor,
+//!   middleware; thin handlers that convert, call [`gait`], convert back.
+//! - [`config`]: the command line and environment (`COMPASS_GAIT_*`).
+//! - [`telemetry`]: logs and the metrics registry.
+//! - This file: [`app`] builds the service, [`run`] serves it on a listener until a shutdown
+//!   signal, [`serve`] and [`healthcheck`] are what the binary's subcommands do.
 
+pub mod api;
+pub mod config;
 pub mod gait;
+pub mod telemetry;
+
+use std::future::Future;
+use std::io;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
+
+use axum::Router;
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::net::{TcpListener, TcpStream};
+
+use crate::api::AppState;
+use crate::config::{Config, HealthcheckArgs};
+
+/// The state the service starts with.
+#[must_use]
+pub fn state(config: Config) -> AppState {
+    AppState {
+        config: Arc::new(config),
+        draining: Arc::new(AtomicBool::new(false)),
+        metrics: telemetry::metrics(),
+    }
+}
+
+/// The whole service as a router (tests drive it without a socket).
+pub fn app(config: Config) -> Router {
+    api::router(state(config))
+}
+
+/// Serves on `listener` until `shutdown` completes, then stops accepting, lets in-flight
+/// requests finish for up to the configured grace period, and returns.
+///
+/// # Errors
+/// An I/O error of the listener.
+pub async fn run(
+    listener: TcpListener,
+    config: Config,
+    shutdown: impl Future<Output = ()> + Send + 'static,
+) -> io::Result<()> {
+    let grace = config.shutdown_grace();
+    let state = state(config);
+    let draining = state.draining.clone();
+    let (started_tx, started_rx) = tokio::sync::watch::channel(false);
+    let signal = async move {
+        shutdown.await;
+        draining.store(true, Ordering::Relaxed);
+        tracing::info!("shutting down: no new connections, finishing requests in flight");
+        let _ = started_tx.send(true);
+    };
+    let server = axum::serve(listener, api::router(state)).with_graceful_shutdown(signal);
+    let deadline = async move {
+        let mut rx = started_rx;
+        let _ = rx.wait_for(|started| *started).await;
+        tokio::time::sleep(grace).await;
+    };
+    tokio::select! {
+        result = server => result,
+        () = deadline => {
+            tracing::warn!(grace_ms = grace.as_millis(), "grace period over: exiting with requests still in flight");
+            Ok(())
+        }
+    }
+}
+
+/// Completes on SIGTERM or Ctrl-C.
+pub async fn shutdown_signal() {
+    let ctrl_c = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let terminate = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    #[cfg(not(unix))]
+    let terminate = std::future::pending::<()>();
+    tokio::select! {
+        () = ctrl_c => {},
+        () = terminate => {},
+    }
+}
+
+/// `compass-gait serve`: logs, bind, serve until SIGTERM or Ctrl-C.
+///
+/// # Errors
+/// A bad log filter, or an address that cannot be bound.
+pub async fn serve(config: Config) -> Result<(), Box<dyn std::error::Error>> {
+    telemetry::init_logs(config.log_format, &config.log)?;
+    let listener = TcpListener::bind(&config.addr).await?;
+    tracing::info!(addr = %listener.local_addr()?, version = env!("CARGO_PKG_VERSION"), "listening");
+    run(listener, config, shutdown_signal()).await?;
+    tracing::info!("stopped");
+    Ok(())
+}
+
+/// `compass-gait healthcheck`: whether the server at `args.addr` answers `GET /healthz` with 200.
+pub async fn healthcheck(args: &HealthcheckArgs) -> bool {
+    // A wildcard listen address is reached through loopback.
+    let addr = args
+        .addr
+        .replace("0.0.0.0", "127.0.0.1")
+        .replace("[::]", "[::1]");
+    let check = async {
+        let mut stream = TcpStream::connect(&addr).await?;
+        let request = format!("GET /healthz HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n");
+        stream.write_all(request.as_bytes()).await?;
+        let mut head = [0u8; 12];
+        stream.read_exact(&mut head).await?;
+        Ok::<bool, io::Error>(
+            head.starts_with(b"HTTP/1.1 200") || head.starts_with(b"HTTP/1.0 200"),
+        )
+    };
+    matches!(
+        tokio::time::timeout(Duration::from_millis(args.timeout_ms), check).await,
+        Ok(Ok(true))
+    )
+}

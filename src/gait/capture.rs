@@ -5,7 +5,9 @@ use std::f64::consts::FRAC_PI_4;
 
 use super::numeric::brent;
 use super::step::{limit_violation, margin, rise};
-use super::{Attempt, Energy, GaitError, GroundForce, Limits, Reason, half_step_time, positive, tol};
+use super::{
+    Attempt, Energy, GaitError, GroundForce, Limits, Reason, half_step_time, positive, tol,
+};
 
 /// The capture step: P = 0 and wᵢ₊₁ = 0.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,10 +86,18 @@ pub fn capture(speed: f64, limits: &Limits) -> Result<Capture, GaitError> {
         ));
     }
     if let Some(detail) = limit_violation(theta, 0.0, &ground_force, limits) {
-        return Err(GaitError::physical(Reason::OutsideLimits, detail, Some(attempt(limits.required_margin()))));
+        return Err(GaitError::physical(
+            Reason::OutsideLimits,
+            detail,
+            Some(attempt(limits.required_margin())),
+        ));
     }
     let first_half_time = half_step_time(wi, theta).ok_or_else(|| {
-        GaitError::physical(Reason::AtRest, format!("from {wi:e} the walker is already at rest"), None)
+        GaitError::physical(
+            Reason::AtRest,
+            format!("from {wi:e} the walker is already at rest"),
+            None,
+        )
     })?;
     let step_length = 2.0 * theta.sin();
     Ok(Capture {

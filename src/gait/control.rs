@@ -5,7 +5,7 @@
 use super::family::{Family, HalfAngleInterval, snap};
 use super::numeric::brent_with;
 use super::{
-    GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, Step, SteadyGait, positive, take_step, tol,
+    GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, positive, take_step, tol,
 };
 
 /// Which controller chooses the step.
@@ -129,16 +129,34 @@ pub fn control(
 
 /// Push-off control: θ = θ₀ and, in closed form,
 /// `P = (√(wᵢ₊₁² + 4 sin²(θ₀/2)) − v⁻ cos 2θ₀) / sin 2θ₀`.
-fn push_off_control(nominal: &SteadyGait, wi: f64, wt: f64, limits: &Limits) -> Result<Control, GaitError> {
+fn push_off_control(
+    nominal: &SteadyGait,
+    wi: f64,
+    wt: f64,
+    limits: &Limits,
+) -> Result<Control, GaitError> {
     let theta = nominal.half_angle;
-    let p = snap(Family::new(wi, wt).p(theta), limits.max_push_off().unwrap_or(f64::INFINITY));
+    let p = snap(
+        Family::new(wi, wt).p(theta),
+        limits.max_push_off().unwrap_or(f64::INFINITY),
+    );
     let step = take_step(wi, theta, p, limits)?;
-    Ok(Control { step, target_speed: wt, strategy_used: Strategy::PushOff, other_roots: Vec::new() })
+    Ok(Control {
+        step,
+        target_speed: wt,
+        strategy_used: Strategy::PushOff,
+        other_roots: Vec::new(),
+    })
 }
 
 /// Step-length control: P = P₀ and θ a root of P(θ) = P₀ (at most two: P is monotone or
 /// U-shaped); the feasible root nearest θ₀ is taken.
-fn step_length_control(nominal: &SteadyGait, wi: f64, wt: f64, limits: &Limits) -> Result<Control, GaitError> {
+fn step_length_control(
+    nominal: &SteadyGait,
+    wi: f64,
+    wt: f64,
+    limits: &Limits,
+) -> Result<Control, GaitError> {
     let (theta0, p0) = (nominal.half_angle, nominal.push_off);
     let mut roots = Family::new(wi, wt).levels(MAX_FEASIBLE_HALF_ANGLE, p0);
     if roots.is_empty() {
@@ -154,13 +172,20 @@ fn step_length_control(nominal: &SteadyGait, wi: f64, wt: f64, limits: &Limits) 
         return Err(GaitError::no_solution(detail));
     }
     roots.sort_by(|a, b| (a - theta0).abs().total_cmp(&(b - theta0).abs()));
-    let outcomes: Vec<(f64, Result<Step, GaitError>)> =
-        roots.iter().map(|&t| (t, take_step(wi, t, p0, limits))).collect();
+    let outcomes: Vec<(f64, Result<Step, GaitError>)> = roots
+        .iter()
+        .map(|&t| (t, take_step(wi, t, p0, limits)))
+        .collect();
     let Some(chosen) = outcomes.iter().position(|(_, r)| r.is_ok()) else {
         // None is feasible: report the one nearest θ₀.
-        return Err(outcomes.into_iter().next().map(|(_, r)| r).and_then(Result::err).unwrap_or_else(
-            || GaitError::no_solution("step-length control found no root".to_owned()),
-        ));
+        return Err(outcomes
+            .into_iter()
+            .next()
+            .map(|(_, r)| r)
+            .and_then(Result::err)
+            .unwrap_or_else(|| {
+                GaitError::no_solution("step-length control found no root".to_owned())
+            }));
     };
     let other_roots = outcomes
         .iter()
@@ -173,9 +198,16 @@ fn step_length_control(nominal: &SteadyGait, wi: f64, wt: f64, limits: &Limits) 
         })
         .collect();
     let (_, Ok(step)) = &outcomes[chosen] else {
-        return Err(GaitError::no_solution("step-length control found no root".to_owned()));
+        return Err(GaitError::no_solution(
+            "step-length control found no root".to_owned(),
+        ));
     };
-    Ok(Control { step: *step, target_speed: wt, strategy_used: Strategy::StepLength, other_roots })
+    Ok(Control {
+        step: *step,
+        target_speed: wt,
+        strategy_used: Strategy::StepLength,
+        other_roots,
+    })
 }
 
 /// Both inputs free: the step that minimises `objective` over every (θ, P(θ)) that reaches
@@ -198,7 +230,8 @@ pub(crate) fn optimal_control(
         let widest = intervals
             .iter()
             .max_by(|a, b| {
-                (a.max_half_angle - a.min_half_angle).total_cmp(&(b.max_half_angle - b.min_half_angle))
+                (a.max_half_angle - a.min_half_angle)
+                    .total_cmp(&(b.max_half_angle - b.min_half_angle))
             })
             .copied()
             .unwrap_or(intervals[0]);
@@ -209,17 +242,25 @@ pub(crate) fn optimal_control(
         let (dt, dp) = ((t - theta0) / theta0, (snap(family.p(t), top) - p0) / p0);
         dt * dt + dp * dp
     };
-    let mut candidates = match objective {
+    let by_cost = |candidates: Vec<f64>| {
+        let mut scored: Vec<(f64, f64)> = candidates
+            .into_iter()
+            .map(|t| (t, nominal_cost(t)))
+            .collect();
+        scored.sort_by(|a, b| a.1.total_cmp(&b.1));
+        scored.into_iter().map(|(t, _)| t)
+    };
+    // The objective's own candidates first; the nearest-nominal ones after them, for ties with
+    // no least and for the rare candidate that rounding pushes off the feasible set.
+    let first = match objective {
         Objective::LeastWork => least_work_candidates(&family, &intervals, top),
         Objective::NearestNominal => Vec::new(),
     };
-    if candidates.is_empty() {
-        candidates = nearest_nominal_candidates(&family, &intervals, theta0, p0);
-    }
-    let mut scored: Vec<(f64, f64)> = candidates.into_iter().map(|t| (t, nominal_cost(t))).collect();
-    scored.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let ordered = by_cost(first).chain(by_cost(nearest_nominal_candidates(
+        &family, &intervals, theta0, p0,
+    )));
     let mut first_error = None;
-    for (theta, _) in scored {
+    for theta in ordered {
         match take_step(wi, theta, snap(family.p(theta), top), limits) {
             Ok(step) => {
                 return Ok(Control {
@@ -242,15 +283,24 @@ pub(crate) fn optimal_control(
 fn least_work_candidates(family: &Family, intervals: &[HalfAngleInterval], top: f64) -> Vec<f64> {
     let mut points = Vec::new();
     for i in intervals {
-        points.extend([i.min_half_angle, i.max_half_angle].into_iter().filter(|&t| t > 0.0));
+        points.extend(
+            [i.min_half_angle, i.max_half_angle]
+                .into_iter()
+                .filter(|&t| t > 0.0),
+        );
         if let Some(c) = family.critical(i.min_half_angle, i.max_half_angle) {
             points.push(c);
         }
     }
     let p_of = |t: f64| snap(family.p(t), top);
-    let least = points.iter().map(|&t| p_of(t)).fold(f64::INFINITY, f64::min);
+    let least = points
+        .iter()
+        .map(|&t| p_of(t))
+        .fold(f64::INFINITY, f64::min);
     // An interval that starts at θ = 0 with P(0⁺) below every attained value has no least.
-    let open_at_zero = intervals.iter().any(|i| i.min_half_angle == 0.0 && family.p(0.0) < least);
+    let open_at_zero = intervals
+        .iter()
+        .any(|i| i.min_half_angle == 0.0 && family.p(0.0) < least);
     if open_at_zero || !least.is_finite() {
         return Vec::new();
     }
@@ -289,10 +339,11 @@ fn nearest_nominal_candidates(
         for k in 1..=n {
             let t = start + (b - start) * (k as f64) / (n as f64);
             let cur = (t, dcost(t));
-            if prev.1 < 0.0 && cur.1 > 0.0 {
-                if let Ok(r) = brent_with(dcost, prev.0, prev.1, cur.0, cur.1) {
-                    points.push(r);
-                }
+            if prev.1 < 0.0
+                && cur.1 > 0.0
+                && let Ok(r) = brent_with(dcost, prev.0, prev.1, cur.0, cur.1)
+            {
+                points.push(r);
             }
             prev = cur;
         }
@@ -301,52 +352,71 @@ fn nearest_nominal_candidates(
     points
 }
 
-/// Why no step reaches `wt` from `wi` within `limits`, as the error to report.
+/// Why no step reaches `wt` from `wi` within `limits`, as the error to report: first what
+/// the physics forbids, then which limit excludes what the physics allows.
 pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) -> GaitError {
-    let required = limits.required_margin();
-    let (reason, detail) = if family.force_bound(required).is_none() {
-        let physical = family.force_bound(tol::FORCE_FLOOR).is_none();
-        let reason = match (physical, wi >= wt) {
-            (false, _) => Reason::OutsideLimits,
-            (true, true) => Reason::TakeoffBeforeHeelStrike,
-            (true, false) => Reason::TakeoffAfterHeelStrike,
-        };
+    let binding = if wi >= wt {
+        Reason::TakeoffBeforeHeelStrike
+    } else {
+        Reason::TakeoffAfterHeelStrike
+    };
+    let Some(physical) = family.force_bound(tol::FORCE_FLOOR) else {
         let where_ = if wi >= wt { "before" } else { "after" };
-        (
-            reason,
+        return GaitError::physical(
+            binding,
             format!(
-                "no step between mid-stance speeds {wi} and {wt} keeps the ground force at least {required} {where_} heel-strike (3 cos θ − 2 > max(wᵢ, wᵢ₊₁)² has no root θ > 0)"
+                "no step between mid-stance speeds {wi} and {wt} keeps the ground force positive {where_} heel-strike (3 cos θ − 2 > max(wᵢ, wᵢ₊₁)² has no root θ > 0)"
             ),
-        )
-    } else if family.admissible_range(limits).is_none() {
-        (
-            Reason::OutsideLimits,
-            format!(
+            None,
+        );
+    };
+    let any_length = family.band_intervals(0.0, MAX_FEASIBLE_HALF_ANGLE, None);
+    let Some(first) = any_length.first() else {
+        return GaitError::physical(
+            Reason::NegativePushOff,
+            format!("every step from {wi} to {wt} needs a negative push-off"),
+            None,
+        );
+    };
+    if family.band_intervals(0.0, physical, None).is_empty() {
+        // Steps with P ≥ 0 exist, but only past the take-off bound: report the nearest one.
+        let theta = first.min_half_angle.max(physical);
+        let p = snap(family.p(theta), f64::INFINITY).max(0.0);
+        return match take_step(wi, theta, p, &Limits::NONE) {
+            Err(e) if e.reason().is_some() => e,
+            _ => GaitError::physical(
+                binding,
+                format!(
+                    "every step from {wi} to {wt} with a push-off ≥ 0 is longer than the take-off bound θ = {physical:.6}"
+                ),
+                None,
+            ),
+        };
+    }
+    let required = limits.required_margin();
+    let detail = match family.force_bound(required) {
+        None => format!(
+            "no step from {wi} to {wt} keeps a ground-force margin of min_ground_force = {required}"
+        ),
+        Some(bound) if family.band_intervals(0.0, bound, None).is_empty() => format!(
+            "every step from {wi} to {wt} with a push-off ≥ 0 has a ground-force margin below min_ground_force = {required}"
+        ),
+        Some(_) => match family.admissible_range(limits) {
+            Some((lo, hi)) if family.band_intervals(lo, hi, None).is_empty() => format!(
+                "every step from {wi} to {wt} with a push-off ≥ 0 needs a half-angle outside [{lo:.6}, {hi:.6}]"
+            ),
+            Some(_) => format!(
+                "every step from {wi} to {wt} within the half-angle limits needs a push-off above max_push_off = {}",
+                limits.max_push_off().unwrap_or(f64::INFINITY)
+            ),
+            None => format!(
                 "every step from {wi} to {wt} that keeps the ground force needs a half-angle outside [{}, {}]",
                 limits.half_angle_range().0,
                 limits.half_angle_range().1
             ),
-        )
-    } else {
-        let (lo, hi) = family.admissible_range(limits).unwrap_or((0.0, 0.0));
-        if family.band_intervals(lo, hi, None).is_empty() {
-            (
-                Reason::NegativePushOff,
-                format!(
-                    "every step from {wi} to {wt} with half-angle in [{lo:.6}, {hi:.6}] needs a negative push-off"
-                ),
-            )
-        } else {
-            (
-                Reason::OutsideLimits,
-                format!(
-                    "every step from {wi} to {wt} needs a push-off above max_push_off = {}",
-                    limits.max_push_off().unwrap_or(f64::INFINITY)
-                ),
-            )
-        }
+        },
     };
-    GaitError::physical(reason, detail, None)
+    GaitError::physical(Reason::OutsideLimits, detail, None)
 }
 
 #[cfg(test)]
@@ -355,14 +425,24 @@ mod tests {
     use crate::gait::{GaitSpec, Units};
 
     fn nominal() -> SteadyGait {
-        GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap()).unwrap().solve().unwrap()
+        GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap())
+            .unwrap()
+            .solve()
+            .unwrap()
     }
 
     #[test]
     fn step_length_control_near_the_target_from_below_reports_the_tiny_root() {
         let g = nominal();
-        let c = control(&g, g.midstance_speed * 0.999, g.midstance_speed, Strategy::StepLength, Objective::default(), &Limits::NONE)
-            .unwrap();
+        let c = control(
+            &g,
+            g.midstance_speed * 0.999,
+            g.midstance_speed,
+            Strategy::StepLength,
+            Objective::default(),
+            &Limits::NONE,
+        )
+        .unwrap();
         assert!((c.step.half_angle - g.half_angle).abs() < 0.05);
         assert_eq!(c.other_roots.len(), 1);
         assert!(c.other_roots[0].half_angle < 0.01);
@@ -372,7 +452,15 @@ mod tests {
     fn optimal_control_on_the_nominal_gait_is_the_nominal_step() {
         let g = nominal();
         let w0 = g.midstance_speed;
-        let c = control(&g, w0, w0, Strategy::Optimal, Objective::NearestNominal, &Limits::NONE).unwrap();
+        let c = control(
+            &g,
+            w0,
+            w0,
+            Strategy::Optimal,
+            Objective::NearestNominal,
+            &Limits::NONE,
+        )
+        .unwrap();
         assert!((c.step.half_angle - g.half_angle).abs() < 1e-9);
         assert!((c.step.push_off - g.push_off).abs() < 1e-9);
     }
@@ -380,7 +468,15 @@ mod tests {
     #[test]
     fn least_work_slows_down_with_a_passive_step() {
         let g = nominal();
-        let c = control(&g, 0.5, g.midstance_speed, Strategy::Optimal, Objective::LeastWork, &Limits::NONE).unwrap();
+        let c = control(
+            &g,
+            0.5,
+            g.midstance_speed,
+            Strategy::Optimal,
+            Objective::LeastWork,
+            &Limits::NONE,
+        )
+        .unwrap();
         assert_eq!(c.step.push_off, 0.0);
         assert!((c.step.next_speed - g.midstance_speed).abs() < 1e-12);
     }

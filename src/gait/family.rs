@@ -178,7 +178,12 @@ impl Family {
 
     /// The maximal intervals of θ in [lo, hi] where `0 ≤ P(θ) ≤ p_max`, with the push-off
     /// range over each.
-    pub(crate) fn band_intervals(&self, lo: f64, hi: f64, p_max: Option<f64>) -> Vec<HalfAngleInterval> {
+    pub(crate) fn band_intervals(
+        &self,
+        lo: f64,
+        hi: f64,
+        p_max: Option<f64>,
+    ) -> Vec<HalfAngleInterval> {
         let top = p_max.unwrap_or(f64::INFINITY);
         let mut out: Vec<HalfAngleInterval> = Vec::with_capacity(2);
         for (a, b) in self.monotone_pieces(lo, hi) {
@@ -189,8 +194,16 @@ impl Family {
                 continue;
             }
             // The θ where P enters the band [0, top] and where it leaves it.
-            let at_zero = if p_low_end < 0.0 { self.level_in(a, b, 0.0) } else { None };
-            let at_top = if p_high_end > top { self.level_in(a, b, top) } else { None };
+            let at_zero = if p_low_end < 0.0 {
+                self.level_in(a, b, 0.0)
+            } else {
+                None
+            };
+            let at_top = if p_high_end > top {
+                self.level_in(a, b, top)
+            } else {
+                None
+            };
             let (mut s, mut e) = (a, b);
             if increasing {
                 if let Some(t) = at_zero {
@@ -261,14 +274,25 @@ mod tests {
 
     #[test]
     fn p_is_monotone_on_each_piece() {
-        for &(wi, wt) in &[(0.2, 0.6), (0.6, 0.2), (0.37, 0.37), (0.05, 0.9), (0.369, 0.371)] {
+        for &(wi, wt) in &[
+            (0.2, 0.6),
+            (0.6, 0.2),
+            (0.37, 0.37),
+            (0.05, 0.9),
+            (0.369, 0.371),
+        ] {
             let f = Family::new(wi, wt);
             for (a, b) in f.monotone_pieces(0.0, MAX_FEASIBLE_HALF_ANGLE) {
                 let n = 400;
-                let ps: Vec<f64> = (1..n).map(|k| f.p(a + (b - a) * f64::from(k) / f64::from(n))).collect();
+                let ps: Vec<f64> = (1..n)
+                    .map(|k| f.p(a + (b - a) * f64::from(k) / f64::from(n)))
+                    .collect();
                 let up = ps.windows(2).all(|w| w[1] >= w[0] - 1e-12);
                 let down = ps.windows(2).all(|w| w[1] <= w[0] + 1e-12);
-                assert!(up || down, "P not monotone on ({a}, {b}) for wi={wi}, wt={wt}");
+                assert!(
+                    up || down,
+                    "P not monotone on ({a}, {b}) for wi={wi}, wt={wt}"
+                );
             }
         }
     }

@@ -282,7 +282,10 @@ pub(crate) fn positive(quantity: &'static str, x: f64) -> Result<f64, GaitError>
     if x > 0.0 && x <= tol::INPUT_CEILING {
         Ok(x)
     } else {
-        Err(GaitError::InvalidInput { quantity, detail: "must be a number in (0, 1e6]" })
+        Err(GaitError::InvalidInput {
+            quantity,
+            detail: "must be a number in (0, 1e6]",
+        })
     }
 }
 
@@ -291,7 +294,10 @@ pub(crate) fn half_angle(quantity: &'static str, theta: f64) -> Result<f64, Gait
     if theta.is_finite() && theta > 0.0 && theta < std::f64::consts::FRAC_PI_2 {
         Ok(theta)
     } else {
-        Err(GaitError::InvalidInput { quantity, detail: "must be a half-angle in (0, π/2) rad" })
+        Err(GaitError::InvalidInput {
+            quantity,
+            detail: "must be a half-angle in (0, π/2) rad",
+        })
     }
 }
 
@@ -359,7 +365,12 @@ impl Limits {
         {
             return bad("min_ground_force", "must be a finite number in [0, 1)");
         }
-        Ok(Limits { max_push_off, min_half_angle, max_half_angle, min_ground_force })
+        Ok(Limits {
+            max_push_off,
+            min_half_angle,
+            max_half_angle,
+            min_ground_force,
+        })
     }
 
     /// The largest push-off allowed, if limited.

@@ -150,7 +150,8 @@ pub fn brent_with(
         if m.abs() <= tol1 || fb == 0.0 {
             return Ok(b);
         }
-        let interpolate = e.abs() >= tol1 && fa.abs() > fb.abs() && fa.is_finite() && fc.is_finite();
+        let interpolate =
+            e.abs() >= tol1 && fa.abs() > fb.abs() && fa.is_finite() && fc.is_finite();
         let mut bisect = true;
         if interpolate {
             let s = fb / fa;
@@ -245,7 +246,10 @@ mod tests {
         ];
         for ((x, y, z), want) in cases {
             let got = carlson_rf(x, y, z).unwrap();
-            assert!(((got - want) / want).abs() < 2e-16, "R_F({x},{y},{z}) = {got}, want {want}");
+            assert!(
+                ((got - want) / want).abs() < 2e-16,
+                "R_F({x},{y},{z}) = {got}, want {want}"
+            );
         }
     }
 
@@ -267,7 +271,18 @@ mod tests {
 
     #[test]
     fn brent_handles_an_infinite_end() {
-        let r = brent(|x| if x == 0.0 { f64::INFINITY } else { 1.0 / x - 2.0 }, 0.0, 1.0).unwrap();
+        let r = brent(
+            |x| {
+                if x == 0.0 {
+                    f64::INFINITY
+                } else {
+                    1.0 / x - 2.0
+                }
+            },
+            0.0,
+            1.0,
+        )
+        .unwrap();
         assert!((r - 0.5).abs() < 1e-15);
     }
 

@@ -43,16 +43,32 @@ impl Reachability {
 /// // ... slowing down hard is not: the long step it needs leaves the ground (Eqn 3).
 /// assert!(!reachability(0.95, 0.05, &Limits::NONE).unwrap().reachable());
 /// ```
-pub fn reachability(from_speed: f64, to_speed: f64, limits: &Limits) -> Result<Reachability, GaitError> {
+pub fn reachability(
+    from_speed: f64,
+    to_speed: f64,
+    limits: &Limits,
+) -> Result<Reachability, GaitError> {
     let wi = positive("from_speed", from_speed)?;
     let wt = positive("to_speed", to_speed)?;
     let family = Family::new(wi, wt);
     let intervals = family.feasible_intervals(limits);
     if intervals.is_empty() {
-        return Ok(Reachability { intervals, choice: None, unreachable: Some(unreachable(&family, wi, wt, limits)) });
+        return Ok(Reachability {
+            intervals,
+            choice: None,
+            unreachable: Some(unreachable(&family, wi, wt, limits)),
+        });
     }
     match optimal_control(wi, wt, Objective::LeastWork, None, limits) {
-        Ok(c) => Ok(Reachability { intervals, choice: Some(c.step), unreachable: None }),
-        Err(e) => Ok(Reachability { intervals, choice: None, unreachable: Some(e) }),
+        Ok(c) => Ok(Reachability {
+            intervals,
+            choice: Some(c.step),
+            unreachable: None,
+        }),
+        Err(e) => Ok(Reachability {
+            intervals,
+            choice: None,
+            unreachable: Some(e),
+        }),
     }
 }

@@ -46,7 +46,10 @@ impl Quantity {
     }
 
     const fn is_angle(self) -> bool {
-        matches!(self, Quantity::HalfAngle(_) | Quantity::InterlegAngle(_) | Quantity::StepLength(_))
+        matches!(
+            self,
+            Quantity::HalfAngle(_) | Quantity::InterlegAngle(_) | Quantity::StepLength(_)
+        )
     }
 
     /// The quantity if its value is in its domain.
@@ -55,7 +58,12 @@ impl Quantity {
     /// [`GaitError::InvalidInput`] naming it.
     pub fn validate(self) -> Result<Self, GaitError> {
         let name = self.name();
-        let bad = |detail| Err(GaitError::InvalidInput { quantity: name, detail });
+        let bad = |detail| {
+            Err(GaitError::InvalidInput {
+                quantity: name,
+                detail,
+            })
+        };
         match self {
             Quantity::HalfAngle(x) => half_angle(name, x).map(|_| self),
             Quantity::InterlegAngle(x) => {
@@ -72,9 +80,10 @@ impl Quantity {
                     bad("must be a number in (0, 2) leg lengths")
                 }
             }
-            Quantity::MidstanceSpeed(x) | Quantity::PushOff(x) | Quantity::Speed(x) | Quantity::StepTime(x) => {
-                positive(name, x).map(|_| self)
-            }
+            Quantity::MidstanceSpeed(x)
+            | Quantity::PushOff(x)
+            | Quantity::Speed(x)
+            | Quantity::StepTime(x) => positive(name, x).map(|_| self),
         }
     }
 }
@@ -243,23 +252,49 @@ impl SteadyGait {
     /// assert!(SteadyGait::from_half_angle_and_midstance_speed(0.82, 0.3).is_err());
     /// ```
     pub fn from_half_angle_and_midstance_speed(theta: f64, w: f64) -> Result<Self, GaitError> {
-        assemble(half_angle("half_angle", theta)?, positive("midstance_speed", w)?, None)
+        assemble(
+            half_angle("half_angle", theta)?,
+            positive("midstance_speed", w)?,
+            None,
+        )
     }
 }
 
 /// Builds the gait from θ₀, w₀ (and P₀ when the caller fixed it) and checks feasibility.
 fn assemble(theta: f64, w: f64, push_off: Option<f64>) -> Result<SteadyGait, GaitError> {
+    if !(w <= tol::INPUT_CEILING) {
+        return Err(GaitError::physical(
+            Reason::TakeoffBeforeHeelStrike,
+            format!(
+                "the steady gait with θ₀ = {theta:e} would need a mid-stance speed of {w:e}: far past take-off (w₀ < 1)"
+            ),
+            None,
+        ));
+    }
     let v = (w * w + rise(theta)).sqrt();
     let p = push_off.unwrap_or_else(|| theta.tan() * v);
     let m = margin(w, theta);
-    let ground_force = GroundForce { midstance: 1.0 - w * w, before_heel_strike: m, after_heel_strike: m };
+    let ground_force = GroundForce {
+        midstance: 1.0 - w * w,
+        before_heel_strike: m,
+        after_heel_strike: m,
+    };
     let failed = ground_force.below(tol::FORCE_FLOOR);
     if !failed.is_empty() {
         let detail = format!(
             "the steady gait with θ₀ = {theta}, w₀ = {w} leaves the ground (margin {m:.6}): feasible gaits need 3 cos θ₀ − 2 > w₀² (Eqn 14, corrected)"
         );
-        let attempt = Attempt { half_angle: theta, push_off: p, ground_force, failed_margins: failed };
-        return Err(GaitError::physical(Reason::TakeoffBeforeHeelStrike, detail, Some(attempt)));
+        let attempt = Attempt {
+            half_angle: theta,
+            push_off: p,
+            ground_force,
+            failed_margins: failed,
+        };
+        return Err(GaitError::physical(
+            Reason::TakeoffBeforeHeelStrike,
+            detail,
+            Some(attempt),
+        ));
     }
     let Some(half) = super::half_step_time(w, theta) else {
         return Err(GaitError::physical(
@@ -295,7 +330,11 @@ fn from_angle_push_off(theta: f64, p: f64) -> Result<SteadyGait, GaitError> {
     let two_s = 2.0 * (0.5 * theta).sin();
     let w_sq = (v - two_s) * (v + two_s);
     if !(w_sq > 0.0) {
-        let reason = if w_sq == 0.0 { Reason::AtRest } else { Reason::FallsBack };
+        let reason = if w_sq == 0.0 {
+            Reason::AtRest
+        } else {
+            Reason::FallsBack
+        };
         return Err(GaitError::physical(
             reason,
             format!(
@@ -314,7 +353,9 @@ fn from_angle_push_off(theta: f64, p: f64) -> Result<SteadyGait, GaitError> {
 fn from_angle_time(theta: f64, t: f64) -> Result<SteadyGait, GaitError> {
     let tau = 0.5 * t;
     if !(tau.is_finite() && tau > 0.0) {
-        return Err(GaitError::no_solution(format!("no steady gait has step time {t}")));
+        return Err(GaitError::no_solution(format!(
+            "no steady gait has step time {t}"
+        )));
     }
     let f = |u: f64| super::half_step_time(u.exp(), theta).map_or(f64::INFINITY, |h| h - tau);
     let w_hi = (theta / tau).min(tol::INPUT_CEILING);
@@ -323,7 +364,9 @@ fn from_angle_time(theta: f64, t: f64) -> Result<SteadyGait, GaitError> {
     if f_hi > 0.0 {
         return Err(GaitError::physical(
             Reason::TakeoffBeforeHeelStrike,
-            format!("a steady gait with θ₀ = {theta} and T₀ = {t} would need a mid-stance speed above 1e6"),
+            format!(
+                "a steady gait with θ₀ = {theta} and T₀ = {t} would need a mid-stance speed above 1e6"
+            ),
             None,
         ));
     }
@@ -334,7 +377,9 @@ fn from_angle_time(theta: f64, t: f64) -> Result<SteadyGait, GaitError> {
         if lo < 1e-290 {
             return Err(GaitError::physical(
                 Reason::AtRest,
-                format!("a step time of {t} with θ₀ = {theta} needs a mid-stance speed below 1e-290: at rest"),
+                format!(
+                    "a step time of {t} with θ₀ = {theta} needs a mid-stance speed below 1e-290: at rest"
+                ),
                 None,
             ));
         }
@@ -388,7 +433,11 @@ fn from_speed_speed(w: f64, v: f64) -> Result<SteadyGait, GaitError> {
         )));
     }
     let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR) / 3.0;
-    let theta_f = if cos_f < 1.0 { cos_f.acos() * (1.0 - tol::BOUNDARY_PULLBACK) } else { 0.0 };
+    let theta_f = if cos_f < 1.0 {
+        cos_f.acos() * (1.0 - tol::BOUNDARY_PULLBACK)
+    } else {
+        0.0
+    };
     let f = |th: f64| speed_at(th) - v;
     let f_f = f(theta_f);
     if theta_f > 0.0 && f_f >= 0.0 {
@@ -411,8 +460,12 @@ fn from_speed_speed(w: f64, v: f64) -> Result<SteadyGait, GaitError> {
 /// With P₀ fixed, w₀(θ) = √((P₀/tan θ)² − 4 sin²(θ/2)) is real on (0, θ_P), where θ_P solves
 /// `P₀ cos θ = 2 sin(θ/2) sin θ`; along it T₀ increases from 0 to ∞ and V₀ falls from ∞ to 0.
 fn push_off_branch(p: f64) -> Result<(f64, impl Fn(f64) -> Option<f64>), GaitError> {
-    let theta_p = brent(|th| p * th.cos() - 2.0 * (0.5 * th).sin() * th.sin(), 0.0, FRAC_PI_2)
-        .map_err(|_| numeric_failure("θ_P"))?;
+    let theta_p = brent(
+        |th| p * th.cos() - 2.0 * (0.5 * th).sin() * th.sin(),
+        0.0,
+        FRAC_PI_2,
+    )
+    .map_err(|_| numeric_failure("θ_P"))?;
     let w_of = move |th: f64| {
         let v = p / th.tan();
         let two_s = 2.0 * (0.5 * th).sin();
@@ -426,9 +479,12 @@ fn push_off_branch(p: f64) -> Result<(f64, impl Fn(f64) -> Option<f64>), GaitErr
 fn from_push_off_time(p: f64, t: f64) -> Result<SteadyGait, GaitError> {
     let (theta_p, w_of) = push_off_branch(p)?;
     let f = |th: f64| {
-        w_of(th).and_then(|w| super::half_step_time(w, th)).map_or(f64::INFINITY, |h| 2.0 * h - t)
+        w_of(th)
+            .and_then(|w| super::half_step_time(w, th))
+            .map_or(f64::INFINITY, |h| 2.0 * h - t)
     };
-    let theta = brent_with(f, 0.0, -t, theta_p, f64::INFINITY).map_err(|_| numeric_failure("θ₀"))?;
+    let theta =
+        brent_with(f, 0.0, -t, theta_p, f64::INFINITY).map_err(|_| numeric_failure("θ₀"))?;
     let w = w_of(theta).ok_or_else(|| numeric_failure("w₀"))?;
     assemble(theta, w, Some(p))
 }
@@ -437,9 +493,12 @@ fn from_push_off_time(p: f64, t: f64) -> Result<SteadyGait, GaitError> {
 fn from_push_off_speed(p: f64, v: f64) -> Result<SteadyGait, GaitError> {
     let (theta_p, w_of) = push_off_branch(p)?;
     let f = |th: f64| {
-        w_of(th).and_then(|w| super::half_step_time(w, th)).map_or(-v, |h| th.sin() / h - v)
+        w_of(th)
+            .and_then(|w| super::half_step_time(w, th))
+            .map_or(-v, |h| th.sin() / h - v)
     };
-    let theta = brent_with(f, 0.0, f64::INFINITY, theta_p, -v).map_err(|_| numeric_failure("θ₀"))?;
+    let theta =
+        brent_with(f, 0.0, f64::INFINITY, theta_p, -v).map_err(|_| numeric_failure("θ₀"))?;
     let w = w_of(theta).ok_or_else(|| numeric_failure("w₀"))?;
     assemble(theta, w, Some(p))
 }
@@ -460,7 +519,10 @@ mod tests {
     use super::*;
 
     fn human() -> SteadyGait {
-        GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap()).unwrap().solve().unwrap()
+        GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap())
+            .unwrap()
+            .solve()
+            .unwrap()
     }
 
     #[test]
@@ -477,7 +539,9 @@ mod tests {
         ];
         for (i, &a) in quantities.iter().enumerate() {
             for &b in &quantities[i + 1..] {
-                let Ok(spec) = GaitSpec::new(a, b) else { continue };
+                let Ok(spec) = GaitSpec::new(a, b) else {
+                    continue;
+                };
                 let h = spec.solve().unwrap_or_else(|e| panic!("{a:?} {b:?}: {e}"));
                 for (x, y, what) in [
                     (h.half_angle, g.half_angle, "θ₀"),
@@ -485,7 +549,10 @@ mod tests {
                     (h.push_off, g.push_off, "P₀"),
                     (h.step_time, g.step_time, "T₀"),
                 ] {
-                    assert!(((x - y) / y).abs() < 1e-12, "{a:?} {b:?}: {what} {x} vs {y}");
+                    assert!(
+                        ((x - y) / y).abs() < 1e-12,
+                        "{a:?} {b:?}: {what} {x} vs {y}"
+                    );
                 }
             }
         }

@@ -33,7 +33,9 @@ impl GroundForce {
     /// The smallest of the three.
     #[must_use]
     pub fn min(&self) -> f64 {
-        self.midstance.min(self.before_heel_strike).min(self.after_heel_strike)
+        self.midstance
+            .min(self.before_heel_strike)
+            .min(self.after_heel_strike)
     }
 }
 
@@ -55,7 +57,11 @@ impl Energy {
         let push_off_work = 0.5 * p * p;
         // ½(v⁻² + P² − v⁺²) = ½((v⁻ − v⁺)(v⁻ + v⁺) + P²): no cancellation when v⁺ ≈ v⁻.
         let collision_loss = 0.5 * ((v_minus - v_plus) * (v_minus + v_plus) + p * p);
-        Energy { push_off_work, collision_loss, cost_of_transport: push_off_work / d }
+        Energy {
+            push_off_work,
+            collision_loss,
+            cost_of_transport: push_off_work / d,
+        }
     }
 }
 
@@ -183,11 +189,19 @@ pub fn take_step(
     let theta = half_angle("half_angle", theta)?;
     let p = push_off;
     if p.is_nan() {
-        return Err(GaitError::InvalidInput { quantity: "push_off", detail: "must be a number" });
+        return Err(GaitError::InvalidInput {
+            quantity: "push_off",
+            detail: "must be a number",
+        });
     }
     if p.abs() > tol::INPUT_CEILING {
-        let reason = if p < 0.0 { Reason::NegativePushOff } else { Reason::NoSolution };
-        let detail = format!("the step needs a push-off of {p:e}, beyond the model's range (|P| ≤ 1e6)");
+        let reason = if p < 0.0 {
+            Reason::NegativePushOff
+        } else {
+            Reason::NoSolution
+        };
+        let detail =
+            format!("the step needs a push-off of {p:e}, beyond the model's range (|P| ≤ 1e6)");
         return Err(GaitError::physical(reason, detail, None));
     }
     let s = (0.5 * theta).sin();
@@ -209,10 +223,16 @@ pub fn take_step(
         failed_margins: ground_force.below(required),
     };
     let fail = |reason, detail: String| {
-        Err(GaitError::physical(reason, detail, Some(attempt(tol::FORCE_FLOOR))))
+        Err(GaitError::physical(
+            reason,
+            detail,
+            Some(attempt(tol::FORCE_FLOOR)),
+        ))
     };
 
-    if ground_force.midstance < tol::FORCE_FLOOR || ground_force.before_heel_strike < tol::FORCE_FLOOR {
+    if ground_force.midstance < tol::FORCE_FLOOR
+        || ground_force.before_heel_strike < tol::FORCE_FLOOR
+    {
         return fail(
             Reason::TakeoffBeforeHeelStrike,
             format!(
@@ -258,11 +278,17 @@ pub fn take_step(
     else {
         return fail(
             Reason::AtRest,
-            format!("the walker comes to rest at the next mid-stance (speed {next_speed:e}): the step never ends"),
+            format!(
+                "the walker comes to rest at the next mid-stance (speed {next_speed:e}): the step never ends"
+            ),
         );
     };
     if let Some(detail) = limit_violation(theta, p, &ground_force, limits) {
-        return Err(GaitError::physical(Reason::OutsideLimits, detail, Some(attempt(required))));
+        return Err(GaitError::physical(
+            Reason::OutsideLimits,
+            detail,
+            Some(attempt(required)),
+        ));
     }
 
     let step_length = 2.0 * theta.sin();
@@ -283,9 +309,15 @@ pub fn take_step(
         ground_force,
     };
     let e = &step.energy;
-    if [step.step_time, step.speed, e.push_off_work, e.collision_loss, e.cost_of_transport]
-        .iter()
-        .all(|x| x.is_finite())
+    if [
+        step.step_time,
+        step.speed,
+        e.push_off_work,
+        e.collision_loss,
+        e.cost_of_transport,
+    ]
+    .iter()
+    .all(|x| x.is_finite())
     {
         Ok(step)
     } else {
@@ -305,14 +337,20 @@ pub(crate) fn limit_violation(
     if let Some(max) = limits.max_push_off()
         && p > max
     {
-        return Some(format!("the step needs a push-off of {p}, above max_push_off = {max}"));
+        return Some(format!(
+            "the step needs a push-off of {p}, above max_push_off = {max}"
+        ));
     }
     let (lo, hi) = limits.half_angle_range();
     if theta < lo {
-        return Some(format!("the step needs a half-angle of {theta}, below min_half_angle = {lo}"));
+        return Some(format!(
+            "the step needs a half-angle of {theta}, below min_half_angle = {lo}"
+        ));
     }
     if theta > hi {
-        return Some(format!("the step needs a half-angle of {theta}, above max_half_angle = {hi}"));
+        return Some(format!(
+            "the step needs a half-angle of {theta}, above max_half_angle = {hi}"
+        ));
     }
     if let Some(min) = limits.min_ground_force()
         && ground_force.min() < min
@@ -346,7 +384,14 @@ mod tests {
 
     #[test]
     fn margins_below_lists_the_failing_ones_in_order() {
-        let g = GroundForce { midstance: 0.5, before_heel_strike: -0.1, after_heel_strike: 0.01 };
-        assert_eq!(g.below(0.05), vec![Margin::BeforeHeelStrike, Margin::AfterHeelStrike]);
+        let g = GroundForce {
+            midstance: 0.5,
+            before_heel_strike: -0.1,
+            after_heel_strike: 0.01,
+        };
+        assert_eq!(
+            g.below(0.05),
+            vec![Margin::BeforeHeelStrike, Margin::AfterHeelStrike]
+        );
     }
 }

@@ -22,7 +22,11 @@ pub struct Units {
 impl Default for Units {
     /// ℓ = 1 m, g = 9.80665 m/s², M = 1 kg.
     fn default() -> Self {
-        Units { leg_length_m: 1.0, gravity_mps2: STANDARD_GRAVITY, mass_kg: 1.0 }
+        Units {
+            leg_length_m: 1.0,
+            gravity_mps2: STANDARD_GRAVITY,
+            mass_kg: 1.0,
+        }
     }
 }
 
@@ -44,7 +48,10 @@ impl Units {
             if (UNIT_MIN..=UNIT_MAX).contains(&x) {
                 Ok(x)
             } else {
-                Err(GaitError::InvalidInput { quantity, detail: "must be a number in [1e-12, 1e12]" })
+                Err(GaitError::InvalidInput {
+                    quantity,
+                    detail: "must be a number in [1e-12, 1e12]",
+                })
             }
         };
         Ok(Units {

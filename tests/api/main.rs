@@ -1,5 +1,12 @@
 //! Integration tests, one binary: the solver against independent references and properties,
 //! and the HTTP service driven over a real socket.
 
+mod helpers;
+
+mod control_http;
+mod gait_http;
+mod hostile;
 mod properties;
+mod reach_http;
 mod reference;
+mod service;

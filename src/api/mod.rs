@@ -1,0 +1,45 @@
+//! The HTTP layer: routes, request and response types, the error type, the extractor, and
+//! the middleware around them. Handlers are thin: convert, call [`crate::gait`], convert back.
+
+pub mod control;
+pub mod docs;
+pub mod error;
+pub mod gait;
+pub mod health;
+pub mod json;
+mod middleware;
+pub mod model;
+
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+use axum::Router;
+use axum::routing::{get, post};
+use metrics_exporter_prometheus::PrometheusHandle;
+
+use crate::config::Config;
+
+/// What every handler may need.
+#[derive(Clone)]
+pub struct AppState {
+    /// The configuration.
+    pub config: Arc<Config>,
+    /// Set once shutdown starts: readiness turns 503.
+    pub draining: Arc<AtomicBool>,
+    /// The Prometheus registry's handle.
+    pub metrics: PrometheusHandle,
+}
+
+/// The service: every route and the middleware around them.
+pub fn router(state: AppState) -> Router {
+    let routes = Router::new()
+        .route("/gait", post(gait::post_gait))
+        .route("/control", post(control::post_control))
+        .route("/reachability", post(gait::post_reachability))
+        .route("/capture", post(gait::post_capture))
+        .route("/healthz", get(health::healthz))
+        .route("/readyz", get(health::readyz))
+        .route("/metrics", get(health::metrics))
+        .route("/openapi.yaml", get(health::openapi_yaml));
+    middleware::wrap(routes, &state).with_state(state)
+}

@@ -1,0 +1,153 @@
+//! Command line and configuration: every setting has a flag, a `COMPASS_GAIT_*` environment
+//! variable and a working default.
+
+use std::time::Duration;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+/// compass-gait: gait computations of a point-mass compass-gait walker over HTTP/JSON.
+#[derive(Debug, Parser)]
+#[command(
+    name = "compass-gait",
+    version,
+    about,
+    args_conflicts_with_subcommands = true
+)]
+pub struct Cli {
+    /// What to do (default: serve).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Server settings, when no subcommand is given.
+    #[command(flatten)]
+    pub config: Config,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Serve the HTTP API (the default).
+    Serve(Config),
+    /// Exit 0 when the server at `--addr` answers `GET /healthz` with 200, else 1.
+    Healthcheck(HealthcheckArgs),
+    /// Print the OpenAPI document (the same bytes as `openapi.yaml` and `GET /openapi.yaml`).
+    Openapi,
+}
+
+/// Arguments of `compass-gait healthcheck`.
+#[derive(Debug, Clone, Args)]
+pub struct HealthcheckArgs {
+    /// The server to check, HOST:PORT.
+    #[arg(long, env = "COMPASS_GAIT_ADDR", default_value = "127.0.0.1:8080")]
+    pub addr: String,
+    /// Give up after this many milliseconds.
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_HEALTHCHECK_TIMEOUT_MS",
+        default_value_t = 2000
+    )]
+    pub timeout_ms: u64,
+}
+
+/// Log output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum LogFormat {
+    /// Human-readable lines.
+    #[default]
+    Text,
+    /// One JSON object a line.
+    Json,
+}
+
+/// Server settings.
+#[derive(Debug, Clone, Args)]
+pub struct Config {
+    /// Address to listen on, HOST:PORT (the container sets 0.0.0.0:8080).
+    #[arg(long, env = "COMPASS_GAIT_ADDR", default_value = "127.0.0.1:8080")]
+    pub addr: String,
+    /// Log format.
+    #[arg(long, env = "COMPASS_GAIT_LOG_FORMAT", value_enum, default_value_t = LogFormat::Text)]
+    pub log_format: LogFormat,
+    /// Log filter, in `tracing_subscriber::EnvFilter` syntax (e.g. `info`, `compass_gait=debug`).
+    #[arg(long, env = "COMPASS_GAIT_LOG", default_value = "info")]
+    pub log: String,
+    /// Largest request body, bytes (larger ones get 413).
+    #[arg(long, env = "COMPASS_GAIT_BODY_LIMIT_BYTES", default_value_t = 256 * 1024)]
+    pub body_limit_bytes: usize,
+    /// Time limit of one request, milliseconds (slower ones get 503).
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_REQUEST_TIMEOUT_MS",
+        default_value_t = 10_000
+    )]
+    pub request_timeout_ms: u64,
+    /// How many heavy requests (tables, simulations, plans, figures) may run at once; more are
+    /// shed with 503 and `Retry-After`. 0 means one per CPU.
+    #[arg(long, env = "COMPASS_GAIT_HEAVY_CONCURRENCY", default_value_t = 0)]
+    pub heavy_concurrency: usize,
+    /// Seconds a shed client is told to wait (`Retry-After`).
+    #[arg(long, env = "COMPASS_GAIT_RETRY_AFTER_S", default_value_t = 1)]
+    pub retry_after_s: u64,
+    /// Longest batch in `POST /control` (`measured_speeds`).
+    #[arg(long, env = "COMPASS_GAIT_MAX_BATCH", default_value_t = 1024)]
+    pub max_batch: usize,
+    /// Origins allowed by CORS, comma-separated; `*` for any. Empty (the default): CORS off.
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_CORS_ORIGINS",
+        value_delimiter = ',',
+        default_value = ""
+    )]
+    pub cors_origins: Vec<String>,
+    /// On SIGTERM or Ctrl-C, how long in-flight requests may take to finish, milliseconds.
+    #[arg(long, env = "COMPASS_GAIT_SHUTDOWN_GRACE_MS", default_value_t = 10_000)]
+    pub shutdown_grace_ms: u64,
+}
+
+impl Config {
+    /// The configuration from these flags (and the `COMPASS_GAIT_*` environment), as the
+    /// binary would parse them; `from_args::<&str>(&[])` gives the defaults.
+    ///
+    /// # Errors
+    /// The clap error for an invalid flag or variable.
+    pub fn from_args<S: AsRef<str>>(args: &[S]) -> Result<Self, clap::Error> {
+        #[derive(Parser)]
+        struct Wrapper {
+            #[command(flatten)]
+            config: Config,
+        }
+        let argv = std::iter::once("compass-gait").chain(args.iter().map(AsRef::as_ref));
+        Wrapper::try_parse_from(argv).map(|w| w.config)
+    }
+
+    /// The request time limit.
+    #[must_use]
+    pub fn request_timeout(&self) -> Duration {
+        Duration::from_millis(self.request_timeout_ms)
+    }
+
+    /// The graceful-shutdown grace period.
+    #[must_use]
+    pub fn shutdown_grace(&self) -> Duration {
+        Duration::from_millis(self.shutdown_grace_ms)
+    }
+
+    /// Heavy requests allowed at once (0 resolved to the CPU count).
+    #[must_use]
+    pub fn heavy_concurrency(&self) -> usize {
+        if self.heavy_concurrency > 0 {
+            self.heavy_concurrency
+        } else {
+            std::thread::available_parallelism().map_or(2, std::num::NonZero::get)
+        }
+    }
+
+    /// The CORS origins, without empty entries.
+    #[must_use]
+    pub fn cors_origins(&self) -> Vec<&str> {
+        self.cors_origins
+            .iter()
+            .map(|s| s.trim())
+            .filter(|s| !s.is_empty())
+            .collect()
+    }
+}

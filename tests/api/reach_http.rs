@@ -1,0 +1,140 @@
+//! `POST /reachability` and `POST /capture` over HTTP: Fig 5's basin and Fig 6's edge.
+
+use approx::assert_relative_eq;
+use serde_json::json;
+
+use crate::helpers::{Server, model, num};
+
+#[tokio::test]
+async fn every_half_angle_inside_an_interval_reaches_the_target() {
+    let s = Server::start().await;
+    for (wi, wt) in [(0.3, 0.5), (0.5, 0.3), (0.2, 0.9), (0.6, 0.6), (0.45, 0.46)] {
+        let a = s
+            .post("/reachability", &json!({"from_speed": wi, "to_speed": wt}))
+            .await;
+        let r = a.ok();
+        assert_eq!(r["reachable"], true, "{wi} → {wt}");
+        for i in r["half_angle_intervals"].as_array().unwrap() {
+            let (lo, hi) = (num(i, "min_half_angle"), num(i, "max_half_angle"));
+            for k in 1..20 {
+                let th = lo + (hi - lo) * f64::from(k) / 20.0;
+                let p = model::push_off_for(wi, wt, th);
+                assert!(p >= -1e-12, "{wi} → {wt} at θ = {th}: P = {p}");
+                assert!(model::margin(wi, th) > 0.0 && model::margin(wt, th) > 0.0);
+                let next = model::next_speed(wi, th, p).unwrap();
+                assert!((next - wt).abs() < 1e-12);
+            }
+        }
+        let c = &r["choice"];
+        assert!(
+            (model::next_speed(wi, num(c, "half_angle"), num(c, "push_off")).unwrap() - wt).abs()
+                < 1e-12
+        );
+    }
+}
+
+#[tokio::test]
+async fn slowing_down_hard_is_out_of_reach_by_eqn_3() {
+    let s = Server::start().await;
+    // The fourth edge of Fig 5: from high speed, the long step needed to slow down leaves the ground.
+    let a = s
+        .post(
+            "/reachability",
+            &json!({"from_speed": 0.95, "to_speed": 0.05}),
+        )
+        .await;
+    let r = a.ok();
+    assert_eq!(r["reachable"], false);
+    assert_eq!(r["reason"], "takeoff_before_heel_strike");
+    assert!(r["choice"].is_null());
+    assert!(r["half_angle_intervals"].as_array().unwrap().is_empty());
+}
+
+#[tokio::test]
+async fn the_basin_edge_for_slowing_down_is_where_the_passive_step_meets_eqn_3() {
+    let s = Server::start().await;
+    let wt = 0.2;
+    // Slowing from wᵢ to wt without push-off needs θ with P(θ) = 0; Eqn 3 bounds θ by
+    // 3 cos θ − 2 > wᵢ². The edge wᵢ solves both at once.
+    let passive = |wi: f64| model::bisect(|th| model::push_off_for(wi, wt, th), 1e-3, 0.84);
+    let edge = model::bisect(|wi| model::margin(wi, passive(wi)), 0.3, 0.95);
+    let inside = s
+        .post(
+            "/reachability",
+            &json!({"from_speed": edge - 1e-6, "to_speed": wt}),
+        )
+        .await;
+    assert_eq!(inside.ok()["reachable"], true);
+    let outside = s
+        .post(
+            "/reachability",
+            &json!({"from_speed": edge + 1e-6, "to_speed": wt}),
+        )
+        .await;
+    assert_eq!(outside.ok()["reachable"], false);
+}
+
+#[tokio::test]
+async fn limits_shrink_the_intervals() {
+    let s = Server::start().await;
+    let free = s
+        .post(
+            "/reachability",
+            &json!({"from_speed": 0.3, "to_speed": 0.5}),
+        )
+        .await;
+    let capped = s.post("/reachability", &json!({"from_speed": 0.3, "to_speed": 0.5, "limits": {"max_push_off": 0.6, "max_half_angle": 0.5}})).await;
+    let (f, c) = (
+        &free.ok()["half_angle_intervals"][0],
+        &capped.ok()["half_angle_intervals"][0],
+    );
+    assert!(f["max_push_off"].is_null(), "unbounded towards θ → 0");
+    assert!(num(c, "max_push_off") <= 0.6 + 1e-12);
+    assert!(num(c, "min_half_angle") > 0.0);
+    assert!(num(c, "max_half_angle") <= 0.5);
+    let none = s
+        .post(
+            "/reachability",
+            &json!({"from_speed": 0.3, "to_speed": 0.5, "limits": {"max_push_off": 0.3}}),
+        )
+        .await;
+    assert_eq!(none.ok()["reason"], "outside_limits");
+}
+
+#[tokio::test]
+async fn the_capture_step_brings_the_walker_to_rest() {
+    let s = Server::start().await;
+    for w in [0.05, 0.2, 0.3702, 0.6, 0.78] {
+        let a = s.post("/capture", &json!({"speed": w})).await;
+        let c = a.ok();
+        let th = num(c, "half_angle");
+        // P = 0 and wᵢ₊₁ = 0: v⁻ cos 2θ = 2 sin(θ/2).
+        assert!((model::v_minus(w, th) * (2.0 * th).cos() - 2.0 * (th / 2.0).sin()).abs() < 1e-14);
+        assert_relative_eq!(num(c, "step_length"), 2.0 * th.sin(), max_relative = 1e-15);
+        assert_eq!(num(c, "push_off"), 0.0);
+    }
+}
+
+#[tokio::test]
+async fn the_capture_point_stops_existing_above_an_edge_speed() {
+    let s = Server::start().await;
+    let theta = |w: f64| {
+        model::bisect(
+            |th| model::v_minus(w, th) * (2.0 * th).cos() - 2.0 * (th / 2.0).sin(),
+            1e-9,
+            0.78,
+        )
+    };
+    let edge = model::bisect(|w| model::margin(w, theta(w)), 0.5, 0.95);
+    assert!((0.78..0.80).contains(&edge), "edge {edge}");
+    let below = s.post("/capture", &json!({"speed": edge - 1e-6})).await;
+    below.ok();
+    for w in [edge + 1e-6, 0.9, 0.99, 1.5] {
+        let a = s.post("/capture", &json!({"speed": w})).await;
+        assert_eq!(
+            a.problem(422)["reason"],
+            "takeoff_before_heel_strike",
+            "at {w}"
+        );
+    }
+}

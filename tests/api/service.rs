@@ -1,0 +1,97 @@
+//! The service around the solver: health, readiness, the spec, unknown routes and methods.
+
+use crate::helpers::Server;
+
+#[tokio::test]
+async fn healthz_and_readyz_answer_200() {
+    let s = Server::start().await;
+    assert_eq!(s.get("/healthz").await.ok()["status"], "ok");
+    assert_eq!(s.get("/readyz").await.ok()["status"], "ready");
+}
+
+#[tokio::test]
+async fn the_served_spec_is_the_committed_openapi_yaml() {
+    let s = Server::start().await;
+    let a = s.get("/openapi.yaml").await;
+    assert_eq!(a.status, 200);
+    assert_eq!(a.content_type(), "application/yaml");
+    let file =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml")).unwrap();
+    assert!(
+        a.text == file,
+        "served /openapi.yaml differs from openapi.yaml"
+    );
+}
+
+#[test]
+fn the_committed_openapi_yaml_is_generated_from_the_code() {
+    let generated = compass_gait::api::docs::openapi_yaml();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml");
+    if std::env::var_os("UPDATE_OPENAPI").is_some() {
+        std::fs::write(path, &generated).unwrap();
+    }
+    let file = std::fs::read_to_string(path).unwrap();
+    assert!(
+        file == generated,
+        "openapi.yaml is stale: regenerate it with `cargo run -- openapi > openapi.yaml` (or UPDATE_OPENAPI=1 cargo test)"
+    );
+}
+
+#[test]
+fn the_spec_documents_every_route_and_every_reason() {
+    let spec = compass_gait::api::docs::openapi_yaml();
+    for path in [
+        "/gait:",
+        "/control:",
+        "/reachability:",
+        "/capture:",
+        "/healthz:",
+        "/readyz:",
+        "/metrics:",
+        "/openapi.yaml:",
+    ] {
+        assert!(spec.contains(&format!("  {path}")), "spec lacks {path}");
+    }
+    for reason in compass_gait::gait::Reason::ALL {
+        assert!(spec.contains(reason.code()), "spec lacks reason {reason}");
+    }
+}
+
+#[tokio::test]
+async fn unknown_routes_and_methods_are_problems() {
+    let s = Server::start().await;
+    s.get("/nowhere").await.problem(404);
+    let a = s.get("/gait").await;
+    a.problem(405);
+    let a = s
+        .client
+        .delete(format!("{}/healthz", s.base))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(a.status(), 405);
+}
+
+#[tokio::test]
+async fn every_answer_carries_a_request_id_and_echoes_the_callers() {
+    let s = Server::start().await;
+    let a = s.get("/healthz").await;
+    assert!(a.headers.get("x-request-id").is_some());
+    let r = s
+        .client
+        .get(format!("{}/healthz", s.base))
+        .header("x-request-id", "abc-123")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.headers()["x-request-id"], "abc-123");
+}
+
+#[tokio::test]
+async fn a_stopped_server_refuses_new_connections() {
+    let s = Server::start().await;
+    let addr = s.base.trim_start_matches("http://").to_owned();
+    s.get("/healthz").await.ok();
+    s.stop().await;
+    assert!(tokio::net::TcpStream::connect(&addr).await.is_err());
+}
