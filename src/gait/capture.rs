@@ -4,7 +4,7 @@
 use std::f64::consts::FRAC_PI_4;
 
 use super::numeric::brent;
-use super::step::{limit_violation, margin, rise};
+use super::step::{Angle, limit_violation, margin, rise};
 use super::{
     Attempt, Energy, GaitError, GroundForce, Limits, Reason, half_step_time, positive, tol,
 };
@@ -59,7 +59,10 @@ impl Capture {
 /// ```
 pub fn capture(speed: f64, limits: &Limits) -> Result<Capture, GaitError> {
     let wi = positive("speed", speed)?;
-    let g = |t: f64| (wi * wi + rise(t)).sqrt() * (2.0 * t).cos() - 2.0 * (0.5 * t).sin();
+    let g = |t: f64| {
+        let a = Angle::new(t);
+        (wi * wi + a.rise()).sqrt() * a.double().1 - 2.0 * a.s
+    };
     let theta = brent(g, 0.0, FRAC_PI_4)
         .map_err(|_| GaitError::no_solution(format!("no capture step found from {wi}")))?;
     let v_minus = (wi * wi + rise(theta)).sqrt();

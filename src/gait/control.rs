@@ -2,7 +2,7 @@
 //! free" of MODEL.md). Every answer is a [`Step`] computed by the step map from the chosen
 //! controls, so its `next_speed` is what the walker would really do.
 
-use super::family::{Family, HalfAngleInterval, snap};
+use super::family::{Family, HalfAngleInterval, required_push_off, snap};
 use super::numeric::brent_with;
 use super::{
     GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, positive, take_step, tol,
@@ -137,7 +137,7 @@ fn push_off_control(
 ) -> Result<Control, GaitError> {
     let theta = nominal.half_angle;
     let p = snap(
-        Family::new(wi, wt).p(theta),
+        required_push_off(wi, wt, theta),
         limits.max_push_off().unwrap_or(f64::INFINITY),
     );
     let step = take_step(wi, theta, p, limits)?;
@@ -222,9 +222,22 @@ pub(crate) fn optimal_control(
 ) -> Result<Control, GaitError> {
     let family = Family::new(wi, wt);
     let intervals = family.feasible_intervals(limits);
-    if intervals.is_empty() {
-        return Err(unreachable(&family, wi, wt, limits));
-    }
+    choose(&family, &intervals, wi, wt, objective, reference, limits)
+}
+
+/// The optimal step over known feasible `intervals` of `family` (see [`optimal_control`]).
+pub(crate) fn choose(
+    family: &Family,
+    intervals: &[HalfAngleInterval],
+    wi: f64,
+    wt: f64,
+    objective: Objective,
+    reference: Option<(f64, f64)>,
+    limits: &Limits,
+) -> Result<Control, GaitError> {
+    let Some(&first_interval) = intervals.first() else {
+        return Err(unreachable(family, wi, wt, limits));
+    };
     let top = limits.max_push_off().unwrap_or(f64::INFINITY);
     let (theta0, p0) = reference.unwrap_or_else(|| {
         let widest = intervals
@@ -234,7 +247,7 @@ pub(crate) fn optimal_control(
                     .total_cmp(&(b.max_half_angle - b.min_half_angle))
             })
             .copied()
-            .unwrap_or(intervals[0]);
+            .unwrap_or(first_interval);
         let mid = 0.5 * (widest.min_half_angle + widest.max_half_angle);
         (mid, snap(family.p(mid), top).max(f64::MIN_POSITIVE))
     });
@@ -253,29 +266,36 @@ pub(crate) fn optimal_control(
     // The objective's own candidates first; the nearest-nominal ones after them, for ties with
     // no least and for the rare candidate that rounding pushes off the feasible set.
     let first = match objective {
-        Objective::LeastWork => least_work_candidates(&family, &intervals, top),
+        Objective::LeastWork => least_work_candidates(family, intervals, top),
         Objective::NearestNominal => Vec::new(),
     };
-    let ordered = by_cost(first).chain(by_cost(nearest_nominal_candidates(
-        &family, &intervals, theta0, p0,
-    )));
     let mut first_error = None;
-    for theta in ordered {
-        match take_step(wi, theta, snap(family.p(theta), top), limits) {
-            Ok(step) => {
-                return Ok(Control {
-                    step,
-                    target_speed: wt,
-                    strategy_used: Strategy::Optimal,
-                    other_roots: Vec::new(),
-                });
-            }
-            Err(e) => {
-                first_error.get_or_insert(e);
+    let mut try_all = |candidates: Vec<f64>| {
+        for theta in by_cost(candidates) {
+            match take_step(wi, theta, snap(family.p(theta), top), limits) {
+                Ok(step) => return Some(step),
+                Err(e) => {
+                    first_error.get_or_insert(e);
+                }
             }
         }
+        None
+    };
+    // The nearest-nominal candidates only when the objective's own all fail (no least exists,
+    // or rounding pushed a boundary candidate off the feasible set).
+    let step = match try_all(first) {
+        Some(step) => Some(step),
+        None => try_all(nearest_nominal_candidates(family, intervals, theta0, p0)),
+    };
+    match step {
+        Some(step) => Ok(Control {
+            step,
+            target_speed: wt,
+            strategy_used: Strategy::Optimal,
+            other_roots: Vec::new(),
+        }),
+        None => Err(first_error.unwrap_or_else(|| unreachable(family, wi, wt, limits))),
     }
-    Err(first_error.unwrap_or_else(|| unreachable(&family, wi, wt, limits)))
 }
 
 /// The half-angles of least push-off over the intervals (several when they tie); empty when

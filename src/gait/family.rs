@@ -12,7 +12,7 @@
 //! lies in a band is at most two intervals, each found by one bracketed root per end.
 
 use super::numeric::brent_with;
-use super::step::rise;
+use super::step::Angle;
 use super::{Limits, MAX_FEASIBLE_HALF_ANGLE, tol};
 
 /// The push-off that takes a walker from mid-stance speed `wi` to `wt` in one step of
@@ -33,7 +33,28 @@ use super::{Limits, MAX_FEASIBLE_HALF_ANGLE, tol};
 /// ```
 #[must_use]
 pub fn required_push_off(wi: f64, wt: f64, theta: f64) -> f64 {
-    Family::new(wi, wt).p(theta)
+    push_off_at(wi, wt, theta)
+}
+
+/// P(θ); at θ = 0 its limit: +∞, −∞ or 0 as wᵢ₊₁ is above, below or equal to wᵢ.
+#[inline]
+fn push_off_at(wi: f64, wt: f64, theta: f64) -> f64 {
+    if theta == 0.0 {
+        return if wt > wi {
+            f64::INFINITY
+        } else if wt < wi {
+            f64::NEG_INFINITY
+        } else {
+            0.0
+        };
+    }
+    let angle = Angle::new(theta);
+    let r = angle.rise();
+    let a = (wi * wi + r).sqrt();
+    let b = (wt * wt + r).sqrt();
+    let sin_t = angle.sin();
+    let n = (wt - wi) * (wt + wi) / (a + b) + 2.0 * a * sin_t * sin_t;
+    n / angle.double().0
 }
 
 /// A maximal interval of half-angles over which one step takes wᵢ to wᵢ₊₁ within the limits,
@@ -50,46 +71,40 @@ pub struct HalfAngleInterval {
     pub max_push_off: Option<f64>,
 }
 
-/// P(θ) for one (wᵢ, wᵢ₊₁).
+/// P(θ) for one (wᵢ, wᵢ₊₁), with the half-angle of its minimum on (0, arccos(2/3)) found
+/// once (there is one only when wᵢ₊₁ > wᵢ).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Family {
     wi: f64,
     wt: f64,
+    minimum: Option<f64>,
 }
 
 impl Family {
     pub(crate) fn new(wi: f64, wt: f64) -> Self {
-        Family { wi, wt }
+        let mut family = Family {
+            wi,
+            wt,
+            minimum: None,
+        };
+        family.minimum = family.find_minimum();
+        family
     }
 
-    /// P(θ); at θ = 0 its limit: +∞, −∞ or 0 as wᵢ₊₁ is above, below or equal to wᵢ.
+    /// P(θ); at θ = 0 its limit.
     pub(crate) fn p(&self, theta: f64) -> f64 {
-        let (wi, wt) = (self.wi, self.wt);
-        if theta == 0.0 {
-            return if wt > wi {
-                f64::INFINITY
-            } else if wt < wi {
-                f64::NEG_INFINITY
-            } else {
-                0.0
-            };
-        }
-        let r = rise(theta);
-        let a = (wi * wi + r).sqrt();
-        let b = (wt * wt + r).sqrt();
-        let sin_t = theta.sin();
-        let n = (wt - wi) * (wt + wi) / (a + b) + 2.0 * a * sin_t * sin_t;
-        n / (2.0 * theta).sin()
+        push_off_at(self.wi, self.wt, theta)
     }
 
     /// A function with the sign of dP/dθ: `N′S − NS′` for P = N/S.
     fn slope_sign(&self, theta: f64) -> f64 {
         let (wi, wt) = (self.wi, self.wt);
-        let r = rise(theta);
+        let angle = Angle::new(theta);
+        let r = angle.rise();
         let a = (wi * wi + r).sqrt();
         let b = (wt * wt + r).sqrt();
-        let (sin_t, _) = theta.sin_cos();
-        let (sin2, cos2) = (2.0 * theta).sin_cos();
+        let sin_t = angle.sin();
+        let (sin2, cos2) = angle.double();
         let n = (wt - wi) * (wt + wi) / (a + b) + 2.0 * a * sin_t * sin_t;
         // dA/dθ = sin θ / A, dB/dθ = sin θ / B.
         let dn = sin_t / b - sin_t / a * cos2 + 2.0 * a * sin2;
@@ -98,27 +113,33 @@ impl Family {
 
     /// dP/dθ.
     pub(crate) fn dp(&self, theta: f64) -> f64 {
-        let s = (2.0 * theta).sin();
+        let s = Angle::new(theta).double().0;
         self.slope_sign(theta) / (s * s)
     }
 
-    /// The half-angle of P's minimum in (lo, hi), when it has one there (only if wᵢ₊₁ > wᵢ).
-    pub(crate) fn critical(&self, lo: f64, hi: f64) -> Option<f64> {
-        if self.wt <= self.wi || hi <= lo {
+    /// The half-angle of P's minimum on (0, arccos(2/3)), when it has one.
+    fn find_minimum(&self) -> Option<f64> {
+        if self.wt <= self.wi {
             return None;
         }
+        let hi = MAX_FEASIBLE_HALF_ANGLE;
         let g = |t: f64| self.slope_sign(t);
-        let mut lo_eval = if lo > 0.0 { lo } else { hi * 1e-9 };
-        // With lo = 0, P falls from +∞ near 0; step down until the slope shows it (the minimum
-        // sits at θ ~ √(wᵢ₊₁ − wᵢ), so only a hair's difference needs more than one step).
-        while lo == 0.0 && g(lo_eval) >= 0.0 && lo_eval > 1e-290 {
-            lo_eval *= 1e-6;
+        let mut lo = hi * 1e-9;
+        // P falls from +∞ near 0; step down until the slope shows it (the minimum sits at
+        // θ ~ √(wᵢ₊₁ − wᵢ), so only a hair's difference needs more than one step).
+        while g(lo) >= 0.0 && lo > 1e-290 {
+            lo *= 1e-6;
         }
-        let (g_lo, g_hi) = (g(lo_eval), g(hi));
+        let (g_lo, g_hi) = (g(lo), g(hi));
         if !(g_lo < 0.0 && g_hi > 0.0) {
             return None;
         }
-        brent_with(g, lo_eval, g_lo, hi, g_hi).ok()
+        brent_with(g, lo, g_lo, hi, g_hi).ok()
+    }
+
+    /// The half-angle of P's minimum, when it lies in (lo, hi).
+    pub(crate) fn critical(&self, lo: f64, hi: f64) -> Option<f64> {
+        self.minimum.filter(|&c| lo < c && c < hi)
     }
 
     /// Splits [lo, hi] at P's minimum into pieces on which P is monotone.

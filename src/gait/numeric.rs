@@ -30,44 +30,131 @@ use super::tol;
 /// ```
 #[must_use]
 pub fn carlson_rf(x: f64, y: f64, z: f64) -> Option<f64> {
-    let finite_non_negative = |v: f64| v.is_finite() && v >= 0.0;
-    if !(finite_non_negative(x) && finite_non_negative(y) && finite_non_negative(z)) {
+    if !rf_arguments_valid(x, y, z) {
         return None;
     }
-    let zeros = [x, y, z].iter().filter(|&&v| v == 0.0).count();
-    if zeros >= 2 {
-        return None;
-    }
-    let (mut xn, mut yn, mut zn) = (x, y, z);
-    let a0 = (x + y + z) / 3.0;
-    let mut an = a0;
-    // Carlson's bound: stop once 4^-n · Q < |A_n|, with Q = (3ε)^(-1/8) · max|A₀ − x₀|.
-    let mut q = tol::RF_SERIES_FACTOR * (a0 - x).abs().max((a0 - y).abs()).max((a0 - z).abs());
-    let mut fn_ = 1.0;
+    let mut d = Duplication::new(x, y, z);
     for _ in 0..tol::RF_MAX_ITERATIONS {
-        if q < an.abs() {
+        if d.converged() {
             break;
         }
-        let (rx, ry, rz) = (xn.sqrt(), yn.sqrt(), zn.sqrt());
-        let lambda = rx * ry + rx * rz + ry * rz;
-        an = (an + lambda) * 0.25;
-        xn = (xn + lambda) * 0.25;
-        yn = (yn + lambda) * 0.25;
-        zn = (zn + lambda) * 0.25;
-        q *= 0.25;
-        fn_ *= 4.0;
+        d.step();
     }
-    // Deviations from the mean, computed from the initial values to avoid cancellation.
-    let dx = (a0 - x) / (an * fn_);
-    let dy = (a0 - y) / (an * fn_);
-    let dz = -dx - dy;
-    let e2 = dx * dy - dz * dz;
-    let e3 = dx * dy * dz;
-    let series = 1.0
-        + e3 * (1.0 / 14.0 + 3.0 * e3 / 104.0)
-        + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 * e3 / 44.0 - 5.0 * e2 * e2 / 208.0 + e2 * e3 / 16.0);
-    let value = series / an.sqrt();
-    value.is_finite().then_some(value)
+    d.value()
+}
+
+/// Two R_F at once, in lock-step, each given by the square roots of its arguments
+/// (`R_F(a₀², a₁², a₂²)`, `R_F(b₀², b₁², b₂²)`): the first duplication needs no square root,
+/// and the two chains of square roots overlap in the pipeline. Iterating a lane past its own
+/// convergence only shrinks its truncation error further.
+#[must_use]
+pub fn carlson_rf_pair_from_roots(
+    a: (f64, f64, f64),
+    b: (f64, f64, f64),
+) -> (Option<f64>, Option<f64>) {
+    let sq = |r: (f64, f64, f64)| (r.0 * r.0, r.1 * r.1, r.2 * r.2);
+    let ((ax, ay, az), (bx, by, bz)) = (sq(a), sq(b));
+    let ok = |r: (f64, f64, f64), x: f64, y: f64, z: f64| {
+        r.0 >= 0.0 && r.1 >= 0.0 && r.2 >= 0.0 && rf_arguments_valid(x, y, z)
+    };
+    if !(ok(a, ax, ay, az) && ok(b, bx, by, bz)) {
+        return (carlson_rf(ax, ay, az), carlson_rf(bx, by, bz));
+    }
+    let (mut da, mut db) = (Duplication::new(ax, ay, az), Duplication::new(bx, by, bz));
+    if !da.converged() || !db.converged() {
+        da.step_with_roots(a.0, a.1, a.2);
+        db.step_with_roots(b.0, b.1, b.2);
+    }
+    for _ in 0..tol::RF_MAX_ITERATIONS {
+        if da.converged() && db.converged() {
+            break;
+        }
+        da.step();
+        db.step();
+    }
+    (da.value(), db.value())
+}
+
+/// Finite, non-negative, at most one zero.
+#[inline]
+fn rf_arguments_valid(x: f64, y: f64, z: f64) -> bool {
+    let ok = |v: f64| v.is_finite() && v >= 0.0;
+    let zeros = u8::from(x == 0.0) + u8::from(y == 0.0) + u8::from(z == 0.0);
+    ok(x) && ok(y) && ok(z) && zeros < 2
+}
+
+/// The state of Carlson's duplication for one R_F.
+#[derive(Clone, Copy)]
+struct Duplication {
+    x0: f64,
+    y0: f64,
+    a0: f64,
+    x: f64,
+    y: f64,
+    z: f64,
+    a: f64,
+    q: f64,
+    scale: f64,
+}
+
+impl Duplication {
+    #[inline]
+    fn new(x: f64, y: f64, z: f64) -> Self {
+        let a0 = (x + y + z) / 3.0;
+        // Carlson's bound: stop once 4^-n · Q < |A_n|, with Q = (3ε)^(-1/8) · max|A₀ − x₀|.
+        let q = tol::RF_SERIES_FACTOR * (a0 - x).abs().max((a0 - y).abs()).max((a0 - z).abs());
+        Duplication {
+            x0: x,
+            y0: y,
+            a0,
+            x,
+            y,
+            z,
+            a: a0,
+            q,
+            scale: 1.0,
+        }
+    }
+
+    #[inline]
+    fn converged(&self) -> bool {
+        self.q < self.a.abs()
+    }
+
+    #[inline]
+    fn step(&mut self) {
+        let (rx, ry, rz) = (self.x.sqrt(), self.y.sqrt(), self.z.sqrt());
+        self.step_with_roots(rx, ry, rz);
+    }
+
+    /// One duplication, with √x, √y, √z given.
+    #[inline]
+    fn step_with_roots(&mut self, rx: f64, ry: f64, rz: f64) {
+        let lambda = rx * ry + rx * rz + ry * rz;
+        self.a = (self.a + lambda) * 0.25;
+        self.x = (self.x + lambda) * 0.25;
+        self.y = (self.y + lambda) * 0.25;
+        self.z = (self.z + lambda) * 0.25;
+        self.q *= 0.25;
+        self.scale *= 4.0;
+    }
+
+    #[inline]
+    fn value(&self) -> Option<f64> {
+        // Deviations from the mean, computed from the initial values to avoid cancellation.
+        let inv = 1.0 / (self.a * self.scale);
+        let dx = (self.a0 - self.x0) * inv;
+        let dy = (self.a0 - self.y0) * inv;
+        let dz = -dx - dy;
+        let e2 = dx * dy - dz * dz;
+        let e3 = dx * dy * dz;
+        let series = 1.0
+            + e3 * (1.0 / 14.0 + 3.0 * e3 / 104.0)
+            + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 * e3 / 44.0 - 5.0 * e2 * e2 / 208.0
+                + e2 * e3 / 16.0);
+        let value = series / self.a.sqrt();
+        value.is_finite().then_some(value)
+    }
 }
 
 /// Why a bracketed root search did not return a root.

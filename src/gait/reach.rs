@@ -1,6 +1,6 @@
 //! One-step reachability of a pair of mid-stance speeds (§5.4, Fig 5).
 
-use super::control::{Objective, optimal_control, unreachable};
+use super::control::{Objective, choose, unreachable};
 use super::family::Family;
 use super::{GaitError, HalfAngleInterval, Limits, Step, positive};
 
@@ -59,7 +59,15 @@ pub fn reachability(
             unreachable: Some(unreachable(&family, wi, wt, limits)),
         });
     }
-    match optimal_control(wi, wt, Objective::LeastWork, None, limits) {
+    match choose(
+        &family,
+        &intervals,
+        wi,
+        wt,
+        Objective::LeastWork,
+        None,
+        limits,
+    ) {
         Ok(c) => Ok(Reachability {
             intervals,
             choice: Some(c.step),

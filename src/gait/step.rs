@@ -1,6 +1,6 @@
 //! One step, mid-stance to mid-stance (Eqns 1–12): speeds, ground-force margins, time, energy.
 
-use super::numeric::carlson_rf;
+use super::numeric::{carlson_rf, carlson_rf_pair_from_roots};
 use super::{Attempt, GaitError, Limits, Margin, Reason, half_angle, positive, tol};
 
 /// The three ground-force margins `F = cos φ − φ̇²` of a step, each at the point of its arc
@@ -126,13 +126,86 @@ impl Step {
 /// ```
 #[must_use]
 pub fn half_step_time(w: f64, theta: f64) -> Option<f64> {
-    if !(w.is_finite() && w > 0.0 && theta.is_finite() && theta >= 0.0) {
+    if !(theta.is_finite() && theta >= 0.0) {
         return None;
     }
-    let (s, c) = (0.5 * theta).sin_cos();
+    half_step_time_at(w, Angle::new(theta))
+}
+
+/// [`half_step_time`] with the half-angle's sine and cosine already known.
+#[inline]
+pub(crate) fn half_step_time_at(w: f64, a: Angle) -> Option<f64> {
+    if !(w.is_finite() && w > 0.0) {
+        return None;
+    }
     let w2 = w * w;
-    let t = 2.0 * s * carlson_rf(w2 * c * c, w2 + 4.0 * s * s, w2)?;
+    let t = 2.0 * a.s * carlson_rf(w2 * a.c * a.c, w2 + 4.0 * a.s * a.s, w2)?;
     t.is_finite().then_some(t)
+}
+
+/// T½(w₁, θ) and T½(w₂, θ) together, given v₁ = √(w₁² + 4 sin²(θ/2)) and v₂ likewise (the
+/// speeds at θ, which the step map has already): R_F's arguments are (w c)², v², w², so their
+/// square roots are known and the first duplication is free.
+#[inline]
+pub(crate) fn half_step_times_at(
+    w1: f64,
+    v1: f64,
+    w2: f64,
+    v2: f64,
+    a: Angle,
+) -> (Option<f64>, Option<f64>) {
+    let ok = |w: f64| w.is_finite() && w > 0.0;
+    let (r1, r2) = carlson_rf_pair_from_roots((w1 * a.c, v1, w1), (w2 * a.c, v2, w2));
+    let t = |w: f64, r: Option<f64>| {
+        r.filter(|_| ok(w))
+            .map(|r| 2.0 * a.s * r)
+            .filter(|t| t.is_finite())
+    };
+    (t(w1, r1), t(w2, r2))
+}
+
+/// A half-angle θ with sin(θ/2) and cos(θ/2), from which every other function of θ the step
+/// needs follows by double-angle identities: one `sin_cos` a step.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Angle {
+    /// sin(θ/2).
+    pub s: f64,
+    /// cos(θ/2).
+    pub c: f64,
+}
+
+impl Angle {
+    #[inline]
+    pub(crate) fn new(theta: f64) -> Self {
+        let (s, c) = (0.5 * theta).sin_cos();
+        Angle { s, c }
+    }
+    /// 4 sin²(θ/2) = 2(1 − cos θ).
+    #[inline]
+    pub(crate) fn rise(self) -> f64 {
+        4.0 * self.s * self.s
+    }
+    /// sin θ.
+    #[inline]
+    pub(crate) fn sin(self) -> f64 {
+        2.0 * self.s * self.c
+    }
+    /// cos θ = 1 − 2 sin²(θ/2).
+    #[inline]
+    pub(crate) fn cos(self) -> f64 {
+        1.0 - 2.0 * self.s * self.s
+    }
+    /// (sin 2θ, cos 2θ).
+    #[inline]
+    pub(crate) fn double(self) -> (f64, f64) {
+        let (sin, cos) = (self.sin(), self.cos());
+        (2.0 * sin * cos, (cos - sin) * (cos + sin))
+    }
+    /// The margin `3 cos θ − 2 − w² = 1 − 6 sin²(θ/2) − w²` (Eqns 3 and 7).
+    #[inline]
+    pub(crate) fn margin(self, w: f64) -> f64 {
+        1.0 - 6.0 * self.s * self.s - w * w
+    }
 }
 
 /// `4 sin²(θ/2) = 2(1 − cos θ)`, the drop in v² from mid-stance to θ (Eqn 1), accurate for small θ.
@@ -204,16 +277,15 @@ pub fn take_step(
             format!("the step needs a push-off of {p:e}, beyond the model's range (|P| ≤ 1e6)");
         return Err(GaitError::physical(reason, detail, None));
     }
-    let s = (0.5 * theta).sin();
-    let two_s = 2.0 * s;
+    let a = Angle::new(theta);
+    let two_s = 2.0 * a.s;
     let v_minus = (wi * wi + two_s * two_s).sqrt();
-    let (sin2, cos2) = (2.0 * theta).sin_cos();
+    let (sin2, cos2) = a.double();
     let v_plus = p * sin2 + v_minus * cos2;
-    let cos_theta = 1.0 - 2.0 * s * s;
     let ground_force = GroundForce {
         midstance: 1.0 - wi * wi,
-        before_heel_strike: margin(wi, theta),
-        after_heel_strike: cos_theta - v_plus * v_plus,
+        before_heel_strike: a.margin(wi),
+        after_heel_strike: a.cos() - v_plus * v_plus,
     };
     let required = limits.required_margin();
     let attempt = |required: f64| Attempt {
@@ -274,7 +346,7 @@ pub fn take_step(
     }
     let next_speed = next_sq.sqrt();
     let (Some(first_half_time), Some(second_half_time)) =
-        (half_step_time(wi, theta), half_step_time(next_speed, theta))
+        half_step_times_at(wi, v_minus, next_speed, v_plus, a)
     else {
         return fail(
             Reason::AtRest,
@@ -291,7 +363,7 @@ pub fn take_step(
         ));
     }
 
-    let step_length = 2.0 * theta.sin();
+    let step_length = 2.0 * a.sin();
     let step_time = first_half_time + second_half_time;
     let step = Step {
         measured_speed: wi,

@@ -1,0 +1,173 @@
+//! Criterion benchmarks of every solver entry point, on the §5.1 human gait.
+
+use std::hint::black_box;
+
+use compass_gait::gait::{
+    GaitSpec, Limits, Objective, Quantity, Strategy, Units, capture, control, half_step_time,
+    reachability, required_push_off, take_step,
+};
+use criterion::{Criterion, criterion_group, criterion_main};
+
+fn human() -> compass_gait::gait::SteadyGait {
+    GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap())
+        .unwrap()
+        .solve()
+        .unwrap()
+}
+
+fn kernels(c: &mut Criterion) {
+    let g = human();
+    let (w0, th0, p0) = (g.midstance_speed, g.half_angle, g.push_off);
+    c.bench_function("half_step_time", |b| {
+        b.iter(|| half_step_time(black_box(w0), black_box(th0)))
+    });
+    c.bench_function("take_step", |b| {
+        b.iter(|| {
+            take_step(
+                black_box(0.9 * w0),
+                black_box(th0),
+                black_box(p0),
+                &Limits::NONE,
+            )
+        })
+    });
+    c.bench_function("required_push_off", |b| {
+        b.iter(|| required_push_off(black_box(0.9 * w0), black_box(w0), black_box(th0)))
+    });
+}
+
+fn steady(c: &mut Criterion) {
+    let g = human();
+    let mut group = c.benchmark_group("steady_gait");
+    let pairs = [
+        (
+            "step_length+speed",
+            Quantity::StepLength(g.step_length),
+            Quantity::Speed(g.speed),
+        ),
+        (
+            "half_angle+midstance_speed",
+            Quantity::HalfAngle(g.half_angle),
+            Quantity::MidstanceSpeed(g.midstance_speed),
+        ),
+        (
+            "half_angle+push_off",
+            Quantity::HalfAngle(g.half_angle),
+            Quantity::PushOff(g.push_off),
+        ),
+        (
+            "half_angle+step_time",
+            Quantity::HalfAngle(g.half_angle),
+            Quantity::StepTime(g.step_time),
+        ),
+        (
+            "midstance_speed+push_off",
+            Quantity::MidstanceSpeed(g.midstance_speed),
+            Quantity::PushOff(g.push_off),
+        ),
+        (
+            "midstance_speed+speed",
+            Quantity::MidstanceSpeed(g.midstance_speed),
+            Quantity::Speed(g.speed),
+        ),
+        (
+            "midstance_speed+step_time",
+            Quantity::MidstanceSpeed(g.midstance_speed),
+            Quantity::StepTime(g.step_time),
+        ),
+        (
+            "push_off+speed",
+            Quantity::PushOff(g.push_off),
+            Quantity::Speed(g.speed),
+        ),
+        (
+            "push_off+step_time",
+            Quantity::PushOff(g.push_off),
+            Quantity::StepTime(g.step_time),
+        ),
+        (
+            "speed+step_time",
+            Quantity::Speed(g.speed),
+            Quantity::StepTime(g.step_time),
+        ),
+    ];
+    for (name, a, b) in pairs {
+        group.bench_function(name, |bench| {
+            bench.iter(|| GaitSpec::new(black_box(a), black_box(b)).and_then(|s| s.solve()))
+        });
+    }
+    group.bench_function("human_speed_mps", |b| {
+        let units = Units::new(1.0, 10.0, 1.0).unwrap();
+        b.iter(|| GaitSpec::human(black_box(1.3), &units).and_then(|s| s.solve()))
+    });
+    group.finish();
+}
+
+fn controllers(c: &mut Criterion) {
+    let g = human();
+    let w0 = g.midstance_speed;
+    let mut group = c.benchmark_group("control");
+    // Below the target (push-off's side) and above it (step-length's side).
+    for (name, strategy, wi) in [
+        ("push_off", Strategy::PushOff, 0.9 * w0),
+        ("step_length", Strategy::StepLength, 1.1 * w0),
+        ("switching_below", Strategy::Switching, 0.9 * w0),
+        ("switching_above", Strategy::Switching, 1.1 * w0),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                control(
+                    &g,
+                    black_box(wi),
+                    w0,
+                    strategy,
+                    Objective::default(),
+                    &Limits::NONE,
+                )
+            })
+        });
+    }
+    for (name, objective) in [
+        ("optimal_nearest_nominal", Objective::NearestNominal),
+        ("optimal_least_work", Objective::LeastWork),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                control(
+                    &g,
+                    black_box(1.1 * w0),
+                    w0,
+                    Strategy::Optimal,
+                    objective,
+                    &Limits::NONE,
+                )
+            })
+        });
+    }
+    let limits = Limits::new(Some(0.3), Some(0.1), Some(0.6), Some(0.05)).unwrap();
+    group.bench_function("optimal_nearest_nominal_limited", |b| {
+        b.iter(|| {
+            control(
+                &g,
+                black_box(1.1 * w0),
+                w0,
+                Strategy::Optimal,
+                Objective::NearestNominal,
+                &limits,
+            )
+        })
+    });
+    group.finish();
+}
+
+fn one_step(c: &mut Criterion) {
+    c.bench_function("reachability", |b| {
+        b.iter(|| reachability(black_box(0.3), black_box(0.5), &Limits::NONE))
+    });
+    c.bench_function("capture", |b| {
+        b.iter(|| capture(black_box(0.5), &Limits::NONE))
+    });
+}
+
+criterion_group!(benches, kernels, steady, controllers, one_step);
+criterion_main!(benches);
