@@ -4,11 +4,18 @@
 use std::any::Any;
 use std::time::{Duration, Instant};
 
+use std::sync::Arc;
+
 use axum::Router;
+use axum::error_handling::HandleErrorLayer;
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::{HeaderName, HeaderValue, Method, Uri, header};
 use axum::middleware::{Next, from_fn, from_fn_with_state};
 use axum::response::{IntoResponse, Response};
+use tokio::sync::Semaphore;
+use tower::limit::GlobalConcurrencyLimitLayer;
+use tower::load_shed::LoadShedLayer;
+use tower::{BoxError, ServiceBuilder};
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::request_id::{
@@ -20,6 +27,7 @@ use tracing::Level;
 use super::AppState;
 use super::error::ApiError;
 use super::json::BodyLimit;
+use crate::config::Config;
 
 /// The request-id header, taken from the client when present, else generated.
 pub const REQUEST_ID: HeaderName = HeaderName::from_static("x-request-id");
@@ -74,6 +82,22 @@ pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
         );
     }
     router
+}
+
+/// Puts `routes` behind one global concurrency limit (shared by every clone of the service,
+/// unlike `ConcurrencyLimitLayer` under `Router::layer`: axum issue 2582), shedding what is
+/// over it with 503 problem+json and `Retry-After`.
+pub fn shed_load(routes: Router<AppState>, config: &Config) -> Router<AppState> {
+    let retry_after = config.retry_after_s;
+    let semaphore = Arc::new(Semaphore::new(config.heavy_concurrency()));
+    routes.layer(
+        ServiceBuilder::new()
+            .layer(HandleErrorLayer::new(move |_: BoxError| async move {
+                ApiError::Overloaded(retry_after)
+            }))
+            .layer(LoadShedLayer::new())
+            .layer(GlobalConcurrencyLimitLayer::with_semaphore(semaphore)),
+    )
 }
 
 async fn not_found(uri: Uri) -> ApiError {

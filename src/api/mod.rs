@@ -9,6 +9,7 @@ pub mod health;
 pub mod json;
 mod middleware;
 pub mod model;
+pub mod negotiate;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -32,7 +33,7 @@ pub struct AppState {
 
 /// The service: every route and the middleware around them.
 pub fn router(state: AppState) -> Router {
-    let routes = Router::new()
+    let light = Router::new()
         .route("/gait", post(gait::post_gait))
         .route("/control", post(control::post_control))
         .route("/reachability", post(gait::post_reachability))
@@ -41,5 +42,26 @@ pub fn router(state: AppState) -> Router {
         .route("/readyz", get(health::readyz))
         .route("/metrics", get(health::metrics))
         .route("/openapi.yaml", get(health::openapi_yaml));
-    middleware::wrap(routes, &state).with_state(state)
+    let heavy = middleware::shed_load(heavy_routes(), &state.config);
+    middleware::wrap(light.merge(heavy), &state).with_state(state)
+}
+
+/// The routes whose work grows with the request (tables, plans, simulations, figures): they
+/// share one concurrency limit, and past it are shed with 503 so the light routes stay fast.
+fn heavy_routes() -> Router<AppState> {
+    Router::new()
+}
+
+/// Runs CPU-bound work (a grid, a table, a simulation) off the async runtime, so that it
+/// cannot stall other requests; rayon inside it uses the global pool.
+///
+/// # Errors
+/// [`error::ApiError::Internal`] when the work panics.
+pub async fn blocking<T: Send + 'static>(
+    work: impl FnOnce() -> Result<T, error::ApiError> + Send + 'static,
+) -> Result<T, error::ApiError> {
+    tokio::task::spawn_blocking(work).await.unwrap_or_else(|e| {
+        tracing::error!(error = %e, "blocking task failed");
+        Err(error::ApiError::Internal)
+    })
 }
