@@ -56,7 +56,9 @@ impl Energy {
     pub fn of(p: f64, v_minus: f64, v_plus: f64, d: f64) -> Self {
         let push_off_work = 0.5 * p * p;
         // ½(v⁻² + P² − v⁺²) = ½((v⁻ − v⁺)(v⁻ + v⁺) + P²): no cancellation when v⁺ ≈ v⁻.
-        let collision_loss = 0.5 * ((v_minus - v_plus) * (v_minus + v_plus) + p * p);
+        // It is ≥ 0 exactly (v⁺ is a projection of the velocity (v⁻, P)); rounding can make a
+        // lossless collision come out as −1e-17, which is put back at 0.
+        let collision_loss = (0.5 * ((v_minus - v_plus) * (v_minus + v_plus) + p * p)).max(0.0);
         Energy {
             push_off_work,
             collision_loss,

@@ -8,5 +8,6 @@ mod gait_http;
 mod hostile;
 mod properties;
 mod reach_http;
+mod readme;
 mod reference;
 mod service;
