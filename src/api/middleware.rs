@@ -1,5 +1,9 @@
 //! The layers around the routes: request ids, tracing, metrics, panic catching, body limit,
 //! timeout, CORS, and problem+json fallbacks for unknown routes and methods.
+//!
+//! [`wrap`] and [`shed_load`] are public so that tests (and anyone embedding the service) can
+//! put routes of their own behind exactly the layers the service uses: [`crate::api::router`]
+//! is `wrap(light.merge(shed_load(heavy)))`.
 
 use std::any::Any;
 use std::time::{Duration, Instant};
@@ -32,7 +36,10 @@ use crate::config::Config;
 /// The request-id header, taken from the client when present, else generated.
 pub const REQUEST_ID: HeaderName = HeaderName::from_static("x-request-id");
 
-/// Wraps the routes in every layer, outermost last.
+/// Wraps `routes` in every layer of the service: request id (taken from `x-request-id` or
+/// generated, and echoed), a `tracing` span per request, per-route metrics, catch-panic (500
+/// problem+json, details only in the log), the body limit, the request timeout (503), CORS
+/// when configured, and problem+json answers for unknown paths and methods.
 pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
     let config = &state.config;
     let limit = config.body_limit_bytes;

@@ -7,7 +7,7 @@ pub mod error;
 pub mod gait;
 pub mod health;
 pub mod json;
-mod middleware;
+pub mod middleware;
 pub mod model;
 pub mod negotiate;
 

@@ -3,6 +3,7 @@
 
 mod helpers;
 
+mod binary;
 mod control_http;
 mod gait_http;
 mod hostile;
@@ -10,4 +11,5 @@ mod properties;
 mod reach_http;
 mod readme;
 mod reference;
+mod resilience;
 mod service;

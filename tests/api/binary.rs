@@ -1,0 +1,271 @@
+//! The real `compass-gait` binary: graceful shutdown on SIGTERM and Ctrl-C (SIGINT) with a
+//! request in flight, the grace period, and its logs (JSON lines carrying the request id).
+
+use std::io::{BufRead, BufReader};
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::mpsc::{Receiver, channel};
+use std::time::{Duration, Instant};
+
+use serde_json::Value;
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::net::TcpStream;
+
+/// The binary, serving on an ephemeral port; killed if a test leaves it running.
+struct Binary {
+    child: Child,
+    lines: Receiver<String>,
+    /// Every stdout line read so far.
+    seen: Vec<String>,
+    addr: String,
+}
+
+impl Binary {
+    /// Starts `compass-gait --addr 127.0.0.1:0 ARGS` and waits for its `listening` line.
+    fn start(args: &[&str]) -> Self {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_compass-gait"))
+            .args(["--addr", "127.0.0.1:0", "--log-format", "json"])
+            .args(args)
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .expect("spawn compass-gait");
+        let stdout = child.stdout.take().expect("stdout");
+        let (tx, lines) = channel();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stdout).lines().map_while(Result::ok) {
+                if tx.send(line).is_err() {
+                    break;
+                }
+            }
+        });
+        let mut binary = Binary {
+            child,
+            lines,
+            seen: Vec::new(),
+            addr: String::new(),
+        };
+        let listening = binary.wait_for_log(|v| v["message"] == "listening");
+        binary.addr = listening["addr"].as_str().expect("addr").to_owned();
+        binary
+    }
+
+    /// Reads log lines until one parses as JSON and satisfies `pred` (at most 10 s).
+    fn wait_for_log(&mut self, pred: impl Fn(&Value) -> bool) -> Value {
+        let deadline = Instant::now() + Duration::from_secs(10);
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            let line = self
+                .lines
+                .recv_timeout(left)
+                .unwrap_or_else(|_| panic!("no such log line; saw {:#?}", self.seen));
+            self.seen.push(line.clone());
+            if let Ok(v) = serde_json::from_str::<Value>(&line)
+                && pred(&v)
+            {
+                return v;
+            }
+        }
+    }
+
+    /// Sends `signal` (`TERM`, `INT`) to the process.
+    fn signal(&self, signal: &str) {
+        let status = Command::new("kill")
+            .args([format!("-{signal}"), self.child.id().to_string()])
+            .status()
+            .expect("kill");
+        assert!(status.success());
+    }
+
+    /// Waits at most `limit` for the process to exit.
+    fn wait(&mut self, limit: Duration) -> Option<ExitStatus> {
+        let deadline = Instant::now() + limit;
+        while Instant::now() < deadline {
+            if let Some(status) = self.child.try_wait().expect("try_wait") {
+                return Some(status);
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        None
+    }
+
+    /// The rest of stdout, once the process has exited.
+    fn drain(&mut self) -> &[String] {
+        while let Ok(line) = self.lines.recv_timeout(Duration::from_secs(2)) {
+            self.seen.push(line);
+        }
+        &self.seen
+    }
+}
+
+impl Drop for Binary {
+    fn drop(&mut self) {
+        if self.child.try_wait().ok().flatten().is_none() {
+            let _ = self.child.kill();
+            let _ = self.child.wait();
+        }
+    }
+}
+
+const BODY: &str = r#"{"step_length": 0.73, "speed": 0.41}"#;
+
+/// Opens a `POST /gait` and sends its head and the first half of its body, so that the
+/// request is in flight on the server until the rest is sent.
+async fn start_request(addr: &str) -> (TcpStream, &'static str) {
+    let mut tcp = tokio::time::timeout(Duration::from_secs(5), TcpStream::connect(addr))
+        .await
+        .expect("connect timed out")
+        .expect("connect");
+    let head = format!(
+        "POST /gait HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nx-request-id: in-flight-1\r\n\r\n",
+        BODY.len()
+    );
+    let (first, rest) = BODY.split_at(BODY.len() / 2);
+    tcp.write_all(head.as_bytes()).await.expect("write head");
+    tcp.write_all(first.as_bytes()).await.expect("write body");
+    tcp.flush().await.expect("flush");
+    (tcp, rest)
+}
+
+/// Whether a new connection to `addr` is refused, trying for at most 5 s.
+async fn refuses_connections(addr: &str) -> bool {
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while Instant::now() < deadline {
+        match tokio::time::timeout(Duration::from_secs(1), TcpStream::connect(addr)).await {
+            Ok(Err(_)) => return true,
+            Ok(Ok(_)) | Err(_) => tokio::time::sleep(Duration::from_millis(20)).await,
+        }
+    }
+    false
+}
+
+async fn an_in_flight_request_completes_after(signal: &str) {
+    let mut server = Binary::start(&["--shutdown-grace-ms", "10000"]);
+    let addr = server.addr.clone();
+    let (mut tcp, rest) = start_request(&addr).await;
+    // Let the server read the head and start on the request.
+    tokio::time::sleep(Duration::from_millis(300)).await;
+
+    server.signal(signal);
+    server.wait_for_log(|v| {
+        v["message"]
+            .as_str()
+            .is_some_and(|m| m.starts_with("shutting down"))
+    });
+    assert!(
+        refuses_connections(&addr).await,
+        "new connections were still accepted after SIG{signal}"
+    );
+    assert!(
+        server.child.try_wait().expect("try_wait").is_none(),
+        "the process exited with a request in flight"
+    );
+
+    tcp.write_all(rest.as_bytes()).await.expect("finish body");
+    let mut response = Vec::new();
+    tokio::time::timeout(Duration::from_secs(10), tcp.read_to_end(&mut response))
+        .await
+        .expect("no answer within 10 s")
+        .expect("read");
+    let response = String::from_utf8(response).expect("utf-8");
+    assert!(response.starts_with("HTTP/1.1 200"), "{response}");
+    let (head, body) = response.split_once("\r\n\r\n").expect("head and body");
+    assert!(head.to_ascii_lowercase().contains("x-request-id: in-flight-1"));
+    let gait: Value = serde_json::from_str(body).expect("a complete JSON body");
+    assert_eq!(gait["step_length"], 0.73);
+    assert!(gait["ground_force"]["midstance"].is_f64(), "{gait}");
+
+    let status = server
+        .wait(Duration::from_secs(10))
+        .expect("the process did not exit within 10 s of the request ending");
+    assert!(status.success(), "exit status {status}");
+    let lines = server.drain();
+    assert!(lines.iter().any(|l| l.contains("\"stopped\"")), "{lines:#?}");
+}
+
+#[tokio::test]
+async fn on_sigterm_an_in_flight_request_completes_new_connections_are_refused_and_it_exits_0() {
+    an_in_flight_request_completes_after("TERM").await;
+}
+
+#[tokio::test]
+async fn on_ctrl_c_an_in_flight_request_completes_new_connections_are_refused_and_it_exits_0() {
+    an_in_flight_request_completes_after("INT").await;
+}
+
+#[tokio::test]
+async fn a_request_that_outlasts_the_grace_period_does_not_keep_the_process_alive() {
+    let mut server = Binary::start(&["--shutdown-grace-ms", "500"]);
+    let (_tcp, _never_sent) = start_request(&server.addr.clone()).await;
+    tokio::time::sleep(Duration::from_millis(200)).await;
+    let started = Instant::now();
+    server.signal("TERM");
+    let status = server
+        .wait(Duration::from_secs(10))
+        .expect("the process outlived its grace period by 10 s");
+    assert!(status.success(), "exit status {status}");
+    assert!(
+        started.elapsed() >= Duration::from_millis(400),
+        "exited before the grace period: {:?}",
+        started.elapsed()
+    );
+    let lines = server.drain();
+    assert!(
+        lines.iter().any(|l| l.contains("grace period over")),
+        "{lines:#?}"
+    );
+}
+
+#[tokio::test]
+async fn json_logs_are_one_json_object_a_line_and_carry_the_request_id() {
+    let mut server = Binary::start(&[]);
+    let client = reqwest::Client::builder()
+        .timeout(Duration::from_secs(10))
+        .build()
+        .expect("client");
+    let r = client
+        .post(format!("http://{}/gait", server.addr))
+        .header("x-request-id", "trace-me-5150")
+        .json(&serde_json::json!({"step_length": 0.73, "speed": 0.41}))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.status(), 200);
+    let line = server.wait_for_log(|v| v["span"]["request_id"] == "trace-me-5150");
+    assert_eq!(line["span"]["uri"], "/gait");
+    assert_eq!(line["status"], 200);
+    assert_eq!(line["level"], "INFO");
+    server.signal("TERM");
+    assert!(server.wait(Duration::from_secs(10)).is_some());
+    for l in server.drain() {
+        assert!(
+            serde_json::from_str::<Value>(l).is_ok_and(|v| v.is_object()),
+            "not a JSON object: {l}"
+        );
+    }
+}
+
+#[test]
+fn text_logs_are_the_default_and_are_not_json() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_compass-gait"))
+        .args(["--addr", "127.0.0.1:0"])
+        .env_remove("COMPASS_GAIT_LOG_FORMAT")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn");
+    let stdout = child.stdout.take().expect("stdout");
+    let (tx, rx) = channel();
+    std::thread::spawn(move || {
+        let mut first = String::new();
+        let _ = BufReader::new(stdout).read_line(&mut first);
+        let _ = tx.send(first);
+    });
+    let first = rx.recv_timeout(Duration::from_secs(10));
+    let _ = child.kill();
+    let _ = child.wait();
+    let first = first.expect("no log line within 10 s");
+    assert!(first.contains("listening"), "{first}");
+    assert!(serde_json::from_str::<Value>(&first).is_err(), "{first}");
+}

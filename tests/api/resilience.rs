@@ -1,0 +1,213 @@
+//! The limits, proven through the service's own middleware (`api::middleware::wrap` and
+//! `shed_load`) around routes made slow or broken on purpose: load shedding on the heavy group
+//! while `/healthz` stays fast, the request timeout, and catch-panic.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use axum::Router;
+use axum::extract::State;
+use axum::routing::get;
+use compass_gait::api::error::ApiError;
+use compass_gait::api::{AppState, blocking, health, middleware};
+use compass_gait::config::Config;
+use serde_json::Value;
+use tokio::net::TcpListener;
+use tokio::sync::oneshot;
+
+/// How many requests of the heavy route are inside its handler now, and the most ever seen.
+#[derive(Default)]
+struct Gauge {
+    now: AtomicUsize,
+    peak: AtomicUsize,
+}
+
+/// A router built as `api::router` builds the service: light routes (here `/healthz` and
+/// routes that hang or panic) merged with a heavy group behind `shed_load`, all inside `wrap`.
+fn test_router(args: &[&str], gauge: Arc<Gauge>) -> Router {
+    let state = compass_gait::state(Config::from_args(args).expect("config"));
+    let heavy: Router<AppState> = Router::new()
+        .route("/slow", get(slow))
+        .with_state(gauge);
+    let light = Router::new()
+        .route("/healthz", get(health::healthz))
+        .route("/hang", get(hang))
+        .route("/boom", get(boom))
+        .route("/boom-blocking", get(boom_blocking));
+    let heavy = middleware::shed_load(heavy, &state.config);
+    middleware::wrap(light.merge(heavy), &state).with_state(state)
+}
+
+/// A heavy request: CPU-bound work (a sleep, here) off the runtime, as heavy handlers do.
+async fn slow(State(gauge): State<Arc<Gauge>>) -> Result<&'static str, ApiError> {
+    let inside = gauge.now.fetch_add(1, Ordering::SeqCst) + 1;
+    gauge.peak.fetch_max(inside, Ordering::SeqCst);
+    let result = blocking(|| {
+        std::thread::sleep(Duration::from_millis(800));
+        Ok("done")
+    })
+    .await;
+    gauge.now.fetch_sub(1, Ordering::SeqCst);
+    result
+}
+
+/// Never answers by itself.
+async fn hang() -> &'static str {
+    tokio::time::sleep(Duration::from_secs(60)).await;
+    "late"
+}
+
+/// Panics with a message that must never reach the client.
+async fn boom() -> &'static str {
+    panic!("secret internal detail 4711 at /src/solver.rs:12");
+}
+
+/// Panics inside blocking work.
+async fn boom_blocking() -> Result<&'static str, ApiError> {
+    blocking(|| panic!("secret internal detail 4711 in a blocking task")).await
+}
+
+/// Serves `router` on 127.0.0.1:<ephemeral> until the returned sender is dropped.
+async fn serve(router: Router) -> (String, oneshot::Sender<()>) {
+    let listener = TcpListener::bind("127.0.0.1:0").await.expect("bind");
+    let addr = listener.local_addr().expect("addr");
+    let (tx, rx) = oneshot::channel::<()>();
+    tokio::spawn(async move {
+        let _ = axum::serve(listener, router)
+            .with_graceful_shutdown(async {
+                let _ = rx.await;
+            })
+            .await;
+    });
+    (format!("http://{addr}"), tx)
+}
+
+fn client() -> reqwest::Client {
+    reqwest::Client::builder()
+        .timeout(Duration::from_secs(20))
+        .build()
+        .expect("client")
+}
+
+/// Status, `Retry-After`, content type and JSON body of an answer.
+async fn fetch(client: &reqwest::Client, url: &str) -> (u16, Option<String>, String, Value) {
+    let r = client.get(url).send().await.expect("request");
+    let status = r.status().as_u16();
+    let header = |name: &str| {
+        r.headers()
+            .get(name)
+            .and_then(|v| v.to_str().ok())
+            .map(str::to_owned)
+    };
+    let retry_after = header("retry-after");
+    let content_type = header("content-type").unwrap_or_default();
+    let text = r.text().await.expect("body");
+    (
+        status,
+        retry_after,
+        content_type,
+        serde_json::from_str(&text).unwrap_or(Value::Null),
+    )
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn a_flood_of_heavy_requests_is_shed_with_503_while_healthz_stays_fast() {
+    let gauge = Arc::new(Gauge::default());
+    let router = test_router(
+        &["--heavy-concurrency", "2", "--retry-after-s", "3"],
+        gauge.clone(),
+    );
+    let (base, _stop) = serve(router).await;
+    let flood_client = client();
+
+    let flood: Vec<_> = (0..16)
+        .map(|_| {
+            let c = flood_client.clone();
+            let url = format!("{base}/slow");
+            tokio::spawn(async move { fetch(&c, &url).await })
+        })
+        .collect();
+    // While the heavy group is saturated, a light route answers at once.
+    tokio::time::sleep(Duration::from_millis(150)).await;
+    let health_client = client();
+    let mut slowest = Duration::ZERO;
+    for _ in 0..10 {
+        let started = Instant::now();
+        let (status, ..) = fetch(&health_client, &format!("{base}/healthz")).await;
+        assert_eq!(status, 200);
+        slowest = slowest.max(started.elapsed());
+    }
+    let mut ok = 0;
+    let mut shed = 0;
+    for task in flood {
+        let (status, retry_after, content_type, body) = tokio::time::timeout(
+            Duration::from_secs(20),
+            task,
+        )
+        .await
+        .expect("a flood request hung")
+        .expect("task");
+        match status {
+            200 => ok += 1,
+            503 => {
+                shed += 1;
+                assert_eq!(retry_after.as_deref(), Some("3"));
+                assert_eq!(content_type, "application/problem+json");
+                assert_eq!(body["type"], "/problems/overloaded", "{body}");
+                assert_eq!(body["status"], 503);
+            }
+            other => panic!("unexpected status {other}: {body}"),
+        }
+    }
+    assert!(ok >= 2, "only {ok} heavy requests were served");
+    assert!(shed >= 8, "only {shed} of 16 heavy requests were shed");
+    assert!(
+        gauge.peak.load(Ordering::SeqCst) <= 2,
+        "{} heavy requests ran at once, over the limit of 2",
+        gauge.peak.load(Ordering::SeqCst)
+    );
+    assert!(
+        slowest < Duration::from_millis(400),
+        "/healthz took {slowest:?} while the heavy group was flooded"
+    );
+}
+
+#[tokio::test]
+async fn a_request_over_the_time_limit_is_503_problem_json_in_time() {
+    let router = test_router(&["--request-timeout-ms", "200"], Arc::default());
+    let (base, _stop) = serve(router).await;
+    let started = Instant::now();
+    let (status, retry_after, content_type, body) = fetch(&client(), &format!("{base}/hang")).await;
+    assert!(
+        started.elapsed() < Duration::from_secs(5),
+        "{:?}",
+        started.elapsed()
+    );
+    assert_eq!(status, 503);
+    assert_eq!(content_type, "application/problem+json");
+    assert_eq!(body["type"], "/problems/timeout", "{body}");
+    assert!(retry_after.is_some());
+}
+
+#[tokio::test]
+async fn a_panicking_handler_answers_500_without_details_and_the_server_goes_on() {
+    let router = test_router(&[], Arc::default());
+    let (base, _stop) = serve(router).await;
+    let c = client();
+    for path in ["/boom", "/boom-blocking", "/boom"] {
+        let r = c.get(format!("{base}{path}")).send().await.expect("request");
+        assert_eq!(r.status(), 500, "{path}");
+        assert_eq!(r.headers()["content-type"], "application/problem+json");
+        assert!(r.headers().get("x-request-id").is_some());
+        let text = r.text().await.expect("body");
+        let body: Value = serde_json::from_str(&text).expect("json");
+        assert_eq!(body["type"], "/problems/internal");
+        assert_eq!(body["status"], 500);
+        for leak in ["secret", "4711", "src/", "panic", "thread"] {
+            assert!(!text.contains(leak), "{path} leaks {leak:?}: {text}");
+        }
+        let (status, ..) = fetch(&c, &format!("{base}/healthz")).await;
+        assert_eq!(status, 200, "the server stopped answering after {path}");
+    }
+}
