@@ -236,6 +236,7 @@ pub async fn post_control(
                         problem: None,
                     },
                     Err(e) => {
+                        super::error::count_failure(&e);
                         let prefix = if e.reason().is_none() {
                             format!("/measured_speeds/{i}")
                         } else {

@@ -319,12 +319,8 @@ impl ApiError {
 
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
-        if let Some(reason) = match &self {
-            ApiError::Physical(e) | ApiError::Solver(e, _) => e.reason(),
-            _ => None,
-        } {
-            metrics::counter!("compass_gait_solver_failures_total", "reason" => reason.code())
-                .increment(1);
+        if let ApiError::Physical(e) | ApiError::Solver(e, _) = &self {
+            count_failure(e);
         }
         let problem = self.problem();
         let mut response = problem_response(&problem);
@@ -339,6 +335,16 @@ impl IntoResponse for ApiError {
                 .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
         }
         response
+    }
+}
+
+/// Counts a solver failure in `compass_gait_solver_failures_total{reason}` (invalid input is
+/// not a solver failure and is not counted). Every answer that reports a physical failure
+/// calls this: the error responses, and each failed entry of a batch.
+pub fn count_failure(error: &GaitError) {
+    if let Some(reason) = error.reason() {
+        metrics::counter!("compass_gait_solver_failures_total", "reason" => reason.code())
+            .increment(1);
     }
 }
 

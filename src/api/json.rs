@@ -10,6 +10,8 @@ use serde_path_to_error::Segment;
 
 use super::error::{ApiError, FieldError};
 
+mod strict;
+
 /// The configured body limit, put in each request's extensions so rejections can cite it.
 #[derive(Debug, Clone, Copy)]
 pub struct BodyLimit(pub usize);
@@ -65,7 +67,8 @@ fn is_json(headers: &HeaderMap) -> bool {
 /// that does not fit `T`.
 pub fn parse<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
     let mut de = serde_json::Deserializer::from_slice(bytes);
-    let value: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+    // Strict: a struct only from a JSON object, never from an array of its fields.
+    let value: T = serde_path_to_error::deserialize(strict::Strict(&mut de)).map_err(|e| {
         let mut pointer = pointer_of(e.path());
         let inner = e.inner();
         let message = inner.to_string();

@@ -170,7 +170,10 @@ async fn an_in_flight_request_completes_after(signal: &str) {
     let response = String::from_utf8(response).expect("utf-8");
     assert!(response.starts_with("HTTP/1.1 200"), "{response}");
     let (head, body) = response.split_once("\r\n\r\n").expect("head and body");
-    assert!(head.to_ascii_lowercase().contains("x-request-id: in-flight-1"));
+    assert!(
+        head.to_ascii_lowercase()
+            .contains("x-request-id: in-flight-1")
+    );
     let gait: Value = serde_json::from_str(body).expect("a complete JSON body");
     assert_eq!(gait["step_length"], 0.73);
     assert!(gait["ground_force"]["midstance"].is_f64(), "{gait}");
@@ -180,7 +183,10 @@ async fn an_in_flight_request_completes_after(signal: &str) {
         .expect("the process did not exit within 10 s of the request ending");
     assert!(status.success(), "exit status {status}");
     let lines = server.drain();
-    assert!(lines.iter().any(|l| l.contains("\"stopped\"")), "{lines:#?}");
+    assert!(
+        lines.iter().any(|l| l.contains("\"stopped\"")),
+        "{lines:#?}"
+    );
 }
 
 #[tokio::test]

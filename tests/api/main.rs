@@ -7,6 +7,7 @@ mod binary;
 mod control_http;
 mod gait_http;
 mod hostile;
+mod observability;
 mod properties;
 mod reach_http;
 mod readme;

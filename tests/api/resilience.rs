@@ -27,9 +27,7 @@ struct Gauge {
 /// routes that hang or panic) merged with a heavy group behind `shed_load`, all inside `wrap`.
 fn test_router(args: &[&str], gauge: Arc<Gauge>) -> Router {
     let state = compass_gait::state(Config::from_args(args).expect("config"));
-    let heavy: Router<AppState> = Router::new()
-        .route("/slow", get(slow))
-        .with_state(gauge);
+    let heavy: Router<AppState> = Router::new().route("/slow", get(slow)).with_state(gauge);
     let light = Router::new()
         .route("/healthz", get(health::healthz))
         .route("/hang", get(hang))
@@ -141,13 +139,11 @@ async fn a_flood_of_heavy_requests_is_shed_with_503_while_healthz_stays_fast() {
     let mut ok = 0;
     let mut shed = 0;
     for task in flood {
-        let (status, retry_after, content_type, body) = tokio::time::timeout(
-            Duration::from_secs(20),
-            task,
-        )
-        .await
-        .expect("a flood request hung")
-        .expect("task");
+        let (status, retry_after, content_type, body) =
+            tokio::time::timeout(Duration::from_secs(20), task)
+                .await
+                .expect("a flood request hung")
+                .expect("task");
         match status {
             200 => ok += 1,
             503 => {
@@ -196,7 +192,11 @@ async fn a_panicking_handler_answers_500_without_details_and_the_server_goes_on(
     let (base, _stop) = serve(router).await;
     let c = client();
     for path in ["/boom", "/boom-blocking", "/boom"] {
-        let r = c.get(format!("{base}{path}")).send().await.expect("request");
+        let r = c
+            .get(format!("{base}{path}"))
+            .send()
+            .await
+            .expect("request");
         assert_eq!(r.status(), 500, "{path}");
         assert_eq!(r.headers()["content-type"], "application/problem+json");
         assert!(r.headers().get("x-request-id").is_some());

@@ -1,0 +1,272 @@
+//! Metrics, CORS, and what error bodies may say: the service's side of observability and
+//! security, over a real socket.
+
+use serde_json::{Value, json};
+
+use crate::helpers::Server;
+
+/// The value of the first sample of `name` whose labels include every one of `labels`
+/// (`key="value"` strings), in a Prometheus text exposition.
+fn sample(exposition: &str, name: &str, labels: &[&str]) -> Option<f64> {
+    exposition.lines().find_map(|line| {
+        let rest = line.strip_prefix(name)?.strip_prefix('{')?;
+        let (set, value) = rest.split_once("} ")?;
+        let set: Vec<&str> = set.split(',').collect();
+        labels
+            .iter()
+            .all(|l| set.contains(l))
+            .then(|| value.trim().parse().ok())
+            .flatten()
+    })
+}
+
+#[tokio::test]
+async fn metrics_count_requests_and_latencies_per_route_template_and_status() {
+    let s = Server::start().await;
+    let gait = json!({"step_length": 0.73, "speed": 0.41});
+    for _ in 0..3 {
+        s.post("/gait", &gait).await.ok();
+    }
+    s.post("/gait", &json!({"half_angle": 0.8, "midstance_speed": 0.9}))
+        .await
+        .problem(422);
+    s.get("/no/such/path/8d3f").await.problem(404);
+
+    let m = s.get("/metrics").await;
+    assert_eq!(m.status, 200);
+    assert!(
+        m.content_type().starts_with("text/plain"),
+        "{}",
+        m.content_type()
+    );
+    let text = &m.text;
+    let ok = [r#"method="POST""#, r#"route="/gait""#, r#"status="200""#];
+    let count = sample(text, "compass_gait_http_requests_total", &ok);
+    assert!(count.is_some_and(|c| c >= 3.0), "{count:?} in\n{text}");
+    let failed = [r#"route="/gait""#, r#"status="422""#];
+    assert!(sample(text, "compass_gait_http_requests_total", &failed).is_some_and(|c| c >= 1.0));
+    // A latency histogram for the same series: buckets, a count and a sum.
+    let bucket: Vec<&str> = ok.iter().copied().chain([r#"le="+Inf""#]).collect();
+    let in_inf = sample(
+        text,
+        "compass_gait_http_request_duration_seconds_bucket",
+        &bucket,
+    );
+    assert!(in_inf.is_some_and(|c| c >= 3.0), "{in_inf:?}");
+    assert!(
+        sample(
+            text,
+            "compass_gait_http_request_duration_seconds_count",
+            &ok
+        )
+        .is_some()
+    );
+    let sum = sample(text, "compass_gait_http_request_duration_seconds_sum", &ok);
+    assert!(sum.is_some_and(|s| s > 0.0 && s.is_finite()), "{sum:?}");
+    // Routes are labelled by template: no raw path becomes a label.
+    assert!(!text.contains("8d3f"), "a raw path became a label");
+    let unmatched = [r#"route="unmatched""#, r#"status="404""#];
+    assert!(sample(text, "compass_gait_http_requests_total", &unmatched).is_some());
+}
+
+#[tokio::test]
+async fn solver_failures_are_counted_by_reason_in_single_answers_and_batches() {
+    let s = Server::start().await;
+    let reason = [r#"reason="takeoff_before_heel_strike""#];
+    let counter = |text: &str| sample(text, "compass_gait_solver_failures_total", &reason);
+    let before = counter(&s.get("/metrics").await.text).unwrap_or(0.0);
+
+    let nominal = json!({"human_speed_mps": 1.3});
+    let one = s
+        .post(
+            "/control",
+            &json!({"nominal": nominal, "measured_speed": 0.8}),
+        )
+        .await;
+    assert_eq!(one.problem(422)["reason"], "takeoff_before_heel_strike");
+    let batch = s
+        .post(
+            "/control",
+            &json!({"nominal": nominal, "measured_speeds": [0.8, 0.3, 0.8]}),
+        )
+        .await;
+    assert_eq!(
+        batch.ok()["results"][0]["problem"]["reason"],
+        "takeoff_before_heel_strike"
+    );
+
+    let after = counter(&s.get("/metrics").await.text).expect("no failure counter");
+    // Other tests share the process-wide registry, so at least, not exactly, three more.
+    assert!(after >= before + 3.0, "{before} -> {after}");
+}
+
+#[tokio::test]
+async fn cors_is_off_by_default() {
+    let s = Server::start().await;
+    let preflight = s
+        .client
+        .request(reqwest::Method::OPTIONS, format!("{}/gait", s.base))
+        .header("origin", "https://example.org")
+        .header("access-control-request-method", "POST")
+        .send()
+        .await
+        .expect("request");
+    assert!(
+        preflight
+            .headers()
+            .get("access-control-allow-origin")
+            .is_none()
+    );
+    let simple = s
+        .client
+        .get(format!("{}/healthz", s.base))
+        .header("origin", "https://example.org")
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(simple.status(), 200);
+    assert!(
+        simple
+            .headers()
+            .get("access-control-allow-origin")
+            .is_none()
+    );
+}
+
+#[tokio::test]
+async fn configured_cors_allows_exactly_the_listed_origins() {
+    let s = Server::with_args(&["--cors-origins", "https://a.example, https://b.example"]).await;
+    let preflight = |origin: &'static str| {
+        s.client
+            .request(reqwest::Method::OPTIONS, format!("{}/gait", s.base))
+            .header("origin", origin)
+            .header("access-control-request-method", "POST")
+            .header("access-control-request-headers", "content-type")
+            .send()
+    };
+    let allowed = preflight("https://b.example").await.expect("request");
+    assert_eq!(allowed.status(), 200);
+    assert_eq!(
+        allowed.headers()["access-control-allow-origin"],
+        "https://b.example"
+    );
+    let methods = allowed.headers()["access-control-allow-methods"]
+        .to_str()
+        .unwrap()
+        .to_owned();
+    assert!(methods.contains("POST"), "{methods}");
+    let refused = preflight("https://evil.example").await.expect("request");
+    assert!(
+        refused
+            .headers()
+            .get("access-control-allow-origin")
+            .is_none()
+    );
+
+    let any = Server::with_args(&["--cors-origins", "*"]).await;
+    let r = any
+        .client
+        .get(format!("{}/healthz", any.base))
+        .header("origin", "https://whoever.example")
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.headers()["access-control-allow-origin"], "*");
+}
+
+#[tokio::test]
+async fn an_array_is_no_substitute_for_an_object() {
+    let s = Server::start().await;
+    let cases = [
+        ("/capture", json!([0.5, null, null]), ""),
+        (
+            "/gait",
+            json!([null, null, 0.73, null, null, 0.41, null, null, null]),
+            "",
+        ),
+        (
+            "/control",
+            json!({"nominal": [null, null, 0.73, null, null, 0.41, null, null], "measured_speed": 0.3}),
+            "/nominal",
+        ),
+        (
+            "/reachability",
+            json!({"from_speed": 0.3, "to_speed": 0.5, "limits": [0.6, null, null, null]}),
+            "/limits",
+        ),
+    ];
+    for (path, body, pointer) in cases {
+        let a = s.post(path, &body).await;
+        let p = a.problem(422);
+        assert_eq!(p["errors"][0]["pointer"], pointer, "{path}: {}", a.text);
+        assert!(a.text.contains("expected a JSON object"), "{}", a.text);
+    }
+}
+
+/// Words that would betray the implementation: Rust type names, crates, source paths.
+const INTERNAL: [&str; 14] = [
+    "struct ",
+    "Request",
+    "GaitIn",
+    "LimitsIn",
+    "UnitsIn",
+    "serde",
+    "axum",
+    "hyper",
+    "tokio",
+    "src/",
+    ".rs",
+    "panicked",
+    "Error(",
+    "backtrace",
+];
+
+#[tokio::test]
+async fn no_error_body_names_anything_internal() {
+    let s = Server::with_args(&["--body-limit-bytes", "512"]).await;
+    let mut answers = Vec::new();
+    let bodies: [(&str, Value); 9] = [
+        ("/capture", json!([0.3])),
+        ("/capture", json!("x")),
+        ("/control", json!({"nominal": 3, "measured_speed": 0.3})),
+        (
+            "/control",
+            json!({"nominal": {"step_length": 0.7, "speed": 0.4}, "measured_speed": 0.3, "limits": [1]}),
+        ),
+        (
+            "/control",
+            json!({"nominal": {"step_length": 0.7, "speed": 0.4}, "measured_speed": 0.3, "strategy": {"a": 1}}),
+        ),
+        (
+            "/gait",
+            json!({"units": "metric", "speed": 0.4, "step_length": 0.7}),
+        ),
+        ("/gait", json!({"speed": 0.4, "step_length": 3.0})),
+        (
+            "/reachability",
+            json!({"from_speed": true, "to_speed": 0.5}),
+        ),
+        ("/capture", json!({"speed": 0.9})),
+    ];
+    for (path, body) in &bodies {
+        answers.push(s.post(path, body).await);
+    }
+    answers.push(
+        s.post_raw("/gait", "application/json", "{\"speed\": 0.4,")
+            .await,
+    );
+    answers.push(s.post_raw("/gait", "text/plain", "hello").await);
+    answers.push(
+        s.post_raw("/gait", "application/json", "x".repeat(4096))
+            .await,
+    );
+    answers.push(s.get("/gait").await);
+    answers.push(s.get("/%2e%2e/etc/passwd").await);
+    for a in &answers {
+        assert!(a.status.is_client_error(), "{}: {}", a.status, a.text);
+        assert_eq!(a.content_type(), "application/problem+json", "{}", a.text);
+        for word in INTERNAL {
+            assert!(!a.text.contains(word), "{word:?} in {}", a.text);
+        }
+    }
+}
