@@ -5,6 +5,7 @@ mod helpers;
 
 mod binary;
 mod control_http;
+mod fuzz;
 mod gait_http;
 mod hostile;
 mod observability;

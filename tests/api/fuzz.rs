@@ -1,0 +1,513 @@
+//! Fuzzing the decoders and, through them, the solver: arbitrary bytes, arbitrary JSON, and
+//! near-valid requests (the right keys, any numbers) sent to every endpoint through the real
+//! router (`compass_gait::app`, no socket). Whatever comes in: no panic, no 5xx, no NaN or
+//! infinity out (serde_json writes a NaN as `null`, so an unexpected `null` is one), every
+//! error a complete problem+json, and every success keeps the ground-force margins it claims.
+//!
+//! `PROPTEST_CASES` sets the cases per test (default 1000; each case is sent to every
+//! endpoint).
+
+use std::sync::OnceLock;
+
+use axum::Router;
+use axum::body::Body;
+use axum::http::{Request, StatusCode, header};
+use proptest::prelude::*;
+use proptest::test_runner::{Config as ProptestConfig, TestCaseError};
+use serde_json::{Map, Value, json};
+use tower::ServiceExt;
+
+const ENDPOINTS: [&str; 4] = ["/gait", "/control", "/reachability", "/capture"];
+
+/// Keys that may be `null` in a successful answer (documented as nullable).
+const NULLABLE: [&str; 2] = ["max_push_off", "choice"];
+
+fn config() -> ProptestConfig {
+    let cases = std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1000);
+    ProptestConfig {
+        cases,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    }
+}
+
+/// One runtime and one service for every case (as in production: one app, many requests).
+fn harness() -> &'static (tokio::runtime::Runtime, Router) {
+    static HARNESS: OnceLock<(tokio::runtime::Runtime, Router)> = OnceLock::new();
+    HARNESS.get_or_init(|| {
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(2)
+            .enable_all()
+            .build()
+            .expect("runtime");
+        let config = compass_gait::config::Config::from_args::<&str>(&[]).expect("config");
+        (runtime, compass_gait::app(config))
+    })
+}
+
+/// Sends `body` to `path` and checks the answer against every promise.
+fn post_and_check(path: &str, content_type: &str, body: Vec<u8>) -> Result<(), TestCaseError> {
+    let (runtime, app) = harness();
+    let request = Request::post(path)
+        .header(header::CONTENT_TYPE, content_type)
+        .body(Body::from(body.clone()))
+        .expect("request");
+    let (status, response_type, bytes) = runtime.block_on(async {
+        let response = tokio::time::timeout(
+            std::time::Duration::from_secs(10),
+            app.clone().oneshot(request),
+        )
+        .await
+        .expect("no answer within 10 s")
+        .expect("infallible");
+        let status = response.status();
+        let response_type = response
+            .headers()
+            .get(header::CONTENT_TYPE)
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_owned();
+        let bytes = axum::body::to_bytes(response.into_body(), usize::MAX)
+            .await
+            .expect("body");
+        (status, response_type, bytes)
+    });
+    let shown = || {
+        format!(
+            "{path} {} -> {status} {}",
+            String::from_utf8_lossy(&body),
+            String::from_utf8_lossy(&bytes)
+        )
+    };
+    prop_assert!(
+        [200, 400, 413, 415, 422].contains(&status.as_u16()),
+        "{}",
+        shown()
+    );
+    let answer: Value = serde_json::from_slice(&bytes)
+        .map_err(|e| TestCaseError::fail(format!("not JSON ({e}): {}", shown())))?;
+    if status == StatusCode::OK {
+        prop_assert_eq!(&response_type, "application/json", "{}", shown());
+        check_success(&answer, "").map_err(|e| TestCaseError::fail(format!("{e}: {}", shown())))?;
+    } else {
+        prop_assert_eq!(&response_type, "application/problem+json", "{}", shown());
+        prop_assert_eq!(&answer["status"], status.as_u16(), "{}", shown());
+        for key in ["type", "title", "detail"] {
+            prop_assert!(answer[key].is_string(), "no {key}: {}", shown());
+        }
+    }
+    Ok(())
+}
+
+/// No `null` but where documented (a NaN would serialize as one), and every step or gait that
+/// is an answer (not the failed attempt of a problem) has positive ground-force margins.
+fn check_success(v: &Value, at: &str) -> Result<(), String> {
+    match v {
+        Value::Object(o) => {
+            for (k, x) in o {
+                let here = format!("{at}/{k}");
+                match x {
+                    Value::Null if !NULLABLE.contains(&k.as_str()) => {
+                        return Err(format!("null at {here}"));
+                    }
+                    // A batch entry's problem carries the margins that failed.
+                    _ if k == "problem" => {}
+                    Value::Object(g) if k == "ground_force" => {
+                        for (margin, f) in g {
+                            if !f.as_f64().is_some_and(|f| f > 0.0 && f.is_finite()) {
+                                return Err(format!("margin {here}/{margin} = {f}"));
+                            }
+                        }
+                    }
+                    _ => check_success(x, &here)?,
+                }
+            }
+            Ok(())
+        }
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .try_for_each(|(i, x)| check_success(x, &format!("{at}/{i}"))),
+        Value::Number(n) if !n.as_f64().is_some_and(f64::is_finite) => Err(format!("{n} at {at}")),
+        _ => Ok(()),
+    }
+}
+
+// -------------------------------------------------------------------------------------------
+// Inputs
+
+/// Numbers where solvers break: zeros, subnormals, the domain edges, huge, negative.
+fn number() -> impl Strategy<Value = f64> + Clone {
+    prop_oneof![
+        4 => 0.0..1.2f64,
+        2 => -2.0..2.0f64,
+        2 => any::<f64>().prop_filter("JSON holds finite numbers only", |x| x.is_finite()),
+        2 => prop::sample::select(vec![
+            0.0,
+            -0.0,
+            5e-324,
+            f64::MIN_POSITIVE,
+            1e-300,
+            1e-12,
+            1e-9,
+            0.5,
+            1.0,
+            2.0,
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::PI,
+            0.841_068_670_567_930_3,
+            1e6,
+            1e6 + 1.0,
+            1e12,
+            1e300,
+            f64::MAX,
+            -1.0,
+            -f64::MAX,
+        ]),
+    ]
+}
+
+/// A mid-stance speed: mostly where walkers walk, sometimes any number.
+fn speed() -> impl Strategy<Value = Value> + Clone {
+    prop_oneof![3 => (0.0..1.2f64).prop_map(|x| json!(x)), 1 => json_number()]
+}
+
+fn json_number() -> impl Strategy<Value = Value> + Clone {
+    prop_oneof![
+        4 => number().prop_map(|x| json!(x)),
+        1 => any::<i64>().prop_map(|x| json!(x)),
+        1 => any::<u64>().prop_map(|x| json!(x)),
+    ]
+}
+
+/// Every key a request may have, and some it may not.
+const KEYS: [&str; 28] = [
+    "half_angle",
+    "interleg_angle",
+    "step_length",
+    "midstance_speed",
+    "push_off",
+    "speed",
+    "step_time",
+    "human_speed_mps",
+    "units",
+    "leg_length_m",
+    "gravity_mps2",
+    "mass_kg",
+    "nominal",
+    "measured_speed",
+    "measured_speeds",
+    "target_speed",
+    "strategy",
+    "objective",
+    "limits",
+    "max_push_off",
+    "min_half_angle",
+    "max_half_angle",
+    "min_ground_force",
+    "from_speed",
+    "to_speed",
+    "",
+    "sped",
+    "a/b~c",
+];
+
+/// Any JSON value, keys mostly from the API's own vocabulary.
+fn any_json() -> impl Strategy<Value = Value> {
+    let leaf = prop_oneof![
+        Just(Value::Null),
+        any::<bool>().prop_map(Value::Bool),
+        json_number(),
+        prop_oneof![
+            prop::sample::select(vec![
+                "switching",
+                "push_off",
+                "step_length",
+                "optimal",
+                "least_work",
+                "nearest_nominal"
+            ])
+            .prop_map(str::to_owned),
+            ".{0,12}",
+        ]
+        .prop_map(Value::String),
+    ];
+    leaf.prop_recursive(4, 48, 8, |inner| {
+        prop_oneof![
+            prop::collection::vec(inner.clone(), 0..8).prop_map(Value::Array),
+            prop::collection::vec(
+                (
+                    prop_oneof![
+                        prop::sample::select(KEYS.to_vec()).prop_map(str::to_owned),
+                        "[a-z_]{1,10}"
+                    ],
+                    inner
+                ),
+                0..8
+            )
+            .prop_map(|kv| Value::Object(kv.into_iter().collect())),
+        ]
+    })
+}
+
+/// An object with each of `keys` present (with a value from `value`) or not.
+fn object_of(
+    keys: &'static [&'static str],
+    value: impl Strategy<Value = Value> + Clone + 'static,
+) -> impl Strategy<Value = Value> {
+    prop::collection::vec(prop::option::weighted(0.4, value), keys.len()).prop_map(move |vs| {
+        let map: Map<String, Value> = keys
+            .iter()
+            .zip(vs)
+            .filter_map(|(k, v)| v.map(|v| ((*k).to_owned(), v)))
+            .collect();
+        Value::Object(map)
+    })
+}
+
+const GAIT_KEYS: [&str; 8] = [
+    "half_angle",
+    "interleg_angle",
+    "step_length",
+    "midstance_speed",
+    "push_off",
+    "speed",
+    "step_time",
+    "human_speed_mps",
+];
+const UNIT_KEYS: [&str; 3] = ["leg_length_m", "gravity_mps2", "mass_kg"];
+const LIMIT_KEYS: [&str; 4] = [
+    "max_push_off",
+    "min_half_angle",
+    "max_half_angle",
+    "min_ground_force",
+];
+
+/// A gait object: often one that exists, else any mix of its keys.
+fn gait() -> impl Strategy<Value = Value> {
+    prop_oneof![
+        1 => Just(json!({"step_length": 0.73, "speed": 0.41})),
+        1 => (0.05..2.5f64).prop_map(|v| json!({"human_speed_mps": v})),
+        1 => (0.05..0.8f64, 0.05..0.9f64).prop_map(|(t, w)| json!({"half_angle": t, "midstance_speed": w})),
+        3 => two_quantities(),
+        2 => object_of(&GAIT_KEYS, json_number()),
+    ]
+}
+
+/// Two of the seven gait quantities (the form most gaits are named by), any values.
+fn two_quantities() -> impl Strategy<Value = Value> {
+    (
+        prop::sample::subsequence(GAIT_KEYS[..7].to_vec(), 2),
+        0.0..1.5f64,
+        number(),
+        any::<bool>(),
+    )
+        .prop_map(|(keys, a, b, plausible)| {
+            // Mostly plausible values (the solver's interior), sometimes any number.
+            let b = if plausible { a.mul_add(0.7, 0.1) } else { b };
+            json!({keys[0]: a, keys[1]: b})
+        })
+}
+
+fn maybe(v: impl Strategy<Value = Value>) -> impl Strategy<Value = Option<Value>> {
+    prop::option::weighted(0.5, v)
+}
+
+/// Sets the keys that are `Some`.
+fn with(mut base: Value, extra: Vec<(&str, Option<Value>)>) -> Value {
+    if let Value::Object(o) = &mut base {
+        for (k, v) in extra {
+            if let Some(v) = v {
+                o.insert(k.to_owned(), v);
+            }
+        }
+    }
+    base
+}
+
+fn units() -> impl Strategy<Value = Option<Value>> {
+    maybe(object_of(&UNIT_KEYS, json_number()))
+}
+
+fn limits() -> impl Strategy<Value = Option<Value>> {
+    maybe(object_of(&LIMIT_KEYS, json_number()))
+}
+
+/// A request for `path` with the right keys and any numbers.
+fn near_valid(path: &'static str) -> BoxedStrategy<Value> {
+    match path {
+        "/gait" => (gait(), units())
+            .prop_map(|(g, u)| with(g, vec![("units", u)]))
+            .boxed(),
+        "/control" => (
+            prop_oneof![
+                3 => prop::sample::select(vec![
+                    json!({"step_length": 0.73, "speed": 0.41}),
+                    json!({"human_speed_mps": 1.3}),
+                    json!({"half_angle": 0.3, "midstance_speed": 0.3}),
+                ]),
+                1 => gait(),
+            ],
+            prop_oneof![
+                speed().prop_map(|w| ("measured_speed", w)),
+                prop::collection::vec(speed(), 0..12)
+                    .prop_map(|ws| ("measured_speeds", Value::Array(ws))),
+            ],
+            maybe(json_number()),
+            maybe(
+                prop::sample::select(vec![
+                    "switching",
+                    "push_off",
+                    "step_length",
+                    "optimal",
+                    "magic",
+                ])
+                .prop_map(|s| json!(s)),
+            ),
+            maybe(
+                prop::sample::select(vec!["least_work", "nearest_nominal"]).prop_map(|s| json!(s)),
+            ),
+            limits(),
+            units(),
+        )
+            .prop_map(
+                |(nominal, (key, measured), target, strategy, objective, limits, units)| {
+                    with(
+                        json!({"nominal": nominal}),
+                        vec![
+                            (key, Some(measured)),
+                            ("target_speed", target),
+                            ("strategy", strategy),
+                            ("objective", objective),
+                            ("limits", limits),
+                            ("units", units),
+                        ],
+                    )
+                },
+            )
+            .boxed(),
+        "/reachability" => (speed(), speed(), limits(), units())
+            .prop_map(|(a, b, l, u)| {
+                with(
+                    json!({"from_speed": a, "to_speed": b}),
+                    vec![("limits", l), ("units", u)],
+                )
+            })
+            .boxed(),
+        _ => (speed(), limits(), units())
+            .prop_map(|(w, l, u)| with(json!({"speed": w}), vec![("limits", l), ("units", u)]))
+            .boxed(),
+    }
+}
+
+// -------------------------------------------------------------------------------------------
+// The fuzz tests
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn arbitrary_bytes_are_answered_with_a_problem_never_a_5xx(
+        body in prop_oneof![
+            prop::collection::vec(any::<u8>(), 0..256),
+            // Bytes that start like JSON get further into the decoder.
+            prop::collection::vec(prop::sample::select(b"{}[]\",:0123456789.eE+-truefalsnul \\u".to_vec()), 0..128)
+                .prop_map(|mut v| { v.insert(0, b'{'); v }),
+        ],
+    ) {
+        for path in ENDPOINTS {
+            post_and_check(path, "application/json", body.clone())?;
+        }
+    }
+
+    #[test]
+    fn arbitrary_json_is_answered_with_a_problem_or_a_sound_answer(value in any_json()) {
+        let body = serde_json::to_vec(&value).expect("serialize");
+        for path in ENDPOINTS {
+            post_and_check(path, "application/json", body.clone())?;
+        }
+    }
+
+    #[test]
+    fn near_valid_requests_reach_the_solver_and_get_sound_answers(
+        gait in near_valid("/gait"),
+        control in near_valid("/control"),
+        reach in near_valid("/reachability"),
+        capture in near_valid("/capture"),
+    ) {
+        for (path, body) in [("/gait", gait), ("/control", control), ("/reachability", reach), ("/capture", capture)] {
+            post_and_check(path, "application/json", serde_json::to_vec(&body).expect("serialize"))?;
+        }
+    }
+
+    #[test]
+    fn any_content_type_is_answered_without_a_5xx(
+        content_type in prop_oneof![
+            Just("application/json; charset=utf-8".to_owned()),
+            Just("application/problem+json".to_owned()),
+            Just("APPLICATION/JSON".to_owned()),
+            "[ -~]{0,40}",
+        ],
+    ) {
+        for path in ENDPOINTS {
+            post_and_check(path, &content_type, br#"{"speed": 0.5}"#.to_vec())?;
+        }
+    }
+}
+
+#[test]
+fn the_fuzzer_itself_flags_a_nan_written_as_null() {
+    // `check_success` must be able to fail: a NaN that serde_json wrote as null.
+    let answer = json!({"half_angle": null, "ground_force": {"midstance": 0.5}});
+    assert!(check_success(&answer, "").is_err());
+    let answer = json!({"ground_force": {"midstance": -0.1}});
+    assert!(check_success(&answer, "").is_err());
+    let answer =
+        json!({"results": [{"problem": {"ground_force": {"midstance": -0.1}}}], "choice": null});
+    assert!(check_success(&answer, "").is_ok());
+}
+
+#[test]
+fn near_valid_requests_often_get_past_validation_to_the_solver() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let (runtime, app) = harness();
+    let mut runner = TestRunner::deterministic();
+    for path in ENDPOINTS {
+        let strategy = near_valid(path);
+        let (mut solved, mut physical) = (0, 0);
+        for _ in 0..300 {
+            let body = strategy.new_tree(&mut runner).expect("tree").current();
+            let request = Request::post(path)
+                .header(header::CONTENT_TYPE, "application/json")
+                .body(Body::from(serde_json::to_vec(&body).expect("serialize")))
+                .expect("request");
+            let response = runtime
+                .block_on(app.clone().oneshot(request))
+                .expect("infallible");
+            let status = response.status();
+            let bytes = runtime
+                .block_on(axum::body::to_bytes(response.into_body(), usize::MAX))
+                .expect("body");
+            let answer: Value = serde_json::from_slice(&bytes).unwrap_or(Value::Null);
+            if status == StatusCode::OK {
+                solved += 1;
+            }
+            // A physical failure: a 422 problem, or an unreachable pair (a 200 answer).
+            if answer["reason"].is_string() {
+                physical += 1;
+            }
+        }
+        eprintln!(
+            "{path}: of 300 near-valid requests, {solved} answered, {physical} without a physical answer"
+        );
+        assert!(solved >= 30, "{path}: only {solved} of 300 got an answer");
+        assert!(
+            physical >= 3,
+            "{path}: only {physical} of 300 reached a physical failure"
+        );
+    }
+}
