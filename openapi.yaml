@@ -175,11 +175,11 @@ paths:
       operationId: openapi_yaml
       responses:
         '200':
-          description: OpenAPI 3.1 document
+          description: OpenAPI 3.1 document (a YAML mapping)
           content:
             application/yaml:
               schema:
-                type: string
+                type: object
   /reachability:
     post:
       tags:
@@ -397,57 +397,72 @@ components:
         description: For `measured_speeds`.
       description: 'A `POST /control` answer: one step, or a batch.'
     ControlRequest:
-      type: object
-      description: '`POST /control` body: exactly one of `measured_speed` and `measured_speeds`.'
-      required:
-      - nominal
-      properties:
-        limits:
-          oneOf:
-          - $ref: '#/components/schemas/LimitsIn'
-            description: Actuator and safety limits, for every strategy.
-          - type: 'null'
-        measured_speed:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: wᵢ, the mid-stance speed measured now.
-          example: 0.3
-          maximum: 1000000
-          exclusiveMinimum: 0
-        measured_speeds:
-          type:
-          - array
-          - 'null'
-          items:
-            type: number
+      allOf:
+      - type: object
+        description: '`POST /control` body: exactly one of `measured_speed` and `measured_speeds`.'
+        required:
+        - nominal
+        properties:
+          limits:
+            oneOf:
+            - $ref: '#/components/schemas/LimitsIn'
+              description: Actuator and safety limits, for every strategy.
+            - type: 'null'
+          measured_speed:
+            type:
+            - number
+            - 'null'
             format: double
-          description: 'A batch of measured speeds: one answer or one problem each, in order.'
-          maxItems: 1024
-        nominal:
-          $ref: '#/components/schemas/GaitIn'
-          description: The nominal gait the controller works around (its w₀ is the default target).
-        objective:
-          $ref: '#/components/schemas/ObjectiveIn'
-          description: 'For `optimal`: what to minimise (default `nearest_nominal`).'
-        strategy:
-          $ref: '#/components/schemas/StrategyIn'
-          description: The controller (default `switching`).
-        target_speed:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: 'w*, the speed to reach at the next mid-stance (default: the nominal w₀).'
-          maximum: 1000000
-          exclusiveMinimum: 0
-        units:
-          oneOf:
-          - $ref: '#/components/schemas/UnitsIn'
-            description: Units for the nominal `human_speed_mps` and the `si` objects.
-          - type: 'null'
-      additionalProperties: false
+            description: wᵢ, the mid-stance speed measured now.
+            example: 0.3
+            maximum: 1000000
+            exclusiveMinimum: 0
+          measured_speeds:
+            type:
+            - array
+            - 'null'
+            items:
+              type: number
+              format: double
+            description: 'A batch of measured speeds: one answer or one problem each, in order.'
+            maxItems: 1024
+            minItems: 1
+          nominal:
+            $ref: '#/components/schemas/GaitIn'
+            description: The nominal gait the controller works around (its w₀ is the default target).
+          objective:
+            $ref: '#/components/schemas/ObjectiveIn'
+            description: 'For `optimal`: what to minimise (default `nearest_nominal`).'
+          strategy:
+            $ref: '#/components/schemas/StrategyIn'
+            description: The controller (default `switching`).
+          target_speed:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: 'w*, the speed to reach at the next mid-stance (default: the nominal w₀).'
+            maximum: 1000000
+            exclusiveMinimum: 0
+          units:
+            oneOf:
+            - $ref: '#/components/schemas/UnitsIn'
+              description: Units for the nominal `human_speed_mps` and the `si` objects.
+            - type: 'null'
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          required:
+          - measured_speed
+          properties:
+            measured_speed:
+              type: number
+        - type: object
+          required:
+          - measured_speeds
+          properties:
+            measured_speeds:
+              type: array
     EnergyOut:
       type: object
       description: The energy books of a step, per M g ℓ.
@@ -484,79 +499,299 @@ components:
           type: string
           description: JSON pointer (RFC 6901) to the offending value; `""` for the whole body.
     GaitIn:
-      type: object
-      description: |-
-        A steady gait, named by exactly two independent quantities: at most one of
-        `half_angle`, `interleg_angle`, `step_length`, and any of `midstance_speed`, `push_off`,
-        `speed`, `step_time`. Or `human_speed_mps` alone.
-      properties:
-        half_angle:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: θ₀, half the inter-leg angle at heel-strike, rad.
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-        human_speed_mps:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
-          maximum: 1000000
-          exclusiveMinimum: 0
-        interleg_angle:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: 2θ₀, the inter-leg angle at heel-strike, rad.
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-        midstance_speed:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: w₀, the stance-leg angular speed at mid-stance.
-          maximum: 1000000
-          exclusiveMinimum: 0
-        push_off:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: P₀, the push-off impulse.
-          maximum: 1000000
-          exclusiveMinimum: 0
-        speed:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: V₀ = D₀/T₀, the average forward speed.
-          example: 0.41
-          maximum: 1000000
-          exclusiveMinimum: 0
-        step_length:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: D₀ = 2 sin θ₀, the step length (leg lengths).
-          example: 0.73
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-        step_time:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: T₀, the step time.
-          maximum: 1000000
-          exclusiveMinimum: 0
-      additionalProperties: false
+      allOf:
+      - type: object
+        description: |-
+          A steady gait, named by exactly two independent quantities: at most one of
+          `half_angle`, `interleg_angle`, `step_length`, and any of `midstance_speed`, `push_off`,
+          `speed`, `step_time`. Or `human_speed_mps` alone.
+        properties:
+          half_angle:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: θ₀, half the inter-leg angle at heel-strike, rad.
+            exclusiveMaximum: 1.5707963267948966
+            exclusiveMinimum: 0
+          human_speed_mps:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+            maximum: 1000000
+            exclusiveMinimum: 0
+          interleg_angle:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: 2θ₀, the inter-leg angle at heel-strike, rad.
+            exclusiveMaximum: 3.141592653589793
+            exclusiveMinimum: 0
+          midstance_speed:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: w₀, the stance-leg angular speed at mid-stance.
+            maximum: 1000000
+            exclusiveMinimum: 0
+          push_off:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: P₀, the push-off impulse.
+            maximum: 1000000
+            exclusiveMinimum: 0
+          speed:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: V₀ = D₀/T₀, the average forward speed.
+            example: 0.41
+            maximum: 1000000
+            exclusiveMinimum: 0
+          step_length:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: D₀ = 2 sin θ₀, the step length (leg lengths).
+            example: 0.73
+            exclusiveMaximum: 2
+            exclusiveMinimum: 0
+          step_time:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: T₀, the step time.
+            maximum: 1000000
+            exclusiveMinimum: 0
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          required:
+          - human_speed_mps
+          properties:
+            half_angle:
+              type: 'null'
+            human_speed_mps:
+              type: number
+            interleg_angle:
+              type: 'null'
+            midstance_speed:
+              type: 'null'
+            push_off:
+              type: 'null'
+            speed:
+              type: 'null'
+            step_length:
+              type: 'null'
+            step_time:
+              type: 'null'
+        - type: object
+          required:
+          - half_angle
+          - midstance_speed
+          properties:
+            half_angle:
+              type: number
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+        - type: object
+          required:
+          - half_angle
+          - push_off
+          properties:
+            half_angle:
+              type: number
+            human_speed_mps:
+              type: 'null'
+            push_off:
+              type: number
+        - type: object
+          required:
+          - half_angle
+          - speed
+          properties:
+            half_angle:
+              type: number
+            human_speed_mps:
+              type: 'null'
+            speed:
+              type: number
+        - type: object
+          required:
+          - half_angle
+          - step_time
+          properties:
+            half_angle:
+              type: number
+            human_speed_mps:
+              type: 'null'
+            step_time:
+              type: number
+        - type: object
+          required:
+          - interleg_angle
+          - midstance_speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            interleg_angle:
+              type: number
+            midstance_speed:
+              type: number
+        - type: object
+          required:
+          - interleg_angle
+          - push_off
+          properties:
+            human_speed_mps:
+              type: 'null'
+            interleg_angle:
+              type: number
+            push_off:
+              type: number
+        - type: object
+          required:
+          - interleg_angle
+          - speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            interleg_angle:
+              type: number
+            speed:
+              type: number
+        - type: object
+          required:
+          - interleg_angle
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            interleg_angle:
+              type: number
+            step_time:
+              type: number
+        - type: object
+          required:
+          - step_length
+          - midstance_speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+            step_length:
+              type: number
+        - type: object
+          required:
+          - step_length
+          - push_off
+          properties:
+            human_speed_mps:
+              type: 'null'
+            push_off:
+              type: number
+            step_length:
+              type: number
+        - type: object
+          required:
+          - step_length
+          - speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            speed:
+              type: number
+            step_length:
+              type: number
+        - type: object
+          required:
+          - step_length
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            step_length:
+              type: number
+            step_time:
+              type: number
+        - type: object
+          required:
+          - midstance_speed
+          - push_off
+          properties:
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+            push_off:
+              type: number
+        - type: object
+          required:
+          - midstance_speed
+          - speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+            speed:
+              type: number
+        - type: object
+          required:
+          - midstance_speed
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+            step_time:
+              type: number
+        - type: object
+          required:
+          - push_off
+          - speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            push_off:
+              type: number
+            speed:
+              type: number
+        - type: object
+          required:
+          - push_off
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            push_off:
+              type: number
+            step_time:
+              type: number
+        - type: object
+          required:
+          - speed
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            speed:
+              type: number
+            step_time:
+              type: number
     GaitOut:
       type: object
       description: 'A steady gait: all its quantities, energy and margins.'
@@ -611,81 +846,301 @@ components:
           format: double
           description: T₀ = 2 T½(w₀, θ₀).
     GaitRequest:
-      type: object
-      description: A steady gait (as `GaitIn`), with optional units.
-      properties:
-        half_angle:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: θ₀, half the inter-leg angle at heel-strike, rad.
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-        human_speed_mps:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
-          maximum: 1000000
-          exclusiveMinimum: 0
-        interleg_angle:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: 2θ₀, the inter-leg angle at heel-strike, rad.
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-        midstance_speed:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: w₀, the stance-leg angular speed at mid-stance.
-          maximum: 1000000
-          exclusiveMinimum: 0
-        push_off:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: P₀, the push-off impulse.
-          maximum: 1000000
-          exclusiveMinimum: 0
-        speed:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: V₀ = D₀/T₀, the average forward speed.
-          example: 0.41
-          maximum: 1000000
-          exclusiveMinimum: 0
-        step_length:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: D₀ = 2 sin θ₀, the step length (leg lengths).
-          example: 0.73
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-        step_time:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: T₀, the step time.
-          maximum: 1000000
-          exclusiveMinimum: 0
-        units:
-          oneOf:
-          - $ref: '#/components/schemas/UnitsIn'
-            description: Units for `human_speed_mps` and for the `si` object of the answer.
-          - type: 'null'
-      additionalProperties: false
+      allOf:
+      - type: object
+        description: A steady gait (as `GaitIn`), with optional units.
+        properties:
+          half_angle:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: θ₀, half the inter-leg angle at heel-strike, rad.
+            exclusiveMaximum: 1.5707963267948966
+            exclusiveMinimum: 0
+          human_speed_mps:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+            maximum: 1000000
+            exclusiveMinimum: 0
+          interleg_angle:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: 2θ₀, the inter-leg angle at heel-strike, rad.
+            exclusiveMaximum: 3.141592653589793
+            exclusiveMinimum: 0
+          midstance_speed:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: w₀, the stance-leg angular speed at mid-stance.
+            maximum: 1000000
+            exclusiveMinimum: 0
+          push_off:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: P₀, the push-off impulse.
+            maximum: 1000000
+            exclusiveMinimum: 0
+          speed:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: V₀ = D₀/T₀, the average forward speed.
+            example: 0.41
+            maximum: 1000000
+            exclusiveMinimum: 0
+          step_length:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: D₀ = 2 sin θ₀, the step length (leg lengths).
+            example: 0.73
+            exclusiveMaximum: 2
+            exclusiveMinimum: 0
+          step_time:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: T₀, the step time.
+            maximum: 1000000
+            exclusiveMinimum: 0
+          units:
+            oneOf:
+            - $ref: '#/components/schemas/UnitsIn'
+              description: Units for `human_speed_mps` and for the `si` object of the answer.
+            - type: 'null'
+        additionalProperties: false
+      - oneOf:
+        - type: object
+          required:
+          - human_speed_mps
+          properties:
+            half_angle:
+              type: 'null'
+            human_speed_mps:
+              type: number
+            interleg_angle:
+              type: 'null'
+            midstance_speed:
+              type: 'null'
+            push_off:
+              type: 'null'
+            speed:
+              type: 'null'
+            step_length:
+              type: 'null'
+            step_time:
+              type: 'null'
+        - type: object
+          required:
+          - half_angle
+          - midstance_speed
+          properties:
+            half_angle:
+              type: number
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+        - type: object
+          required:
+          - half_angle
+          - push_off
+          properties:
+            half_angle:
+              type: number
+            human_speed_mps:
+              type: 'null'
+            push_off:
+              type: number
+        - type: object
+          required:
+          - half_angle
+          - speed
+          properties:
+            half_angle:
+              type: number
+            human_speed_mps:
+              type: 'null'
+            speed:
+              type: number
+        - type: object
+          required:
+          - half_angle
+          - step_time
+          properties:
+            half_angle:
+              type: number
+            human_speed_mps:
+              type: 'null'
+            step_time:
+              type: number
+        - type: object
+          required:
+          - interleg_angle
+          - midstance_speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            interleg_angle:
+              type: number
+            midstance_speed:
+              type: number
+        - type: object
+          required:
+          - interleg_angle
+          - push_off
+          properties:
+            human_speed_mps:
+              type: 'null'
+            interleg_angle:
+              type: number
+            push_off:
+              type: number
+        - type: object
+          required:
+          - interleg_angle
+          - speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            interleg_angle:
+              type: number
+            speed:
+              type: number
+        - type: object
+          required:
+          - interleg_angle
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            interleg_angle:
+              type: number
+            step_time:
+              type: number
+        - type: object
+          required:
+          - step_length
+          - midstance_speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+            step_length:
+              type: number
+        - type: object
+          required:
+          - step_length
+          - push_off
+          properties:
+            human_speed_mps:
+              type: 'null'
+            push_off:
+              type: number
+            step_length:
+              type: number
+        - type: object
+          required:
+          - step_length
+          - speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            speed:
+              type: number
+            step_length:
+              type: number
+        - type: object
+          required:
+          - step_length
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            step_length:
+              type: number
+            step_time:
+              type: number
+        - type: object
+          required:
+          - midstance_speed
+          - push_off
+          properties:
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+            push_off:
+              type: number
+        - type: object
+          required:
+          - midstance_speed
+          - speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+            speed:
+              type: number
+        - type: object
+          required:
+          - midstance_speed
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            midstance_speed:
+              type: number
+            step_time:
+              type: number
+        - type: object
+          required:
+          - push_off
+          - speed
+          properties:
+            human_speed_mps:
+              type: 'null'
+            push_off:
+              type: number
+            speed:
+              type: number
+        - type: object
+          required:
+          - push_off
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            push_off:
+              type: number
+            step_time:
+              type: number
+        - type: object
+          required:
+          - speed
+          - step_time
+          properties:
+            human_speed_mps:
+              type: 'null'
+            speed:
+              type: number
+            step_time:
+              type: number
     GaitSi:
       type: object
       description: A steady gait in SI units.

@@ -67,7 +67,7 @@ pub struct ControlRequest {
     #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.3)]
     pub measured_speed: Option<f64>,
     /// A batch of measured speeds: one answer or one problem each, in order.
-    #[schema(max_items = 1024)]
+    #[schema(min_items = 1, max_items = 1024)]
     pub measured_speeds: Option<Vec<f64>>,
     /// w*, the speed to reach at the next mid-stance (default: the nominal w₀).
     #[schema(exclusive_minimum = 0.0, maximum = 1e6)]

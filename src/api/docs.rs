@@ -5,6 +5,9 @@ use utoipa::{OpenApi, ToResponse};
 
 use super::error::Problem;
 
+mod rules;
+use rules::CrossFieldRules;
+
 /// The committed `openapi.yaml`, served as `GET /openapi.yaml`; a test keeps it equal to
 /// [`openapi`]'s output.
 pub const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
@@ -60,6 +63,7 @@ pub struct Overloaded(pub Problem);
         super::health::metrics,
         super::health::openapi_yaml,
     ),
+    modifiers(&CrossFieldRules),
     components(responses(BadRequest, PayloadTooLarge, UnsupportedMediaType, Unprocessable, NotAcceptable, Overloaded)),
     tags(
         (name = "gaits", description = "Steady (periodic) gaits"),

@@ -71,7 +71,7 @@ pub async fn metrics(State(state): State<AppState>) -> impl IntoResponse {
 
 /// The OpenAPI document, byte for byte the repository's `openapi.yaml`.
 #[utoipa::path(get, path = "/openapi.yaml", tag = "operations", responses(
-    (status = 200, description = "OpenAPI 3.1 document", body = String, content_type = "application/yaml"),
+    (status = 200, description = "OpenAPI 3.1 document (a YAML mapping)", body = Object, content_type = "application/yaml"),
 ))]
 pub async fn openapi_yaml() -> impl IntoResponse {
     (

@@ -305,6 +305,14 @@ fn assemble(theta: f64, w: f64, push_off: Option<f64>) -> Result<SteadyGait, Gai
     };
     let step_length = 2.0 * theta.sin();
     let step_time = 2.0 * half;
+    let speed = step_length / step_time;
+    // A root search driven by an extreme input (a step time of 5e-324, say) can land on
+    // θ₀ = 0: a step of no length in no time, whose speed and cost would be 0/0.
+    if !(step_length > 0.0 && step_time > 0.0 && speed.is_finite()) {
+        return Err(GaitError::no_solution(format!(
+            "no steady gait here: the step would have length {step_length:e} and last {step_time:e}"
+        )));
+    }
     Ok(SteadyGait {
         half_angle: theta,
         midstance_speed: w,
@@ -312,7 +320,7 @@ fn assemble(theta: f64, w: f64, push_off: Option<f64>) -> Result<SteadyGait, Gai
         heel_strike_speed: v,
         step_length,
         step_time,
-        speed: step_length / step_time,
+        speed,
         energy: Energy::of(p, v, v, step_length),
         ground_force,
     })

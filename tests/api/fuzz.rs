@@ -511,3 +511,21 @@ fn near_valid_requests_often_get_past_validation_to_the_solver() {
         );
     }
 }
+
+/// Inputs the fuzzer found, kept as regressions.
+#[test]
+fn the_inputs_the_fuzzer_found_stay_fixed() {
+    // A vanishing step time drove θ₀ to 0: speed 0/0, serialized as null.
+    for body in [
+        json!({"midstance_speed": 0.3380780433808561, "step_time": 5e-324}),
+        json!({"push_off": 0.2, "step_time": 5e-324}),
+        json!({"speed": 0.4, "step_time": 5e-324}),
+    ] {
+        post_and_check(
+            "/gait",
+            "application/json",
+            serde_json::to_vec(&body).unwrap(),
+        )
+        .unwrap_or_else(|e| panic!("{body}: {e}"));
+    }
+}
