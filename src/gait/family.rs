@@ -246,6 +246,11 @@ impl Family {
             }
             let (ps, pe) = (snap(self.p(s), top), snap(self.p(e), top));
             let (min_p, max_p) = if ps <= pe { (ps, pe) } else { (pe, ps) };
+            // Squeezed against θ = 0 (a max_half_angle of 5e-324, say), P(θ) overflows at
+            // both ends: no finite push-off works there.
+            if !min_p.is_finite() {
+                continue;
+            }
             let interval = HalfAngleInterval {
                 min_half_angle: s,
                 max_half_angle: e,

@@ -528,4 +528,13 @@ fn the_inputs_the_fuzzer_found_stay_fixed() {
         )
         .unwrap_or_else(|e| panic!("{body}: {e}"));
     }
+    // A half-angle limit of 5e-324 left an interval whose least push-off overflowed.
+    let body =
+        json!({"from_speed": 0.0205, "to_speed": 0.678, "limits": {"max_half_angle": 5e-324}});
+    post_and_check(
+        "/reachability",
+        "application/json",
+        serde_json::to_vec(&body).unwrap(),
+    )
+    .unwrap_or_else(|e| panic!("{body}: {e}"));
 }
