@@ -275,3 +275,39 @@ fn text_logs_are_the_default_and_are_not_json() {
     assert!(first.contains("listening"), "{first}");
     assert!(serde_json::from_str::<Value>(&first).is_err(), "{first}");
 }
+
+#[test]
+fn every_setting_of_the_binary_is_in_the_readme_with_its_variable_and_default() {
+    use clap::CommandFactory;
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
+        .expect("README.md");
+    let cli = compass_gait::config::Cli::command();
+    let mut checked = 0;
+    for sub in ["serve", "healthcheck"] {
+        let command = cli.find_subcommand(sub).expect("subcommand");
+        for arg in command.get_arguments() {
+            let (Some(long), Some(env)) = (arg.get_long(), arg.get_env()) else {
+                continue;
+            };
+            let row = format!("| `--{long}` | `{}` |", env.to_string_lossy());
+            let line = readme
+                .lines()
+                .find(|l| l.starts_with(&row))
+                .unwrap_or_else(|| panic!("README's configuration tables lack {row}"));
+            let default: Vec<String> = arg
+                .get_default_values()
+                .iter()
+                .map(|v| v.to_string_lossy().into_owned())
+                .collect();
+            let default = default.join(",");
+            if !default.is_empty() {
+                assert!(
+                    line.contains(&format!("| `{default}`")),
+                    "README gives another default than `{default}`: {line}"
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 12, "only {checked} settings found");
+}
