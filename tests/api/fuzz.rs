@@ -538,3 +538,33 @@ fn the_inputs_the_fuzzer_found_stay_fixed() {
     )
     .unwrap_or_else(|e| panic!("{body}: {e}"));
 }
+
+/// Found by schemathesis: serde_json's fast float parsing read 1000000000000.0001 as 1e12
+/// (one ulp off), so a value over the documented maximum passed. Numbers are now read as the
+/// nearest double (`float_roundtrip`).
+#[test]
+fn numbers_are_read_as_the_nearest_double_so_bounds_hold_exactly() {
+    let (runtime, app) = harness();
+    let send = |body: Value| {
+        let request = Request::post("/capture")
+            .header(header::CONTENT_TYPE, "application/json")
+            .body(Body::from(serde_json::to_vec(&body).expect("serialize")))
+            .expect("request");
+        runtime
+            .block_on(app.clone().oneshot(request))
+            .expect("infallible")
+            .status()
+    };
+    let over = 1e12_f64.next_up();
+    assert_eq!(over.to_string(), "1000000000000.0001");
+    assert_eq!(
+        send(json!({"speed": 0.5, "units": {"leg_length_m": over}})),
+        StatusCode::UNPROCESSABLE_ENTITY
+    );
+    assert_eq!(
+        send(json!({"speed": 0.5, "units": {"leg_length_m": 1e12}})),
+        StatusCode::OK
+    );
+    let parsed: f64 = compass_gait::api::json::parse(b"0.30000000000000004").expect("parse");
+    assert_eq!(parsed, 0.1 + 0.2);
+}
