@@ -11,15 +11,11 @@ use std::time::{Duration, Instant};
 use std::sync::Arc;
 
 use axum::Router;
-use axum::error_handling::HandleErrorLayer;
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::{HeaderName, HeaderValue, Method, Uri, header};
 use axum::middleware::{Next, from_fn, from_fn_with_state};
 use axum::response::{IntoResponse, Response};
-use tokio::sync::Semaphore;
-use tower::limit::GlobalConcurrencyLimitLayer;
-use tower::load_shed::LoadShedLayer;
-use tower::{BoxError, ServiceBuilder};
+use tokio::sync::{OwnedSemaphorePermit, Semaphore};
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::request_id::{
@@ -91,20 +87,40 @@ pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
     router
 }
 
-/// Puts `routes` behind one global concurrency limit (shared by every clone of the service,
-/// unlike `ConcurrencyLimitLayer` under `Router::layer`: axum issue 2582), shedding what is
-/// over it with 503 problem+json and `Retry-After`.
+/// Puts `routes` behind one global concurrency limit (one semaphore shared by every clone of
+/// the service, unlike `ConcurrencyLimitLayer` under `Router::layer`: axum issue 2582). A
+/// request over the limit is not queued: it is shed at once with 503 problem+json and
+/// `Retry-After`.
+///
+/// The permit is held for as long as the request's work runs, not only as long as the request:
+/// [`super::blocking`] takes a share of it into the blocking task, so work that goes on after
+/// its client gave up (a disconnect, the request timeout) still counts against the limit, and
+/// hostile clients cannot pile up computations by hanging up.
 pub fn shed_load(routes: Router<AppState>, config: &Config) -> Router<AppState> {
-    let retry_after = config.retry_after_s;
-    let semaphore = Arc::new(Semaphore::new(config.heavy_concurrency()));
-    routes.layer(
-        ServiceBuilder::new()
-            .layer(HandleErrorLayer::new(move |_: BoxError| async move {
-                ApiError::Overloaded(retry_after)
-            }))
-            .layer(LoadShedLayer::new())
-            .layer(GlobalConcurrencyLimitLayer::with_semaphore(semaphore)),
-    )
+    let limit = HeavyLimit {
+        semaphore: Arc::new(Semaphore::new(config.heavy_concurrency())),
+        retry_after_s: config.retry_after_s,
+    };
+    routes.layer(from_fn_with_state(limit, limit_heavy))
+}
+
+/// The heavy group's semaphore and what to tell a shed client.
+#[derive(Clone)]
+struct HeavyLimit {
+    semaphore: Arc<Semaphore>,
+    retry_after_s: u64,
+}
+
+tokio::task_local! {
+    /// The heavy-group permit of the request being handled, for [`super::blocking`].
+    pub(super) static HEAVY_PERMIT: Arc<OwnedSemaphorePermit>;
+}
+
+async fn limit_heavy(State(limit): State<HeavyLimit>, req: Request, next: Next) -> Response {
+    let Ok(permit) = limit.semaphore.try_acquire_owned() else {
+        return ApiError::Overloaded(limit.retry_after_s).into_response();
+    };
+    HEAVY_PERMIT.scope(Arc::new(permit), next.run(req)).await
 }
 
 async fn not_found(uri: Uri) -> ApiError {

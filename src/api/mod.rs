@@ -60,6 +60,13 @@ fn heavy_routes() -> Router<AppState> {
 pub async fn blocking<T: Send + 'static>(
     work: impl FnOnce() -> Result<T, error::ApiError> + Send + 'static,
 ) -> Result<T, error::ApiError> {
+    // Inside a heavy route, the work keeps a share of the request's concurrency permit until
+    // it is done, even if the request is abandoned first (see `middleware::shed_load`).
+    let permit = middleware::HEAVY_PERMIT.try_with(Arc::clone).ok();
+    let work = move || {
+        let _permit = permit;
+        work()
+    };
     tokio::task::spawn_blocking(work).await.unwrap_or_else(|e| {
         tracing::error!(error = %e, "blocking task failed");
         Err(error::ApiError::Internal)

@@ -12,7 +12,7 @@ use axum::routing::get;
 use compass_gait::api::error::ApiError;
 use compass_gait::api::{AppState, blocking, health, middleware};
 use compass_gait::config::Config;
-use serde_json::Value;
+use serde_json::{Value, json};
 use tokio::net::TcpListener;
 use tokio::sync::oneshot;
 
@@ -37,17 +37,17 @@ fn test_router(args: &[&str], gauge: Arc<Gauge>) -> Router {
     middleware::wrap(light.merge(heavy), &state).with_state(state)
 }
 
-/// A heavy request: CPU-bound work (a sleep, here) off the runtime, as heavy handlers do.
+/// A heavy request: CPU-bound work (a sleep, here) off the runtime, as heavy handlers do. The
+/// gauge counts the work itself, which goes on even when its request is abandoned.
 async fn slow(State(gauge): State<Arc<Gauge>>) -> Result<&'static str, ApiError> {
-    let inside = gauge.now.fetch_add(1, Ordering::SeqCst) + 1;
-    gauge.peak.fetch_max(inside, Ordering::SeqCst);
-    let result = blocking(|| {
+    blocking(move || {
+        let inside = gauge.now.fetch_add(1, Ordering::SeqCst) + 1;
+        gauge.peak.fetch_max(inside, Ordering::SeqCst);
         std::thread::sleep(Duration::from_millis(800));
+        gauge.now.fetch_sub(1, Ordering::SeqCst);
         Ok("done")
     })
-    .await;
-    gauge.now.fetch_sub(1, Ordering::SeqCst);
-    result
+    .await
 }
 
 /// Never answers by itself.
@@ -210,4 +210,46 @@ async fn a_panicking_handler_answers_500_without_details_and_the_server_goes_on(
         let (status, ..) = fetch(&c, &format!("{base}/healthz")).await;
         assert_eq!(status, 200, "the server stopped answering after {path}");
     }
+}
+
+#[tokio::test]
+async fn heavy_work_abandoned_by_its_client_still_counts_against_the_limit() {
+    let gauge = Arc::new(Gauge::default());
+    let router = test_router(
+        &["--heavy-concurrency", "1", "--request-timeout-ms", "200"],
+        gauge.clone(),
+    );
+    let (base, _stop) = serve(router).await;
+    let c = client();
+    let url = format!("{base}/slow");
+
+    // The request times out while its work (800 ms) goes on ...
+    let (status, _, _, body) = fetch(&c, &url).await;
+    assert_eq!((status, &body["type"]), (503, &json!("/problems/timeout")));
+    assert_eq!(
+        gauge.now.load(Ordering::SeqCst),
+        1,
+        "the work should still run"
+    );
+    // ... so the limit of one is still taken: the next heavy request is shed, not started.
+    let (status, retry_after, _, body) = fetch(&c, &url).await;
+    assert_eq!(
+        (status, &body["type"]),
+        (503, &json!("/problems/overloaded")),
+        "{body}"
+    );
+    assert!(retry_after.is_some());
+
+    // Once the work is done, heavy requests are admitted again.
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while gauge.now.load(Ordering::SeqCst) > 0 && Instant::now() < deadline {
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    let (status, _, _, body) = fetch(&c, &url).await;
+    assert_eq!(
+        (status, &body["type"]),
+        (503, &json!("/problems/timeout")),
+        "{body}"
+    );
+    assert_eq!(gauge.peak.load(Ordering::SeqCst), 1);
 }
