@@ -253,3 +253,24 @@ async fn heavy_work_abandoned_by_its_client_still_counts_against_the_limit() {
     );
     assert_eq!(gauge.peak.load(Ordering::SeqCst), 1);
 }
+
+#[tokio::test]
+async fn readiness_turns_503_once_shutdown_starts_while_liveness_stays_200() {
+    use tower::ServiceExt;
+    let state = compass_gait::state(Config::from_args::<&str>(&[]).expect("config"));
+    let app = compass_gait::api::router(state.clone());
+    let get = |path: &'static str| {
+        let app = app.clone();
+        async move {
+            let request = axum::http::Request::get(path)
+                .body(axum::body::Body::empty())
+                .expect("request");
+            app.oneshot(request).await.expect("infallible").status()
+        }
+    };
+    assert_eq!(get("/readyz").await, 200);
+    // What `compass_gait::run` does when its shutdown signal completes.
+    state.draining.store(true, Ordering::Relaxed);
+    assert_eq!(get("/readyz").await, 503);
+    assert_eq!(get("/healthz").await, 200);
+}
