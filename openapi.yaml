@@ -98,6 +98,95 @@ paths:
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+  /control/plan:
+    post:
+      tags:
+      - control
+      summary: |-
+        The fewest feasible steps (up to `max_steps`) that bring the walker to the target within the
+        limits: one when one suffices, a short recovery from beyond one-step reach.
+      operationId: post_plan
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/PlanRequest'
+            examples:
+              recover from a hard push:
+                value:
+                  measured_speed: 0.9
+                  nominal:
+                    human_speed_mps: 1.3
+              within actuator limits:
+                value:
+                  limits:
+                    max_push_off: 0.3
+                  max_steps: 20
+                  measured_speed: 0.1
+                  nominal:
+                    human_speed_mps: 1.3
+        required: true
+      responses:
+        '200':
+          description: The plan (reached or not)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PlanOut'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+  /control/table:
+    post:
+      tags:
+      - control
+      summary: |-
+        A controller tabulated over evenly spaced measured speeds, as an embedded controller
+        interpolates it; each row has the step or the reason there is none. JSON, or CSV with
+        `Accept: text/csv`.
+      operationId: post_table
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TableRequest'
+            examples:
+              the switching controller:
+                value:
+                  count: 9
+                  from_speed: 0.1
+                  nominal:
+                    human_speed_mps: 1.3
+                  to_speed: 0.9
+        required: true
+      responses:
+        '200':
+          description: The table
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/TableOut'
+            text/csv:
+              schema:
+                type: string
+              example: measured_speed,ok,half_angle,...
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
   /gait:
     post:
       tags:
@@ -239,6 +328,70 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+  /simulate:
+    post:
+      tags:
+      - control
+      summary: |-
+        Walks `step_count` steps from `initial_speed` under a controller, with pushes at mid-stance
+        and target changes; records every step, where it fell and why, and on request the hip path.
+      operationId: post_simulate
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SimulateRequest'
+            examples:
+              a gait switch:
+                value:
+                  initial_speed: 0.37428616014110433
+                  nominal:
+                    human_speed_mps: 1.3
+                  step_count: 4
+                  strategy: optimal
+                  target_changes:
+                  - step: 2
+                    target_speed: 0.5
+              a hard push, recovered by a plan, with the hip path:
+                value:
+                  disturbances:
+                  - delta_speed: 0.55
+                    step: 1
+                  initial_speed: 0.37428616014110433
+                  nominal:
+                    human_speed_mps: 1.3
+                  recovery: plan
+                  step_count: 6
+                  strategy: optimal
+                  trajectory:
+                    dt: 0.1
+              a push, recovered in one step:
+                value:
+                  disturbances:
+                  - delta_speed: 0.15
+                    step: 2
+                  initial_speed: 0.37428616014110433
+                  nominal:
+                    human_speed_mps: 1.3
+                  step_count: 6
+        required: true
+      responses:
+        '200':
+          description: The walk
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SimulateOut'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
 components:
   schemas:
     AttemptOut:
@@ -448,6 +601,24 @@ components:
             description: Units for the nominal `human_speed_mps` and the `si` objects.
           - type: 'null'
       additionalProperties: false
+    DisturbanceIn:
+      type: object
+      description: A push at mid-stance.
+      required:
+      - step
+      - delta_speed
+      properties:
+        delta_speed:
+          type: number
+          format: double
+          description: The change of the mid-stance speed.
+          example: 0.15
+        step:
+          type: integer
+          format: int32
+          description: The step at whose mid-stance it acts (from 0).
+          minimum: 0
+      additionalProperties: false
     EnergyOut:
       type: object
       description: The energy books of a step, per M g ℓ.
@@ -468,6 +639,36 @@ components:
           type: number
           format: double
           description: Wₚ = P²/2, the push-off work.
+    FallOut:
+      type: object
+      description: Where and why a simulated walker fell.
+      required:
+      - step
+      - reason
+      - detail
+      properties:
+        detail:
+          type: string
+          description: Why, in words.
+        failed_margins:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/MarginName'
+          description: The margins that were too small.
+        ground_force:
+          oneOf:
+          - $ref: '#/components/schemas/GroundForceOut'
+            description: The margins of the step tried, when one was.
+          - type: 'null'
+        reason:
+          $ref: '#/components/schemas/ReasonCode'
+          description: Why.
+        step:
+          type: integer
+          description: The step at whose mid-stance no feasible step existed.
+          minimum: 0
     FieldError:
       type: object
       description: |-
@@ -807,21 +1008,22 @@ components:
       - min_half_angle
       - max_half_angle
       - min_push_off
+      - max_push_off
       properties:
         max_half_angle:
           type: number
           format: double
           description: Largest θ, rad.
         max_push_off:
-          type:
-          - number
-          - 'null'
+          type: number
           format: double
-          description: Largest push-off over the interval; null when unbounded (P → ∞ as θ → 0).
+          description: |-
+            Largest push-off over the interval (at most 1e6, the model's range: P grows without
+            bound as θ → 0 when speeding up).
         min_half_angle:
           type: number
           format: double
-          description: 'Smallest θ, rad (0: the interval reaches down to arbitrarily short steps).'
+          description: Smallest θ, rad (at least 1e-12, the shortest step the model allows).
         min_push_off:
           type: number
           format: double
@@ -903,6 +1105,93 @@ components:
           - $ref: '#/components/schemas/ReasonCode'
             description: Why not, when it is not.
           - type: 'null'
+    PlanOut:
+      type: object
+      description: A multi-step recovery plan.
+      required:
+      - reached
+      - target_speed
+      - final_speed
+      - steps
+      - totals
+      properties:
+        detail:
+          type:
+          - string
+          - 'null'
+          description: Why, in words.
+        final_speed:
+          type: number
+          format: double
+          description: 'The speed after the last step: the target when reached, else the closest approach.'
+        reached:
+          type: boolean
+          description: Whether the last step lands on the target.
+        reason:
+          oneOf:
+          - $ref: '#/components/schemas/ReasonCode'
+            description: Why the target is not reached, when it is not.
+          - type: 'null'
+        steps:
+          type: array
+          items:
+            $ref: '#/components/schemas/StepOut'
+          description: The steps, in order (the fewest that reach the target; each feasible).
+        target_speed:
+          type: number
+          format: double
+          description: The target speed.
+        totals:
+          $ref: '#/components/schemas/TotalsOut'
+          description: Sums over the steps.
+    PlanRequest:
+      type: object
+      description: '`POST /control/plan` body.'
+      required:
+      - nominal
+      - measured_speed
+      properties:
+        limits:
+          oneOf:
+          - $ref: '#/components/schemas/LimitsIn'
+            description: Limits on every step.
+          - type: 'null'
+        max_steps:
+          type:
+          - integer
+          - 'null'
+          format: int32
+          description: The most steps the plan may take (default 10).
+          example: 10
+          maximum: 1000
+          minimum: 1
+        measured_speed:
+          type: number
+          format: double
+          description: wᵢ, the mid-stance speed now.
+          example: 0.9
+          maximum: 1000000
+          exclusiveMinimum: 0
+        nominal:
+          $ref: '#/components/schemas/GaitIn'
+          description: The nominal gait (its w₀ is the default target).
+        objective:
+          $ref: '#/components/schemas/ObjectiveIn'
+          description: How each step is chosen among those that land where the plan needs (default `nearest_nominal`).
+        target_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'The speed to reach (default: the nominal w₀).'
+          maximum: 1000000
+          exclusiveMinimum: 0
+        units:
+          oneOf:
+          - $ref: '#/components/schemas/UnitsIn'
+            description: Units for the nominal `human_speed_mps` and the `si` objects.
+          - type: 'null'
+      additionalProperties: false
     Problem:
       type: object
       description: An RFC 9457 problem-details body.
@@ -1036,6 +1325,125 @@ components:
       - at_rest
       - outside_limits
       - no_solution
+    RecoveryIn:
+      type: string
+      description: What the walker does when its controller has no one-step answer.
+      enum:
+      - none
+      - plan
+    SimStepOut:
+      allOf:
+      - $ref: '#/components/schemas/StepOut'
+        description: The step.
+      - type: object
+        required:
+        - step
+        - delta_speed
+        - planned
+        properties:
+          delta_speed:
+            type: number
+            format: double
+            description: The disturbance applied at its mid-stance (0 when none); `measured_speed` includes it.
+          planned:
+            type: boolean
+            description: Whether the step came from a recovery plan.
+          step:
+            type: integer
+            description: The step's index, from 0.
+            minimum: 0
+      description: 'One simulated step: a full step answer, its index and the push at its mid-stance.'
+    SimulateOut:
+      type: object
+      description: A simulated walk.
+      required:
+      - steps
+      - totals
+      properties:
+        fell:
+          oneOf:
+          - $ref: '#/components/schemas/FallOut'
+            description: Null when every step was taken; else where and why the walker fell.
+          - type: 'null'
+        steps:
+          type: array
+          items:
+            $ref: '#/components/schemas/SimStepOut'
+          description: The steps taken.
+        totals:
+          $ref: '#/components/schemas/TotalsOut'
+          description: Sums over the steps.
+        trajectory:
+          oneOf:
+          - $ref: '#/components/schemas/TrajectoryOut'
+            description: The hip's path, when asked for.
+          - type: 'null'
+    SimulateRequest:
+      type: object
+      description: '`POST /simulate` body.'
+      required:
+      - nominal
+      - initial_speed
+      - step_count
+      properties:
+        disturbances:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/DisturbanceIn'
+          description: Pushes at mid-stance.
+          maxItems: 10000
+        initial_speed:
+          type: number
+          format: double
+          description: The mid-stance speed of step 0.
+          example: 0.37
+          maximum: 1000000
+          exclusiveMinimum: 0
+        limits:
+          oneOf:
+          - $ref: '#/components/schemas/LimitsIn'
+            description: Limits on every step.
+          - type: 'null'
+        nominal:
+          $ref: '#/components/schemas/GaitIn'
+          description: The nominal gait; its w₀ is the target until a target change.
+        objective:
+          $ref: '#/components/schemas/ObjectiveIn'
+          description: For `optimal` and for recovery plans (default `nearest_nominal`).
+        recovery:
+          $ref: '#/components/schemas/RecoveryIn'
+          description: What to do when the controller has no one-step answer (default `none`).
+        step_count:
+          type: integer
+          format: int32
+          description: How many steps to walk (at most 10000 by default).
+          example: 10
+          maximum: 10000
+          minimum: 0
+        strategy:
+          $ref: '#/components/schemas/StrategyIn'
+          description: The controller (default `switching`).
+        target_changes:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/TargetChangeIn'
+          description: Target changes (gait switches).
+          maxItems: 10000
+        trajectory:
+          oneOf:
+          - $ref: '#/components/schemas/TrajectoryIn'
+            description: Sample the hip's path every `dt`.
+          - type: 'null'
+        units:
+          oneOf:
+          - $ref: '#/components/schemas/UnitsIn'
+            description: Units for the nominal `human_speed_mps` and the `si` objects.
+          - type: 'null'
+      additionalProperties: false
     StepOut:
       type: object
       description: 'One step: its controls, where it lands, its length, time, speed, energy and margins.'
@@ -1187,6 +1595,284 @@ components:
       - push_off
       - step_length
       - optimal
+    TableOut:
+      type: object
+      description: A control table.
+      required:
+      - target_speed
+      - rows
+      properties:
+        rows:
+          type: array
+          items:
+            $ref: '#/components/schemas/TableRow'
+          description: The rows, by increasing measured speed.
+        target_speed:
+          type: number
+          format: double
+          description: The speed every row aims at.
+    TableRequest:
+      type: object
+      description: '`POST /control/table` body.'
+      required:
+      - nominal
+      - from_speed
+      - to_speed
+      - count
+      properties:
+        count:
+          type: integer
+          format: int32
+          description: Rows, evenly spaced from `from_speed` to `to_speed` (at most 10000 by default).
+          example: 81
+          maximum: 10000
+          minimum: 1
+        from_speed:
+          type: number
+          format: double
+          description: The first measured speed of the grid.
+          example: 0.1
+          maximum: 1000000
+          exclusiveMinimum: 0
+        limits:
+          oneOf:
+          - $ref: '#/components/schemas/LimitsIn'
+            description: Limits on every step.
+          - type: 'null'
+        nominal:
+          $ref: '#/components/schemas/GaitIn'
+          description: The nominal gait (its w₀ is the default target).
+        objective:
+          $ref: '#/components/schemas/ObjectiveIn'
+          description: For `optimal` (default `nearest_nominal`).
+        strategy:
+          $ref: '#/components/schemas/StrategyIn'
+          description: The controller (default `switching`).
+        target_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'The speed each row''s step aims at (default: the nominal w₀).'
+          maximum: 1000000
+          exclusiveMinimum: 0
+        to_speed:
+          type: number
+          format: double
+          description: The last measured speed of the grid.
+          example: 0.9
+          maximum: 1000000
+          exclusiveMinimum: 0
+        units:
+          oneOf:
+          - $ref: '#/components/schemas/UnitsIn'
+            description: Units for the nominal `human_speed_mps`.
+          - type: 'null'
+      additionalProperties: false
+    TableRow:
+      type: object
+      description: 'One row of a control table: the controls at one measured speed, or why there are none.'
+      required:
+      - measured_speed
+      - ok
+      properties:
+        collision_loss:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: C.
+        first_half_time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: T½(wᵢ, θ), mid-stance to heel-strike.
+        half_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: θ, rad.
+        interleg_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 2θ, rad.
+        measured_speed:
+          type: number
+          format: double
+          description: wᵢ.
+        min_ground_force:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The least of the three ground-force margins.
+        next_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: wᵢ₊₁ from the step map.
+        ok:
+          type: boolean
+          description: Whether the controller has a step here.
+        push_off:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: P.
+        push_off_work:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Wₚ.
+        reason:
+          oneOf:
+          - $ref: '#/components/schemas/ReasonCode'
+            description: Why there is no step, when there is none.
+          - type: 'null'
+        step_length:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: D.
+        step_time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: T.
+        strategy_used:
+          oneOf:
+          - $ref: '#/components/schemas/StrategyUsed'
+            description: The controller that chose the step.
+          - type: 'null'
+    TargetChangeIn:
+      type: object
+      description: A new target speed from a step on (a gait switch, §5.4).
+      required:
+      - step
+      - target_speed
+      properties:
+        step:
+          type: integer
+          format: int32
+          description: The first step that aims at the new target.
+          minimum: 0
+        target_speed:
+          type: number
+          format: double
+          description: The new target speed.
+          example: 0.5
+          maximum: 1000000
+          exclusiveMinimum: 0
+      additionalProperties: false
+    TotalsOut:
+      type: object
+      description: Sums over a sequence of steps.
+      required:
+      - step_count
+      - time
+      - distance
+      - push_off_work
+      - collision_loss
+      - cost_of_transport
+      - disturbance_work
+      properties:
+        collision_loss:
+          type: number
+          format: double
+          description: Σ C, the collision losses.
+        cost_of_transport:
+          type: number
+          format: double
+          description: Σ Wₚ / Σ D.
+        distance:
+          type: number
+          format: double
+          description: Distance walked, Σ D.
+        disturbance_work:
+          type: number
+          format: double
+          description: |-
+            Energy the disturbances added, Σ ½((wᵢ + Δw)² − wᵢ²) (simulations; 0 for plans). The books
+            balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work.
+        push_off_work:
+          type: number
+          format: double
+          description: Σ Wₚ, the push-off work.
+        step_count:
+          type: integer
+          description: Number of steps.
+          minimum: 0
+        time:
+          type: number
+          format: double
+          description: Total time, Σ T.
+    TrajectoryIn:
+      type: object
+      description: Whether to sample the hip's path, and how finely.
+      required:
+      - dt
+      properties:
+        dt:
+          type: number
+          format: double
+          description: The sampling interval (non-dimensional time).
+          example: 0.05
+          exclusiveMinimum: 0
+      additionalProperties: false
+    TrajectoryOut:
+      type: object
+      description: The hip's path, sampled in time across the steps.
+      required:
+      - dt
+      - t
+      - x
+      - y
+      - step
+      - feet
+      properties:
+        dt:
+          type: number
+          format: double
+          description: The sampling interval.
+        feet:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Where each stance foot stood, and the foot after the last heel-strike.
+        step:
+          type: array
+          items:
+            type: integer
+            minimum: 0
+          description: The step of each sample.
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Time since the first mid-stance (the last sample is the walk's last mid-stance).
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Hip position, forward (the first stance foot at 0).
+        y:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Hip height (on a unit circle about the stance foot).
     UnitsIn:
       type: object
       description: |-

@@ -90,6 +90,23 @@ pub struct Config {
     /// Longest batch in `POST /control` (`measured_speeds`).
     #[arg(long, env = "COMPASS_GAIT_MAX_BATCH", default_value_t = 1024)]
     pub max_batch: usize,
+    /// Most rows of a `POST /control/table`.
+    #[arg(long, env = "COMPASS_GAIT_MAX_TABLE_ROWS", default_value_t = 10_000)]
+    pub max_table_rows: usize,
+    /// Most steps of a `POST /simulate` (and entries of its `disturbances`, `target_changes`).
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_MAX_SIMULATION_STEPS",
+        default_value_t = 10_000
+    )]
+    pub max_simulation_steps: usize,
+    /// Most hip-path samples of a `POST /simulate` trajectory.
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_MAX_TRAJECTORY_SAMPLES",
+        default_value_t = 200_000
+    )]
+    pub max_trajectory_samples: usize,
     /// Origins allowed by CORS, comma-separated; `*` for any. Empty (the default): CORS off.
     #[arg(
         long,

@@ -137,7 +137,7 @@ impl ControlInput {
         let nominal = model::gait_spec(&req.nominal, &units, "/nominal", &mut errors);
         let target = req
             .target_speed
-            .and_then(|w| model::speed(w, "/target_speed", &mut errors));
+            .and_then(|w| model::target_speed(w, "/target_speed", &mut errors));
         let measured = match (req.measured_speed, req.measured_speeds) {
             (Some(w), None) => model::speed(w, "/measured_speed", &mut errors).map(Measured::One),
             (None, Some(ws)) if ws.is_empty() => {

@@ -53,6 +53,9 @@ pub struct Overloaded(pub Problem);
     paths(
         super::gait::post_gait,
         super::control::post_control,
+        super::walk::post_plan,
+        super::walk::post_table,
+        super::walk::post_simulate,
         super::gait::post_reachability,
         super::gait::post_capture,
         super::health::healthz,

@@ -73,14 +73,15 @@ pub struct ReachabilityRequest {
 /// An interval of half-angles that reach the target, with the push-off range over it.
 #[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
 pub struct IntervalOut {
-    /// Smallest θ, rad (0: the interval reaches down to arbitrarily short steps).
+    /// Smallest θ, rad (at least 1e-12, the shortest step the model allows).
     pub min_half_angle: f64,
     /// Largest θ, rad.
     pub max_half_angle: f64,
     /// Least push-off over the interval.
     pub min_push_off: f64,
-    /// Largest push-off over the interval; null when unbounded (P → ∞ as θ → 0).
-    pub max_push_off: Option<f64>,
+    /// Largest push-off over the interval (at most 1e6, the model's range: P grows without
+    /// bound as θ → 0 when speeding up).
+    pub max_push_off: f64,
 }
 
 /// Whether one step takes the walker from one mid-stance speed to another.
@@ -121,7 +122,15 @@ fn speed_input(
     let limits = model::limits(limits, &mut errors);
     let speeds: Vec<f64> = speeds
         .iter()
-        .filter_map(|&(name, x)| model::speed(x, &format!("/{name}"), &mut errors))
+        .filter_map(|&(name, x)| {
+            // A speed to reach must be resolvable by the step map; a speed to start from need not.
+            let check = if name == "to_speed" {
+                model::target_speed
+            } else {
+                model::speed
+            };
+            check(x, &format!("/{name}"), &mut errors)
+        })
         .collect();
     errors.finish(|| SpeedInput {
         speeds,

@@ -10,6 +10,7 @@ pub mod json;
 mod middleware;
 pub mod model;
 pub mod negotiate;
+pub mod walk;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -36,6 +37,7 @@ pub fn router(state: AppState) -> Router {
     let light = Router::new()
         .route("/gait", post(gait::post_gait))
         .route("/control", post(control::post_control))
+        .route("/control/plan", post(walk::post_plan))
         .route("/reachability", post(gait::post_reachability))
         .route("/capture", post(gait::post_capture))
         .route("/healthz", get(health::healthz))
@@ -50,6 +52,8 @@ pub fn router(state: AppState) -> Router {
 /// share one concurrency limit, and past it are shed with 503 so the light routes stay fast.
 fn heavy_routes() -> Router<AppState> {
     Router::new()
+        .route("/control/table", post(walk::post_table))
+        .route("/simulate", post(walk::post_simulate))
 }
 
 /// Runs CPU-bound work (a grid, a table, a simulation) off the async runtime, so that it

@@ -167,6 +167,18 @@ impl Errors {
         }
     }
 
+    /// Records a solver's verdict on one value at exactly `pointer`, returning the value.
+    pub fn at<T>(&mut self, pointer: &str, r: Result<T, GaitError>) -> Option<T> {
+        match r {
+            Ok(v) => Some(v),
+            Err(GaitError::InvalidInput { detail, .. }) => {
+                self.fields.push(FieldError::new(pointer, detail));
+                None
+            }
+            Err(other) => self.solver(pointer, Err(other)),
+        }
+    }
+
     /// Records a field error.
     pub fn push(&mut self, pointer: impl Into<String>, detail: impl Into<String>) {
         self.fields.push(FieldError::new(pointer, detail));
@@ -268,12 +280,13 @@ pub fn gait_spec(gait: &GaitIn, units: &Units, at: &str, errors: &mut Errors) ->
 
 /// `Some(x)` when `x` is in (0, 1e6], else records an error at `pointer`.
 pub fn speed(x: f64, pointer: &str, errors: &mut Errors) -> Option<f64> {
-    if x > 0.0 && x <= crate::gait::tol::INPUT_CEILING {
-        Some(x)
-    } else {
-        errors.push(pointer, "must be a number in (0, 1e6]");
-        None
-    }
+    errors.at(pointer, crate::gait::positive("speed", x))
+}
+
+/// `Some(w)` when `w` is a speed a step may aim at (in [1e-6, 1e6]), else records an error
+/// at `pointer`.
+pub fn target_speed(w: f64, pointer: &str, errors: &mut Errors) -> Option<f64> {
+    errors.at(pointer, crate::gait::target("target_speed", w))
 }
 
 // ---------------------------------------------------------------------------------------------

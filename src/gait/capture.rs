@@ -65,6 +65,15 @@ pub fn capture(speed: f64, limits: &Limits) -> Result<Capture, GaitError> {
     };
     let theta = brent(g, 0.0, FRAC_PI_4)
         .map_err(|_| GaitError::no_solution(format!("no capture step found from {wi}")))?;
+    if theta < tol::MIN_HALF_ANGLE {
+        return Err(GaitError::physical(
+            Reason::AtRest,
+            format!(
+                "at mid-stance speed {wi:e} the walker is at rest already: the capture step would be shorter than 2e-12"
+            ),
+            None,
+        ));
+    }
     let v_minus = (wi * wi + rise(theta)).sqrt();
     let v_plus = 2.0 * (0.5 * theta).sin();
     let ground_force = GroundForce {

@@ -5,7 +5,8 @@
 use super::family::{Family, HalfAngleInterval, required_push_off, snap};
 use super::numeric::brent_with;
 use super::{
-    GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, positive, take_step, tol,
+    GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, positive, take_step,
+    target, tol,
 };
 
 /// Which controller chooses the step.
@@ -114,7 +115,7 @@ pub fn control(
     limits: &Limits,
 ) -> Result<Control, GaitError> {
     let wi = positive("measured_speed", measured_speed)?;
-    let wt = positive("target_speed", target_speed)?;
+    let wt = target("target_speed", target_speed)?;
     match strategy {
         Strategy::PushOff => push_off_control(nominal, wi, wt, limits),
         Strategy::StepLength => step_length_control(nominal, wi, wt, limits),
@@ -317,11 +318,12 @@ fn least_work_candidates(family: &Family, intervals: &[HalfAngleInterval], top: 
         .iter()
         .map(|&t| p_of(t))
         .fold(f64::INFINITY, f64::min);
-    // An interval that starts at θ = 0 with P(0⁺) below every attained value has no least.
-    let open_at_zero = intervals
+    // When the least sits on the shortest step the model allows (only when wᵢ₊₁ = wᵢ, where
+    // Wₚ → 0 as θ → 0), it is an artefact of that floor, not a choice: there is no least.
+    let at_floor = intervals
         .iter()
-        .any(|i| i.min_half_angle == 0.0 && family.p(0.0) < least);
-    if open_at_zero || !least.is_finite() {
+        .any(|i| i.min_half_angle <= tol::MIN_HALF_ANGLE && p_of(i.min_half_angle) <= least);
+    if at_floor || !least.is_finite() {
         return Vec::new();
     }
     points.retain(|&t| p_of(t) <= least + tol::PUSH_OFF_SNAP);
@@ -390,7 +392,7 @@ pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) ->
             None,
         );
     };
-    let any_length = family.band_intervals(0.0, MAX_FEASIBLE_HALF_ANGLE, None);
+    let any_length = family.band_intervals(tol::MIN_HALF_ANGLE, MAX_FEASIBLE_HALF_ANGLE, None);
     let Some(first) = any_length.first() else {
         return GaitError::physical(
             Reason::NegativePushOff,
@@ -398,7 +400,10 @@ pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) ->
             None,
         );
     };
-    if family.band_intervals(0.0, physical, None).is_empty() {
+    if family
+        .band_intervals(tol::MIN_HALF_ANGLE, physical, None)
+        .is_empty()
+    {
         // Steps with P ≥ 0 exist, but only past the take-off bound: report the nearest one.
         let theta = first.min_half_angle.max(physical);
         let p = snap(family.p(theta), f64::INFINITY).max(0.0);
@@ -418,9 +423,15 @@ pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) ->
         None => format!(
             "no step from {wi} to {wt} keeps a ground-force margin of min_ground_force = {required}"
         ),
-        Some(bound) if family.band_intervals(0.0, bound, None).is_empty() => format!(
-            "every step from {wi} to {wt} with a push-off ≥ 0 has a ground-force margin below min_ground_force = {required}"
-        ),
+        Some(bound)
+            if family
+                .band_intervals(tol::MIN_HALF_ANGLE, bound, None)
+                .is_empty() =>
+        {
+            format!(
+                "every step from {wi} to {wt} with a push-off ≥ 0 has a ground-force margin below min_ground_force = {required}"
+            )
+        }
         Some(_) => match family.admissible_range(limits) {
             Some((lo, hi)) if family.band_intervals(lo, hi, None).is_empty() => format!(
                 "every step from {wi} to {wt} with a push-off ≥ 0 needs a half-angle outside [{lo:.6}, {hi:.6}]"

@@ -67,8 +67,9 @@ pub struct HalfAngleInterval {
     pub max_half_angle: f64,
     /// The least push-off over the interval.
     pub min_push_off: f64,
-    /// The largest push-off over the interval; `None` when it is unbounded (P → ∞ as θ → 0).
-    pub max_push_off: Option<f64>,
+    /// The largest push-off over the interval (at most 1e6, the model's range: P → ∞ as
+    /// θ → 0 when speeding up).
+    pub max_push_off: f64,
 }
 
 /// P(θ) for one (wᵢ, wᵢ₊₁), with the half-angle of its minimum on (0, arccos(2/3)) found
@@ -166,9 +167,9 @@ impl Family {
         brent_with(f, a, fa, b, fb).ok()
     }
 
-    /// Every θ in (0, hi] with P(θ) = level.
+    /// Every θ in [1e-12, hi] with P(θ) = level.
     pub(crate) fn levels(&self, hi: f64, level: f64) -> Vec<f64> {
-        self.monotone_pieces(0.0, hi)
+        self.monotone_pieces(tol::MIN_HALF_ANGLE, hi)
             .into_iter()
             .filter_map(|(a, b)| self.level_in(a, b, level))
             .filter(|&t| t > 0.0)
@@ -180,12 +181,12 @@ impl Family {
     pub(crate) fn force_bound(&self, required: f64) -> Option<f64> {
         let w = self.wi.max(self.wt);
         // 1 − 6 sin²(θ/2) − w² = F  ⇔  sin(θ/2) = √((1 − w² − F)/6).
-        let s_sq = (1.0 - w * w - required) / 6.0;
+        let s_sq = (1.0 - w * w - (required + tol::MARGIN_SLACK)) / 6.0;
         if !(s_sq > 0.0) {
             return None;
         }
-        let theta = 2.0 * s_sq.sqrt().min(1.0).asin() * (1.0 - tol::BOUNDARY_PULLBACK);
-        (theta > 0.0).then_some(theta.min(MAX_FEASIBLE_HALF_ANGLE))
+        let theta = 2.0 * s_sq.sqrt().min(1.0).asin();
+        (theta >= tol::MIN_HALF_ANGLE).then_some(theta.min(MAX_FEASIBLE_HALF_ANGLE))
     }
 
     /// The half-angle range [lo, hi] that the limits and the force margins allow, before the
@@ -193,19 +194,20 @@ impl Family {
     pub(crate) fn admissible_range(&self, limits: &Limits) -> Option<(f64, f64)> {
         let bound = self.force_bound(limits.required_margin())?;
         let (lo, hi) = limits.half_angle_range();
-        let hi = hi.min(bound);
+        let (lo, hi) = (lo.max(tol::MIN_HALF_ANGLE), hi.min(bound));
         (hi > lo).then_some((lo, hi))
     }
 
-    /// The maximal intervals of θ in [lo, hi] where `0 ≤ P(θ) ≤ p_max`, with the push-off
-    /// range over each.
+    /// The maximal intervals of θ in [lo, hi] where `0 ≤ P(θ) ≤ p_max` (and P ≤ 1e6, the
+    /// model's range), with the push-off range over each.
     pub(crate) fn band_intervals(
         &self,
         lo: f64,
         hi: f64,
         p_max: Option<f64>,
     ) -> Vec<HalfAngleInterval> {
-        let top = p_max.unwrap_or(f64::INFINITY);
+        // take_step refuses |P| > 1e6: the band never reaches past it.
+        let top = p_max.unwrap_or(f64::INFINITY).min(tol::INPUT_CEILING);
         let mut out: Vec<HalfAngleInterval> = Vec::with_capacity(2);
         for (a, b) in self.monotone_pieces(lo, hi) {
             let (pa, pb) = (self.p(a), self.p(b));
@@ -214,53 +216,44 @@ impl Family {
             if p_high_end < 0.0 || p_low_end > top {
                 continue;
             }
-            // The θ where P enters the band [0, top] and where it leaves it.
+            // The θ where P enters the band [0, top] and where it leaves it. A crossing that
+            // must exist but is not found leaves the piece out: never report steps off the band.
             let at_zero = if p_low_end < 0.0 {
                 self.level_in(a, b, 0.0)
             } else {
-                None
+                Some(f64::NAN)
             };
             let at_top = if p_high_end > top {
                 self.level_in(a, b, top)
             } else {
-                None
+                Some(f64::NAN)
             };
-            let (mut s, mut e) = (a, b);
-            if increasing {
-                if let Some(t) = at_zero {
-                    s = t;
-                }
-                if let Some(t) = at_top {
-                    e = t;
-                }
+            let (Some(at_zero), Some(at_top)) = (at_zero, at_top) else {
+                continue;
+            };
+            let (enter, leave) = if increasing {
+                (at_zero, at_top)
             } else {
-                if let Some(t) = at_top {
-                    s = t;
-                }
-                if let Some(t) = at_zero {
-                    e = t;
-                }
-            }
-            if e < s {
+                (at_top, at_zero)
+            };
+            let s = if enter.is_nan() { a } else { enter };
+            let e = if leave.is_nan() { b } else { leave };
+            if !(e >= s && e > 0.0) {
                 continue;
             }
             let (ps, pe) = (snap(self.p(s), top), snap(self.p(e), top));
-            let (min_p, max_p) = if ps <= pe { (ps, pe) } else { (pe, ps) };
             let interval = HalfAngleInterval {
                 min_half_angle: s,
                 max_half_angle: e,
-                min_push_off: min_p,
-                max_push_off: max_p.is_finite().then_some(max_p),
+                min_push_off: ps.min(pe),
+                max_push_off: ps.max(pe),
             };
             match out.last_mut() {
                 // Two pieces that meet at the minimum form one interval.
                 Some(prev) if prev.max_half_angle == s => {
                     prev.max_half_angle = e;
                     prev.min_push_off = prev.min_push_off.min(interval.min_push_off);
-                    prev.max_push_off = match (prev.max_push_off, interval.max_push_off) {
-                        (Some(x), Some(y)) => Some(x.max(y)),
-                        _ => None,
-                    };
+                    prev.max_push_off = prev.max_push_off.max(interval.max_push_off);
                 }
                 _ => out.push(interval),
             }
@@ -281,7 +274,7 @@ impl Family {
 pub(crate) fn snap(p: f64, top: f64) -> f64 {
     if p.abs() < tol::PUSH_OFF_SNAP {
         0.0
-    } else if p > top && p < top + tol::PUSH_OFF_SNAP {
+    } else if p > top && p <= top * (1.0 + tol::PUSH_OFF_SNAP) + tol::PUSH_OFF_SNAP {
         top
     } else {
         p
@@ -328,7 +321,7 @@ mod tests {
             let mid = 0.5 * (i.min_half_angle + i.max_half_angle);
             let p = f.p(mid);
             assert!((0.0..=0.6).contains(&p));
-            assert!(i.max_push_off.unwrap() <= 0.6 + 1e-12);
+            assert!(i.max_push_off <= 0.6 + 1e-12);
         }
     }
 

@@ -14,14 +14,19 @@
 //!   feasible half-angle intervals (§5.4).
 //! - [`control`]: push-off, step-length, switching and optimal one-step control (§5.3).
 //! - [`reach`]: one-step reachability (§5.4, Fig 5) and [`capture`]: the capture point (§5.5).
+//! - [`plan`]: the fewest-step recovery within limits; [`simulate`]: many steps with pushes and
+//!   target changes, and the hip's path; [`table`]: a controller over a grid of speeds.
 
 pub mod capture;
 pub mod control;
 pub mod family;
 pub mod numeric;
+pub mod plan;
 pub mod reach;
+pub mod simulate;
 pub mod steady;
 pub mod step;
+pub mod table;
 pub mod units;
 
 use std::fmt;
@@ -51,13 +56,25 @@ pub mod tol {
     /// A ground-force margin counts as positive only from this value up: it keeps answers
     /// off the take-off boundary, where rounding would decide the sign.
     pub const FORCE_FLOOR: f64 = 1e-9;
-    /// Half-angle bounds found in closed form are pulled inside by this relative amount, so
-    /// that a step placed on the bound passes its own margin check despite rounding.
-    pub const BOUNDARY_PULLBACK: f64 = 1e-12;
+    /// Half-angle bounds found in closed form are placed where the margin is this much above
+    /// the required one, so that a step on the bound passes its own margin check despite the
+    /// rounding of its margins (about 1e-16).
+    pub const MARGIN_SLACK: f64 = 1e-13;
     /// A push-off computed as within this of 0 (or just above `max_push_off`) is taken as on
     /// the bound: it is the rounding of a root there, not a real push-off or violation. It
     /// moves the next speed by less than 1e-14.
     pub const PUSH_OFF_SNAP: f64 = 1e-15;
+    /// The smallest half-angle of a step, rad: a step of 2e-12 leg lengths is no step, and
+    /// below it the step's trigonometry runs into subnormal numbers.
+    pub const MIN_HALF_ANGLE: f64 = 1e-12;
+    /// A solved steady gait must reproduce the two values it was asked for to this relative
+    /// accuracy (it does to ~1e-15; this only catches a root search that met the end of the
+    /// double range).
+    pub const SOLVE_CHECK: f64 = 1e-6;
+    /// The slowest speed a step may aim at. The step map resolves a next mid-stance speed
+    /// w only to about 1e-17/w absolute (√ of a difference of squares near 4 sin²(θ/2)), so
+    /// below this a target is at rest in all but name: stop with the capture point instead.
+    pub const MIN_TARGET_SPEED: f64 = 1e-6;
     /// The largest magnitude of a non-dimensional input (speed, time, impulse): far beyond any
     /// walking (every feasible speed is below 1), small enough that squares cannot overflow.
     pub const INPUT_CEILING: f64 = 1e6;
@@ -277,8 +294,12 @@ impl GaitError {
     }
 }
 
-/// `Ok(x)` when `x` is in (0, [`tol::INPUT_CEILING`]], else the error for `quantity`.
-pub(crate) fn positive(quantity: &'static str, x: f64) -> Result<f64, GaitError> {
+/// `Ok(x)` when `x` is in (0, [`tol::INPUT_CEILING`]], else the error for `quantity`: the
+/// domain of every speed, time and impulse a caller gives.
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] naming `quantity`.
+pub fn positive(quantity: &'static str, x: f64) -> Result<f64, GaitError> {
     if x > 0.0 && x <= tol::INPUT_CEILING {
         Ok(x)
     } else {
@@ -289,14 +310,32 @@ pub(crate) fn positive(quantity: &'static str, x: f64) -> Result<f64, GaitError>
     }
 }
 
-/// `Ok(θ)` when θ is a half-angle in (0, π/2), else the error for `quantity`.
-pub(crate) fn half_angle(quantity: &'static str, theta: f64) -> Result<f64, GaitError> {
-    if theta.is_finite() && theta > 0.0 && theta < std::f64::consts::FRAC_PI_2 {
+/// `Ok(θ)` when θ is a half-angle in [[`tol::MIN_HALF_ANGLE`], π/2), else the error for `quantity`.
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] naming `quantity`.
+pub fn half_angle(quantity: &'static str, theta: f64) -> Result<f64, GaitError> {
+    if theta >= tol::MIN_HALF_ANGLE && theta < std::f64::consts::FRAC_PI_2 {
         Ok(theta)
     } else {
         Err(GaitError::InvalidInput {
             quantity,
-            detail: "must be a half-angle in (0, π/2) rad",
+            detail: "must be a half-angle in [1e-12, π/2) rad",
+        })
+    }
+}
+
+/// `Ok(w)` when w is a speed a step may aim at, in [[`tol::MIN_TARGET_SPEED`], 1e6].
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] naming `quantity`.
+pub fn target(quantity: &'static str, w: f64) -> Result<f64, GaitError> {
+    if (tol::MIN_TARGET_SPEED..=tol::INPUT_CEILING).contains(&w) {
+        Ok(w)
+    } else {
+        Err(GaitError::InvalidInput {
+            quantity,
+            detail: "must be a number in [1e-6, 1e6] (below 1e-6 the walker is at rest: use the capture point)",
         })
     }
 }

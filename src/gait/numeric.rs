@@ -33,6 +33,14 @@ pub fn carlson_rf(x: f64, y: f64, z: f64) -> Option<f64> {
     if !rf_arguments_valid(x, y, z) {
         return None;
     }
+    // R_F(λx, λy, λz) = R_F(x, y, z)/√λ: far from 1, work on the arguments over their largest,
+    // so that the products of square roots neither overflow nor lose bits to subnormals.
+    let m = x.max(y).max(z);
+    if !(RF_SAFE.0..=RF_SAFE.1).contains(&m) {
+        return carlson_rf(x / m, y / m, z / m)
+            .map(|v| v / m.sqrt())
+            .filter(|v| v.is_finite());
+    }
     let mut d = Duplication::new(x, y, z);
     for _ in 0..tol::RF_MAX_ITERATIONS {
         if d.converged() {
@@ -43,23 +51,30 @@ pub fn carlson_rf(x: f64, y: f64, z: f64) -> Option<f64> {
     d.value()
 }
 
+/// Arguments of R_F are used unscaled within this range.
+const RF_SAFE: (f64, f64) = (1e-100, 1e100);
+
+/// `R_F(a², b², c²)` from the square roots `(a, b, c)` of its arguments: the first duplication
+/// needs no square root, and the squares may underflow (a walker nearly at rest) without harm.
+/// `None` when a root is negative or not finite, or two are zero.
+#[must_use]
+pub fn carlson_rf_from_roots(r: (f64, f64, f64)) -> Option<f64> {
+    carlson_rf_pair_from_roots(r, r).0
+}
+
 /// Two R_F at once, in lock-step, each given by the square roots of its arguments
-/// (`R_F(a₀², a₁², a₂²)`, `R_F(b₀², b₁², b₂²)`): the first duplication needs no square root,
-/// and the two chains of square roots overlap in the pipeline. Iterating a lane past its own
-/// convergence only shrinks its truncation error further.
+/// (see [`carlson_rf_from_roots`]): the two chains of square roots overlap in the pipeline.
+/// Iterating a lane past its own convergence only shrinks its truncation error further.
 #[must_use]
 pub fn carlson_rf_pair_from_roots(
     a: (f64, f64, f64),
     b: (f64, f64, f64),
 ) -> (Option<f64>, Option<f64>) {
+    let (Some((a, ka)), Some((b, kb))) = (normalised_roots(a), normalised_roots(b)) else {
+        return (lane(a), lane(b));
+    };
     let sq = |r: (f64, f64, f64)| (r.0 * r.0, r.1 * r.1, r.2 * r.2);
     let ((ax, ay, az), (bx, by, bz)) = (sq(a), sq(b));
-    let ok = |r: (f64, f64, f64), x: f64, y: f64, z: f64| {
-        r.0 >= 0.0 && r.1 >= 0.0 && r.2 >= 0.0 && rf_arguments_valid(x, y, z)
-    };
-    if !(ok(a, ax, ay, az) && ok(b, bx, by, bz)) {
-        return (carlson_rf(ax, ay, az), carlson_rf(bx, by, bz));
-    }
     let (mut da, mut db) = (Duplication::new(ax, ay, az), Duplication::new(bx, by, bz));
     if !da.converged() || !db.converged() {
         da.step_with_roots(a.0, a.1, a.2);
@@ -72,7 +87,39 @@ pub fn carlson_rf_pair_from_roots(
         da.step();
         db.step();
     }
-    (da.value(), db.value())
+    (da.value().map(|v| v / ka), db.value().map(|v| v / kb))
+}
+
+/// One lane of [`carlson_rf_pair_from_roots`] on its own (the other lane was invalid).
+fn lane(r: (f64, f64, f64)) -> Option<f64> {
+    let (r, k) = normalised_roots(r)?;
+    let mut d = Duplication::new(r.0 * r.0, r.1 * r.1, r.2 * r.2);
+    if !d.converged() {
+        d.step_with_roots(r.0, r.1, r.2);
+    }
+    for _ in 0..tol::RF_MAX_ITERATIONS {
+        if d.converged() {
+            break;
+        }
+        d.step();
+    }
+    d.value().map(|v| v / k)
+}
+
+/// Roots scaled by their largest `k` when it is far from 1 (R_F(k²x, ...) = R_F(x, ...)/k),
+/// with `k`; `None` for invalid roots.
+fn normalised_roots(r: (f64, f64, f64)) -> Option<((f64, f64, f64), f64)> {
+    let ok = |v: f64| v.is_finite() && v >= 0.0;
+    let zeros = u8::from(r.0 == 0.0) + u8::from(r.1 == 0.0) + u8::from(r.2 == 0.0);
+    if !(ok(r.0) && ok(r.1) && ok(r.2) && zeros < 2) {
+        return None;
+    }
+    let k = r.0.max(r.1).max(r.2);
+    if (1e-50..=1e50).contains(&k) {
+        Some((r, 1.0))
+    } else {
+        Some(((r.0 / k, r.1 / k, r.2 / k), k))
+    }
 }
 
 /// Finite, non-negative, at most one zero.

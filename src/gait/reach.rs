@@ -2,7 +2,7 @@
 
 use super::control::{Objective, choose, unreachable};
 use super::family::Family;
-use super::{GaitError, HalfAngleInterval, Limits, Step, positive};
+use super::{GaitError, HalfAngleInterval, Limits, Step, positive, target};
 
 /// Which half-angles take the walker from one mid-stance speed to another in one step.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,7 +49,7 @@ pub fn reachability(
     limits: &Limits,
 ) -> Result<Reachability, GaitError> {
     let wi = positive("from_speed", from_speed)?;
-    let wt = positive("to_speed", to_speed)?;
+    let wt = target("to_speed", to_speed)?;
     let family = Family::new(wi, wt);
     let intervals = family.feasible_intervals(limits);
     if intervals.is_empty() {

@@ -45,6 +45,34 @@ impl Quantity {
         }
     }
 
+    /// The value given.
+    #[must_use]
+    pub const fn value(self) -> f64 {
+        match self {
+            Quantity::HalfAngle(x)
+            | Quantity::InterlegAngle(x)
+            | Quantity::StepLength(x)
+            | Quantity::MidstanceSpeed(x)
+            | Quantity::PushOff(x)
+            | Quantity::Speed(x)
+            | Quantity::StepTime(x) => x,
+        }
+    }
+
+    /// This quantity's value in gait `g`.
+    #[must_use]
+    pub fn of(self, g: &SteadyGait) -> f64 {
+        match self {
+            Quantity::HalfAngle(_) => g.half_angle,
+            Quantity::InterlegAngle(_) => g.interleg_angle(),
+            Quantity::StepLength(_) => g.step_length,
+            Quantity::MidstanceSpeed(_) => g.midstance_speed,
+            Quantity::PushOff(_) => g.push_off,
+            Quantity::Speed(_) => g.speed,
+            Quantity::StepTime(_) => g.step_time,
+        }
+    }
+
     const fn is_angle(self) -> bool {
         matches!(
             self,
@@ -67,17 +95,17 @@ impl Quantity {
         match self {
             Quantity::HalfAngle(x) => half_angle(name, x).map(|_| self),
             Quantity::InterlegAngle(x) => {
-                if x.is_finite() && x > 0.0 && x < std::f64::consts::PI {
+                if x >= 2.0 * tol::MIN_HALF_ANGLE && x < std::f64::consts::PI {
                     Ok(self)
                 } else {
-                    bad("must be an angle in (0, π) rad")
+                    bad("must be an angle in [2e-12, π) rad")
                 }
             }
             Quantity::StepLength(x) => {
-                if x.is_finite() && x > 0.0 && x < 2.0 {
+                if x >= 2.0 * tol::MIN_HALF_ANGLE && x < 2.0 {
                     Ok(self)
                 } else {
-                    bad("must be a number in (0, 2) leg lengths")
+                    bad("must be a number in [2e-12, 2) leg lengths")
                 }
             }
             Quantity::MidstanceSpeed(x)
@@ -150,9 +178,9 @@ impl GaitSpec {
         let speed_mps = positive("human_speed_mps", speed_mps)?;
         let v0 = positive("human_speed_mps", units.speed_from_mps(speed_mps))?;
         let d0 = 1.25 * v0.powf(0.6);
-        if d0 >= 2.0 {
+        if !(2.0 * tol::MIN_HALF_ANGLE..2.0).contains(&d0) {
             return Err(GaitError::no_solution(format!(
-                "at {speed_mps} m/s the human step-length fit D₀ = 1.25 V₀^0.6 gives {d0} leg lengths, not below 2"
+                "at {speed_mps} m/s the human step-length fit D₀ = 1.25 V₀^0.6 gives {d0:e} leg lengths, outside [2e-12, 2)"
             )));
         }
         GaitSpec::new(Quantity::StepLength(d0), Quantity::Speed(v0))
@@ -184,7 +212,7 @@ impl GaitSpec {
                 Quantity::StepTime(x) => t = Some(x),
             }
         }
-        match (theta, w, p, v, t) {
+        let gait = match (theta, w, p, v, t) {
             (Some(th), Some(w), ..) => SteadyGait::from_half_angle_and_midstance_speed(th, w),
             (Some(th), None, Some(p), ..) => from_angle_push_off(th, p),
             (Some(th), None, None, Some(v), _) => from_angle_time(th, 2.0 * th.sin() / v),
@@ -199,7 +227,29 @@ impl GaitSpec {
                 quantity: self.second.name(),
                 detail: "a gait needs two independent quantities",
             }),
+        }?;
+        // A root search that ended on the edge of what doubles can hold (a w₀ below ~1e-300)
+        // finds a gait that does not have the given values: say so rather than return it.
+        for q in [self.first, self.second] {
+            let (given, got) = (q.value(), q.of(&gait));
+            if !((got - given).abs() <= tol::SOLVE_CHECK * given) {
+                let reason = if gait.midstance_speed < 1e-100 {
+                    Reason::AtRest
+                } else {
+                    Reason::NoSolution
+                };
+                return Err(GaitError::physical(
+                    reason,
+                    format!(
+                        "no steady gait with these values can be computed: the closest found has {} = {got:e}, not {given:e} (mid-stance speed {:e})",
+                        q.name(),
+                        gait.midstance_speed
+                    ),
+                    None,
+                ));
+            }
         }
+        Ok(gait)
     }
 }
 
@@ -262,6 +312,11 @@ impl SteadyGait {
 
 /// Builds the gait from θ₀, w₀ (and P₀ when the caller fixed it) and checks feasibility.
 fn assemble(theta: f64, w: f64, push_off: Option<f64>) -> Result<SteadyGait, GaitError> {
+    if !(theta >= tol::MIN_HALF_ANGLE) {
+        return Err(GaitError::no_solution(format!(
+            "the steady gait would need a half-angle of {theta:e} rad, below the shortest step (1e-12)"
+        )));
+    }
     if !(w <= tol::INPUT_CEILING) {
         return Err(GaitError::physical(
             Reason::TakeoffBeforeHeelStrike,
@@ -432,12 +487,8 @@ fn from_speed_speed(w: f64, v: f64) -> Result<SteadyGait, GaitError> {
             "every steady gait with w₀ = {w} is faster than V₀ = {v} (V₀ → w₀ only as the step length → 0)"
         )));
     }
-    let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR) / 3.0;
-    let theta_f = if cos_f < 1.0 {
-        cos_f.acos() * (1.0 - tol::BOUNDARY_PULLBACK)
-    } else {
-        0.0
-    };
+    let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR + tol::MARGIN_SLACK) / 3.0;
+    let theta_f = if cos_f < 1.0 { cos_f.acos() } else { 0.0 };
     let f = |th: f64| speed_at(th) - v;
     let f_f = f(theta_f);
     if theta_f > 0.0 && f_f >= 0.0 {

@@ -1,6 +1,6 @@
 //! One step, mid-stance to mid-stance (Eqns 1–12): speeds, ground-force margins, time, energy.
 
-use super::numeric::{carlson_rf, carlson_rf_pair_from_roots};
+use super::numeric::{carlson_rf_from_roots, carlson_rf_pair_from_roots};
 use super::{Attempt, GaitError, Limits, Margin, Reason, half_angle, positive, tol};
 
 /// The three ground-force margins `F = cos φ − φ̇²` of a step, each at the point of its arc
@@ -113,8 +113,8 @@ impl Step {
 /// `T½(w, θ) = ∫₀^θ dx / √(w² + 4 sin²(x/2)) = 2 sin φ · R_F(w² cos² φ, w² + 4 sin² φ, w²)`
 /// with φ = θ/2 (MODEL.md), Carlson's R_F from [`carlson_rf`].
 ///
-/// Returns `None` when `w ≤ 0`, `θ < 0` or either is not finite, and when the time is
-/// unbounded (w so small that w² underflows: the walker is at rest).
+/// Defined for w > 0 and θ = 0 or θ in [`f64::MIN_POSITIVE`], π]; `None` elsewhere (NaN,
+/// infinite, negative, subnormal θ). Accurate down to the smallest positive w.
 ///
 /// # Examples
 /// ```
@@ -128,21 +128,27 @@ impl Step {
 /// ```
 #[must_use]
 pub fn half_step_time(w: f64, theta: f64) -> Option<f64> {
-    if !(theta.is_finite() && theta >= 0.0) {
+    if theta == 0.0 && w.is_finite() && w > 0.0 {
+        return Some(0.0);
+    }
+    // Past π the closed form is not the integral; the walker's angles never come near it.
+    if !(theta >= f64::MIN_POSITIVE && theta <= std::f64::consts::PI) {
         return None;
     }
     half_step_time_at(w, Angle::new(theta))
 }
 
-/// [`half_step_time`] with the half-angle's sine and cosine already known.
+/// T½(w, θ) with the half-angle's sine and cosine known: R_F's arguments are (w c)²,
+/// w² + 4s², w², given by their roots.
 #[inline]
 pub(crate) fn half_step_time_at(w: f64, a: Angle) -> Option<f64> {
     if !(w.is_finite() && w > 0.0) {
         return None;
     }
-    let w2 = w * w;
-    let t = 2.0 * a.s * carlson_rf(w2 * a.c * a.c, w2 + 4.0 * a.s * a.s, w2)?;
-    t.is_finite().then_some(t)
+    let v = (w * w + a.rise()).sqrt();
+    carlson_rf_from_roots((w * a.c, v, w))
+        .map(|r| 2.0 * a.s * r)
+        .filter(|t| t.is_finite())
 }
 
 /// T½(w₁, θ) and T½(w₂, θ) together, given v₁ = √(w₁² + 4 sin²(θ/2)) and v₂ likewise (the
@@ -197,11 +203,11 @@ impl Angle {
     pub(crate) fn cos(self) -> f64 {
         1.0 - 2.0 * self.s * self.s
     }
-    /// (sin 2θ, cos 2θ).
+    /// (sin 2θ, cos 2θ), with cos 2θ = 1 − 2 sin²θ (accurate for the small θ of most steps).
     #[inline]
     pub(crate) fn double(self) -> (f64, f64) {
         let (sin, cos) = (self.sin(), self.cos());
-        (2.0 * sin * cos, (cos - sin) * (cos + sin))
+        (2.0 * sin * cos, 1.0 - 2.0 * sin * sin)
     }
     /// The margin `3 cos θ − 2 − w² = 1 − 6 sin²(θ/2) − w²` (Eqns 3 and 7).
     #[inline]

@@ -88,7 +88,9 @@ async fn limits_shrink_the_intervals() {
         &free.ok()["half_angle_intervals"][0],
         &capped.ok()["half_angle_intervals"][0],
     );
-    assert!(f["max_push_off"].is_null(), "unbounded towards θ → 0");
+    // Without a cap the band reaches the model's range of P (1e6) towards θ → 0.
+    assert_eq!(num(f, "max_push_off"), 1e6);
+    assert!(num(f, "min_half_angle") < 1e-5);
     assert!(num(c, "max_push_off") <= 0.6 + 1e-12);
     assert!(num(c, "min_half_angle") > 0.0);
     assert!(num(c, "max_half_angle") <= 0.5);

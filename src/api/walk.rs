@@ -1,0 +1,731 @@
+//! `POST /control/plan`, `POST /control/table`, `POST /simulate`: beyond one step.
+
+use axum::Json;
+use axum::extract::State;
+use axum::response::{IntoResponse, Response};
+use serde::{Deserialize, Serialize};
+use utoipa::ToSchema;
+
+use super::AppState;
+use super::control::{ObjectiveIn, StrategyIn};
+use super::error::{ApiError, MarginName, ReasonCode};
+use super::json::ApiJson;
+use super::model::{self, Errors, GaitIn, GroundForceOut, LimitsIn, StepOut, UnitsIn};
+use super::negotiate::{Format, csv_response};
+use crate::gait::control::Control;
+use crate::gait::plan::{MAX_PLAN_STEPS, plan};
+use crate::gait::simulate::{Recovery, Simulation, simulate, trajectory};
+use crate::gait::table::{control_table, speed_grid};
+use crate::gait::{GaitError, GaitSpec, Limits, SteadyGait, Units};
+
+/// Sums over a sequence of steps.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
+pub struct TotalsOut {
+    /// Number of steps.
+    pub step_count: usize,
+    /// Total time, Σ T.
+    pub time: f64,
+    /// Distance walked, Σ D.
+    pub distance: f64,
+    /// Σ Wₚ, the push-off work.
+    pub push_off_work: f64,
+    /// Σ C, the collision losses.
+    pub collision_loss: f64,
+    /// Σ Wₚ / Σ D.
+    pub cost_of_transport: f64,
+    /// Energy the disturbances added, Σ ½((wᵢ + Δw)² − wᵢ²) (simulations; 0 for plans). The books
+    /// balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work.
+    pub disturbance_work: f64,
+}
+
+impl TotalsOut {
+    fn of<'a>(steps: impl Iterator<Item = &'a Control>, disturbance_work: f64) -> Self {
+        let (mut n, mut time, mut distance, mut work, mut loss) = (0, 0.0, 0.0, 0.0, 0.0);
+        for c in steps {
+            n += 1;
+            time += c.step.step_time;
+            distance += c.step.step_length;
+            work += c.step.energy.push_off_work;
+            loss += c.step.energy.collision_loss;
+        }
+        TotalsOut {
+            step_count: n,
+            time,
+            distance,
+            push_off_work: work,
+            collision_loss: loss,
+            cost_of_transport: if distance > 0.0 { work / distance } else { 0.0 },
+            disturbance_work,
+        }
+    }
+}
+
+/// The nominal gait, target, limits and units shared by plans, tables and simulations.
+struct Common {
+    nominal: GaitSpec,
+    limits: Limits,
+    units: Option<Units>,
+}
+
+fn common(
+    nominal: &GaitIn,
+    limits: Option<&LimitsIn>,
+    units: Option<&UnitsIn>,
+    errors: &mut Errors,
+) -> Option<Common> {
+    let (u, given) = model::units(units, errors);
+    let limits = model::limits(limits, errors);
+    let nominal = model::gait_spec(nominal, &u, "/nominal", errors)?;
+    Some(Common {
+        nominal,
+        limits,
+        units: given.then_some(u),
+    })
+}
+
+fn solve_nominal(spec: &GaitSpec) -> Result<SteadyGait, ApiError> {
+    spec.solve()
+        .map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plans
+
+/// `POST /control/plan` body.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PlanRequest {
+    /// The nominal gait (its w₀ is the default target).
+    pub nominal: GaitIn,
+    /// wᵢ, the mid-stance speed now.
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.9)]
+    pub measured_speed: f64,
+    /// The speed to reach (default: the nominal w₀).
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    pub target_speed: Option<f64>,
+    /// The most steps the plan may take (default 10).
+    #[schema(minimum = 1, maximum = 1000, example = 10)]
+    pub max_steps: Option<u32>,
+    /// How each step is chosen among those that land where the plan needs (default `nearest_nominal`).
+    #[serde(default)]
+    pub objective: ObjectiveIn,
+    /// Limits on every step.
+    pub limits: Option<LimitsIn>,
+    /// Units for the nominal `human_speed_mps` and the `si` objects.
+    pub units: Option<UnitsIn>,
+}
+
+/// A multi-step recovery plan.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct PlanOut {
+    /// Whether the last step lands on the target.
+    pub reached: bool,
+    /// The target speed.
+    pub target_speed: f64,
+    /// The speed after the last step: the target when reached, else the closest approach.
+    pub final_speed: f64,
+    /// The steps, in order (the fewest that reach the target; each feasible).
+    pub steps: Vec<StepOut>,
+    /// Sums over the steps.
+    pub totals: TotalsOut,
+    /// Why the target is not reached, when it is not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<ReasonCode>,
+    /// Why, in words.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub detail: Option<String>,
+}
+
+/// The fewest feasible steps (up to `max_steps`) that bring the walker to the target within the
+/// limits: one when one suffices, a short recovery from beyond one-step reach.
+#[utoipa::path(
+    post,
+    path = "/control/plan",
+    tag = "control",
+    request_body(content = PlanRequest, examples(
+        ("recover from a hard push" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.9}))),
+        ("within actuator limits" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.1, "limits": {"max_push_off": 0.3}, "max_steps": 20}))),
+    )),
+    responses(
+        (status = 200, description = "The plan (reached or not)", body = PlanOut),
+        (status = 400, response = super::docs::BadRequest),
+        (status = 413, response = super::docs::PayloadTooLarge),
+        (status = 415, response = super::docs::UnsupportedMediaType),
+        (status = 422, response = super::docs::Unprocessable),
+    )
+)]
+pub async fn post_plan(ApiJson(req): ApiJson<PlanRequest>) -> Result<Json<PlanOut>, ApiError> {
+    let mut errors = Errors::default();
+    let c = common(
+        &req.nominal,
+        req.limits.as_ref(),
+        req.units.as_ref(),
+        &mut errors,
+    );
+    let start = model::speed(req.measured_speed, "/measured_speed", &mut errors);
+    let target = req
+        .target_speed
+        .and_then(|w| model::target_speed(w, "/target_speed", &mut errors));
+    let max_steps = req.max_steps.unwrap_or(10) as usize;
+    if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
+        errors.push("/max_steps", "must be an integer in [1, 1000]");
+    }
+    errors.finish(|| ())?;
+    let (Some(c), Some(start)) = (c, start) else {
+        return Err(ApiError::Internal);
+    };
+    let nominal = solve_nominal(&c.nominal)?;
+    let target = target.unwrap_or(nominal.midstance_speed);
+    let p = plan(
+        &nominal,
+        start,
+        target,
+        max_steps,
+        req.objective.into(),
+        &c.limits,
+    )?;
+    Ok(Json(PlanOut {
+        reached: p.reached,
+        target_speed: target,
+        final_speed: p.final_speed(start),
+        totals: TotalsOut::of(p.steps.iter(), 0.0),
+        steps: p
+            .steps
+            .iter()
+            .map(|s| StepOut::from_control(s, c.units.as_ref()))
+            .collect(),
+        reason: p
+            .shortfall
+            .as_ref()
+            .and_then(GaitError::reason)
+            .map(Into::into),
+        detail: p.shortfall.as_ref().map(ToString::to_string),
+    }))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tables
+
+/// `POST /control/table` body.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TableRequest {
+    /// The nominal gait (its w₀ is the default target).
+    pub nominal: GaitIn,
+    /// The first measured speed of the grid.
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.1)]
+    pub from_speed: f64,
+    /// The last measured speed of the grid.
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.9)]
+    pub to_speed: f64,
+    /// Rows, evenly spaced from `from_speed` to `to_speed` (at most 10000 by default).
+    #[schema(minimum = 1, maximum = 10000, example = 81)]
+    pub count: u32,
+    /// The speed each row's step aims at (default: the nominal w₀).
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    pub target_speed: Option<f64>,
+    /// The controller (default `switching`).
+    #[serde(default)]
+    pub strategy: StrategyIn,
+    /// For `optimal` (default `nearest_nominal`).
+    #[serde(default)]
+    pub objective: ObjectiveIn,
+    /// Limits on every step.
+    pub limits: Option<LimitsIn>,
+    /// Units for the nominal `human_speed_mps`.
+    pub units: Option<UnitsIn>,
+}
+
+/// One row of a control table: the controls at one measured speed, or why there are none.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct TableRow {
+    /// wᵢ.
+    pub measured_speed: f64,
+    /// Whether the controller has a step here.
+    pub ok: bool,
+    /// θ, rad.
+    pub half_angle: Option<f64>,
+    /// 2θ, rad.
+    pub interleg_angle: Option<f64>,
+    /// P.
+    pub push_off: Option<f64>,
+    /// wᵢ₊₁ from the step map.
+    pub next_speed: Option<f64>,
+    /// D.
+    pub step_length: Option<f64>,
+    /// T.
+    pub step_time: Option<f64>,
+    /// T½(wᵢ, θ), mid-stance to heel-strike.
+    pub first_half_time: Option<f64>,
+    /// Wₚ.
+    pub push_off_work: Option<f64>,
+    /// C.
+    pub collision_loss: Option<f64>,
+    /// The least of the three ground-force margins.
+    pub min_ground_force: Option<f64>,
+    /// The controller that chose the step.
+    pub strategy_used: Option<model::StrategyUsed>,
+    /// Why there is no step, when there is none.
+    pub reason: Option<ReasonCode>,
+}
+
+/// A control table.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct TableOut {
+    /// The speed every row aims at.
+    pub target_speed: f64,
+    /// The rows, by increasing measured speed.
+    pub rows: Vec<TableRow>,
+}
+
+const TABLE_COLUMNS: &str = "measured_speed,ok,half_angle,interleg_angle,push_off,next_speed,step_length,step_time,first_half_time,push_off_work,collision_loss,min_ground_force,strategy_used,reason";
+
+impl TableRow {
+    fn new(w: f64, r: &Result<Control, GaitError>) -> Self {
+        match r {
+            Ok(c) => {
+                let s = &c.step;
+                TableRow {
+                    measured_speed: w,
+                    ok: true,
+                    half_angle: Some(s.half_angle),
+                    interleg_angle: Some(s.interleg_angle()),
+                    push_off: Some(s.push_off),
+                    next_speed: Some(s.next_speed),
+                    step_length: Some(s.step_length),
+                    step_time: Some(s.step_time),
+                    first_half_time: Some(s.first_half_time),
+                    push_off_work: Some(s.energy.push_off_work),
+                    collision_loss: Some(s.energy.collision_loss),
+                    min_ground_force: Some(s.ground_force.min()),
+                    strategy_used: Some(c.strategy_used.into()),
+                    reason: None,
+                }
+            }
+            Err(e) => TableRow {
+                measured_speed: w,
+                ok: false,
+                half_angle: None,
+                interleg_angle: None,
+                push_off: None,
+                next_speed: None,
+                step_length: None,
+                step_time: None,
+                first_half_time: None,
+                push_off_work: None,
+                collision_loss: None,
+                min_ground_force: None,
+                strategy_used: None,
+                reason: Some(e.reason().map_or(ReasonCode::NoSolution, Into::into)),
+            },
+        }
+    }
+
+    fn csv_line(&self, out: &mut String) {
+        use std::fmt::Write;
+        let cell = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
+        let code = |v: Option<String>| v.unwrap_or_default();
+        let enum_code = |v: serde_json::Value| v.as_str().map(str::to_owned);
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            self.measured_speed,
+            self.ok,
+            cell(self.half_angle),
+            cell(self.interleg_angle),
+            cell(self.push_off),
+            cell(self.next_speed),
+            cell(self.step_length),
+            cell(self.step_time),
+            cell(self.first_half_time),
+            cell(self.push_off_work),
+            cell(self.collision_loss),
+            cell(self.min_ground_force),
+            code(
+                self.strategy_used
+                    .and_then(|s| enum_code(serde_json::to_value(s).unwrap_or_default()))
+            ),
+            code(
+                self.reason
+                    .and_then(|r| enum_code(serde_json::to_value(r).unwrap_or_default()))
+            ),
+        );
+    }
+}
+
+/// A controller tabulated over evenly spaced measured speeds, as an embedded controller
+/// interpolates it; each row has the step or the reason there is none. JSON, or CSV with
+/// `Accept: text/csv`.
+#[utoipa::path(
+    post,
+    path = "/control/table",
+    tag = "control",
+    request_body(content = TableRequest, examples(
+        ("the switching controller" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "from_speed": 0.1, "to_speed": 0.9, "count": 9}))),
+    )),
+    responses(
+        (status = 200, description = "The table", content(
+            (TableOut = "application/json"),
+            (String = "text/csv", example = "measured_speed,ok,half_angle,...")
+        )),
+        (status = 400, response = super::docs::BadRequest),
+        (status = 406, response = super::docs::NotAcceptable),
+        (status = 413, response = super::docs::PayloadTooLarge),
+        (status = 415, response = super::docs::UnsupportedMediaType),
+        (status = 422, response = super::docs::Unprocessable),
+        (status = 503, response = super::docs::Overloaded),
+    )
+)]
+pub async fn post_table(
+    State(state): State<AppState>,
+    format: Format,
+    ApiJson(req): ApiJson<TableRequest>,
+) -> Result<Response, ApiError> {
+    let mut errors = Errors::default();
+    let c = common(
+        &req.nominal,
+        req.limits.as_ref(),
+        req.units.as_ref(),
+        &mut errors,
+    );
+    let target = req
+        .target_speed
+        .and_then(|w| model::target_speed(w, "/target_speed", &mut errors));
+    let max_rows = state.config.max_table_rows;
+    if req.count as usize > max_rows {
+        errors.push("/count", format!("at most {max_rows} rows"));
+    }
+    let grid = errors.solver(
+        "",
+        speed_grid(req.from_speed, req.to_speed, req.count as usize),
+    );
+    errors.finish(|| ())?;
+    let (Some(c), Some(grid)) = (c, grid) else {
+        return Err(ApiError::Internal);
+    };
+    let nominal = solve_nominal(&c.nominal)?;
+    let target = target.unwrap_or(nominal.midstance_speed);
+    let (strategy, objective, limits) = (req.strategy.into(), req.objective.into(), c.limits);
+    let rows = super::blocking(move || {
+        let results = control_table(&nominal, &grid, target, strategy, objective, &limits);
+        Ok(grid
+            .iter()
+            .zip(&results)
+            .map(|(&w, r)| TableRow::new(w, r))
+            .collect::<Vec<_>>())
+    })
+    .await?;
+    Ok(match format {
+        Format::Json => Json(TableOut {
+            target_speed: target,
+            rows,
+        })
+        .into_response(),
+        Format::Csv => {
+            let mut out = String::with_capacity(64 + rows.len() * 200);
+            out.push_str(TABLE_COLUMNS);
+            out.push('\n');
+            rows.iter().for_each(|r| r.csv_line(&mut out));
+            csv_response(out)
+        }
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Simulations
+
+/// A push at mid-stance.
+#[derive(Debug, Clone, Copy, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct DisturbanceIn {
+    /// The step at whose mid-stance it acts (from 0).
+    pub step: u32,
+    /// The change of the mid-stance speed.
+    #[schema(example = 0.15)]
+    pub delta_speed: f64,
+}
+
+/// A new target speed from a step on (a gait switch, §5.4).
+#[derive(Debug, Clone, Copy, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TargetChangeIn {
+    /// The first step that aims at the new target.
+    pub step: u32,
+    /// The new target speed.
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.5)]
+    pub target_speed: f64,
+}
+
+/// Whether to sample the hip's path, and how finely.
+#[derive(Debug, Clone, Copy, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TrajectoryIn {
+    /// The sampling interval (non-dimensional time).
+    #[schema(exclusive_minimum = 0.0, example = 0.05)]
+    pub dt: f64,
+}
+
+/// What the walker does when its controller has no one-step answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum RecoveryIn {
+    /// Nothing: the walk ends (`fell`).
+    #[default]
+    None,
+    /// Re-plan every step (fewest steps, up to 10) and take the plan's first step.
+    Plan,
+}
+
+/// `POST /simulate` body.
+#[derive(Debug, Clone, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SimulateRequest {
+    /// The nominal gait; its w₀ is the target until a target change.
+    pub nominal: GaitIn,
+    /// The mid-stance speed of step 0.
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.37)]
+    pub initial_speed: f64,
+    /// How many steps to walk (at most 10000 by default).
+    #[schema(minimum = 0, maximum = 10000, example = 10)]
+    pub step_count: u32,
+    /// The controller (default `switching`).
+    #[serde(default)]
+    pub strategy: StrategyIn,
+    /// For `optimal` and for recovery plans (default `nearest_nominal`).
+    #[serde(default)]
+    pub objective: ObjectiveIn,
+    /// Limits on every step.
+    pub limits: Option<LimitsIn>,
+    /// Pushes at mid-stance.
+    #[schema(max_items = 10000)]
+    pub disturbances: Option<Vec<DisturbanceIn>>,
+    /// Target changes (gait switches).
+    #[schema(max_items = 10000)]
+    pub target_changes: Option<Vec<TargetChangeIn>>,
+    /// What to do when the controller has no one-step answer (default `none`).
+    #[serde(default)]
+    pub recovery: RecoveryIn,
+    /// Sample the hip's path every `dt`.
+    pub trajectory: Option<TrajectoryIn>,
+    /// Units for the nominal `human_speed_mps` and the `si` objects.
+    pub units: Option<UnitsIn>,
+}
+
+/// One simulated step: a full step answer, its index and the push at its mid-stance.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct SimStepOut {
+    /// The step's index, from 0.
+    pub step: usize,
+    /// The disturbance applied at its mid-stance (0 when none); `measured_speed` includes it.
+    pub delta_speed: f64,
+    /// Whether the step came from a recovery plan.
+    pub planned: bool,
+    /// The step.
+    #[serde(flatten)]
+    pub answer: StepOut,
+}
+
+/// Where and why a simulated walker fell.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct FallOut {
+    /// The step at whose mid-stance no feasible step existed.
+    pub step: usize,
+    /// Why.
+    pub reason: ReasonCode,
+    /// Why, in words.
+    pub detail: String,
+    /// The margins of the step tried, when one was.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ground_force: Option<GroundForceOut>,
+    /// The margins that were too small.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub failed_margins: Option<Vec<MarginName>>,
+}
+
+/// The hip's path, sampled in time across the steps.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct TrajectoryOut {
+    /// The sampling interval.
+    pub dt: f64,
+    /// Time since the first mid-stance (the last sample is the walk's last mid-stance).
+    pub t: Vec<f64>,
+    /// Hip position, forward (the first stance foot at 0).
+    pub x: Vec<f64>,
+    /// Hip height (on a unit circle about the stance foot).
+    pub y: Vec<f64>,
+    /// The step of each sample.
+    pub step: Vec<usize>,
+    /// Where each stance foot stood, and the foot after the last heel-strike.
+    pub feet: Vec<f64>,
+}
+
+/// A simulated walk.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct SimulateOut {
+    /// The steps taken.
+    pub steps: Vec<SimStepOut>,
+    /// Null when every step was taken; else where and why the walker fell.
+    pub fell: Option<FallOut>,
+    /// Sums over the steps.
+    pub totals: TotalsOut,
+    /// The hip's path, when asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trajectory: Option<TrajectoryOut>,
+}
+
+/// Walks `step_count` steps from `initial_speed` under a controller, with pushes at mid-stance
+/// and target changes; records every step, where it fell and why, and on request the hip path.
+#[utoipa::path(
+    post,
+    path = "/simulate",
+    tag = "control",
+    request_body(content = SimulateRequest, examples(
+        ("a push, recovered in one step" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37428616014110433, "step_count": 6, "disturbances": [{"step": 2, "delta_speed": 0.15}]}))),
+        ("a gait switch" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37428616014110433, "step_count": 4, "strategy": "optimal", "target_changes": [{"step": 2, "target_speed": 0.5}]}))),
+        ("a hard push, recovered by a plan, with the hip path" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37428616014110433, "step_count": 6, "strategy": "optimal", "recovery": "plan", "disturbances": [{"step": 1, "delta_speed": 0.55}], "trajectory": {"dt": 0.1}}))),
+    )),
+    responses(
+        (status = 200, description = "The walk", body = SimulateOut),
+        (status = 400, response = super::docs::BadRequest),
+        (status = 413, response = super::docs::PayloadTooLarge),
+        (status = 415, response = super::docs::UnsupportedMediaType),
+        (status = 422, response = super::docs::Unprocessable),
+        (status = 503, response = super::docs::Overloaded),
+    )
+)]
+pub async fn post_simulate(
+    State(state): State<AppState>,
+    ApiJson(req): ApiJson<SimulateRequest>,
+) -> Result<Json<SimulateOut>, ApiError> {
+    let config = &state.config;
+    let mut errors = Errors::default();
+    let c = common(
+        &req.nominal,
+        req.limits.as_ref(),
+        req.units.as_ref(),
+        &mut errors,
+    );
+    let start = model::speed(req.initial_speed, "/initial_speed", &mut errors);
+    let step_count = req.step_count as usize;
+    if step_count > config.max_simulation_steps {
+        errors.push(
+            "/step_count",
+            format!("at most {} steps", config.max_simulation_steps),
+        );
+    }
+    let disturbances = req.disturbances.unwrap_or_default();
+    let target_changes = req.target_changes.unwrap_or_default();
+    for (name, len) in [
+        ("/disturbances", disturbances.len()),
+        ("/target_changes", target_changes.len()),
+    ] {
+        if len > config.max_simulation_steps {
+            errors.push(
+                name,
+                format!("at most {} entries", config.max_simulation_steps),
+            );
+        }
+    }
+    for (i, d) in disturbances.iter().enumerate() {
+        if !(d.delta_speed.is_finite() && d.delta_speed.abs() <= crate::gait::tol::INPUT_CEILING) {
+            errors.push(
+                format!("/disturbances/{i}/delta_speed"),
+                "must be a number in [-1e6, 1e6]",
+            );
+        }
+    }
+    for (i, t) in target_changes.iter().enumerate() {
+        model::target_speed(
+            t.target_speed,
+            &format!("/target_changes/{i}/target_speed"),
+            &mut errors,
+        );
+    }
+    if let Some(t) = req.trajectory
+        && !(t.dt > 0.0 && t.dt.is_finite())
+    {
+        errors.push("/trajectory/dt", "must be a number greater than 0");
+    }
+    errors.finish(|| ())?;
+    let (Some(c), Some(start)) = (c, start) else {
+        return Err(ApiError::Internal);
+    };
+    let nominal = solve_nominal(&c.nominal)?;
+    let sim = Simulation {
+        nominal,
+        initial_speed: start,
+        step_count,
+        strategy: req.strategy.into(),
+        objective: req.objective.into(),
+        limits: c.limits,
+        disturbances: disturbances
+            .iter()
+            .map(|d| (d.step as usize, d.delta_speed))
+            .collect(),
+        target_changes: target_changes
+            .iter()
+            .map(|t| (t.step as usize, t.target_speed))
+            .collect(),
+        recovery: match req.recovery {
+            RecoveryIn::None => Recovery::None,
+            RecoveryIn::Plan => Recovery::Plan { max_steps: 10 },
+        },
+    };
+    let (units, dt, max_samples) = (
+        c.units,
+        req.trajectory.map(|t| t.dt),
+        config.max_trajectory_samples,
+    );
+    super::blocking(move || {
+        let walk = simulate(&sim)?;
+        let trajectory = match dt {
+            Some(dt) => Some(
+                trajectory(&walk.steps, dt, max_samples)
+                    .map_err(|e| ApiError::Solver(e, "/trajectory".to_owned()))?,
+            ),
+            None => None,
+        };
+        let disturbance_work = walk
+            .steps
+            .iter()
+            .map(|s| {
+                let after = s.control.step.measured_speed;
+                let before = after - s.delta_speed;
+                0.5 * (after - before) * (after + before)
+            })
+            .sum();
+        Ok(SimulateOut {
+            totals: TotalsOut::of(walk.steps.iter().map(|s| &s.control), disturbance_work),
+            steps: walk
+                .steps
+                .iter()
+                .map(|s| SimStepOut {
+                    step: s.index,
+                    delta_speed: s.delta_speed,
+                    planned: s.planned,
+                    answer: StepOut::from_control(&s.control, units.as_ref()),
+                })
+                .collect(),
+            fell: walk.fell.map(|f| {
+                let problem = super::error::Problem::from_gait(&f.error, "");
+                FallOut {
+                    step: f.step,
+                    reason: problem.reason.unwrap_or(ReasonCode::NoSolution),
+                    detail: problem.detail,
+                    ground_force: problem.ground_force,
+                    failed_margins: problem.failed_margins,
+                }
+            }),
+            trajectory: trajectory.zip(dt).map(|(t, dt)| TrajectoryOut {
+                dt,
+                t: t.t,
+                x: t.x,
+                y: t.y,
+                step: t.step,
+                feet: t.feet,
+            }),
+        })
+    })
+    .await
+    .map(Json)
+}

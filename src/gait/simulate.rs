@@ -1,0 +1,275 @@
+//! Walking many steps under a controller, with disturbances and target changes, and the hip's
+//! path in time.
+
+use super::control::{Control, Objective, Strategy, control};
+use super::numeric::brent;
+use super::plan::plan;
+use super::step::Angle;
+use super::{GaitError, Limits, Reason, SteadyGait, positive};
+
+/// How the simulated walker recovers when its controller has no one-step answer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Recovery {
+    /// It does not: the walk ends there (`fell`).
+    #[default]
+    None,
+    /// It re-plans every step (the fewest-step plan of [`plan`]) and takes the plan's first step.
+    Plan {
+        /// The longest plan considered.
+        max_steps: usize,
+    },
+}
+
+/// What to simulate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// The nominal gait; its w₀ is the target until a target change.
+    pub nominal: SteadyGait,
+    /// The mid-stance speed of step 0 (before any disturbance at step 0).
+    pub initial_speed: f64,
+    /// How many steps to walk.
+    pub step_count: usize,
+    /// The controller.
+    pub strategy: Strategy,
+    /// Its objective, for [`Strategy::Optimal`] and for plans.
+    pub objective: Objective,
+    /// Limits on every step.
+    pub limits: Limits,
+    /// `(k, Δw)`: at mid-stance of step k the speed jumps by Δw (a push).
+    pub disturbances: Vec<(usize, f64)>,
+    /// `(k, w*)`: from step k on, the target is w*.
+    pub target_changes: Vec<(usize, f64)>,
+    /// What to do when the controller has no answer.
+    pub recovery: Recovery,
+}
+
+/// One simulated step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimStep {
+    /// Its index, from 0.
+    pub index: usize,
+    /// The disturbance applied at its mid-stance (0 when none).
+    pub delta_speed: f64,
+    /// The controller's answer (its step starts from the disturbed speed).
+    pub control: Control,
+    /// Whether the step came from a recovery plan rather than the one-step controller.
+    pub planned: bool,
+}
+
+/// Where and why the walk ended early.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fall {
+    /// The step at whose mid-stance no feasible step was found.
+    pub step: usize,
+    /// Why.
+    pub error: GaitError,
+}
+
+/// The outcome of a simulation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Walk {
+    /// The steps taken.
+    pub steps: Vec<SimStep>,
+    /// `None` when every step was taken.
+    pub fell: Option<Fall>,
+}
+
+/// Walks `sim.step_count` steps.
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] for an initial speed outside (0, 1e6], or a disturbance or
+/// target change that is not finite. Falling is not an error: see [`Walk::fell`].
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{GaitSpec, Limits, Objective, Quantity, Strategy};
+/// use compass_gait::gait::simulate::{Recovery, Simulation, simulate};
+/// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
+/// let w0 = nominal.midstance_speed;
+/// let sim = Simulation {
+///     nominal, initial_speed: w0, step_count: 5, strategy: Strategy::Switching,
+///     objective: Objective::default(), limits: Limits::NONE,
+///     disturbances: vec![(2, 0.1)], target_changes: vec![], recovery: Recovery::None,
+/// };
+/// let walk = simulate(&sim).unwrap();
+/// assert!(walk.fell.is_none());
+/// // Dead-beat: the push at step 2 is gone after step 2.
+/// assert!((walk.steps[2].control.step.next_speed - w0).abs() < 1e-12);
+/// ```
+pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
+    let mut w = positive("initial_speed", sim.initial_speed)?;
+    if sim.disturbances.iter().any(|(_, d)| !d.is_finite()) {
+        return Err(GaitError::InvalidInput {
+            quantity: "delta_speed",
+            detail: "must be a finite number",
+        });
+    }
+    for &(_, t) in &sim.target_changes {
+        super::target("target_speed", t)?;
+    }
+    let mut target = sim.nominal.midstance_speed;
+    let mut steps = Vec::with_capacity(sim.step_count);
+    for k in 0..sim.step_count {
+        let delta: f64 = sim
+            .disturbances
+            .iter()
+            .filter(|(s, _)| *s == k)
+            .map(|(_, d)| d)
+            .sum();
+        if let Some(&(_, t)) = sim.target_changes.iter().rev().find(|(s, _)| *s == k) {
+            target = t;
+        }
+        let disturbed = w + delta;
+        if !(disturbed > 0.0) {
+            let error = GaitError::physical(
+                if disturbed == 0.0 {
+                    Reason::AtRest
+                } else {
+                    Reason::FallsBack
+                },
+                format!(
+                    "the disturbance Δw = {delta} at step {k} leaves a mid-stance speed of {disturbed}"
+                ),
+                None,
+            );
+            return Ok(Walk {
+                steps,
+                fell: Some(Fall { step: k, error }),
+            });
+        }
+        let one_step = control(
+            &sim.nominal,
+            disturbed,
+            target,
+            sim.strategy,
+            sim.objective,
+            &sim.limits,
+        );
+        let outcome = match (one_step, sim.recovery) {
+            (Ok(c), _) => Ok((c, false)),
+            (Err(e), Recovery::None) => Err(e),
+            (Err(e), Recovery::Plan { max_steps }) => {
+                match plan(
+                    &sim.nominal,
+                    disturbed,
+                    target,
+                    max_steps,
+                    sim.objective,
+                    &sim.limits,
+                ) {
+                    Ok(p) if !p.steps.is_empty() => Ok((p.steps[0].clone(), true)),
+                    Ok(p) => Err(p.shortfall.unwrap_or(e)),
+                    Err(pe) => Err(pe),
+                }
+            }
+        };
+        match outcome {
+            Ok((control, planned)) => {
+                w = control.step.next_speed;
+                steps.push(SimStep {
+                    index: k,
+                    delta_speed: delta,
+                    control,
+                    planned,
+                });
+            }
+            Err(error) => {
+                return Ok(Walk {
+                    steps,
+                    fell: Some(Fall { step: k, error }),
+                });
+            }
+        }
+    }
+    Ok(Walk { steps, fell: None })
+}
+
+/// The largest number of hip-path samples [`trajectory`] produces.
+pub const MAX_TRAJECTORY_SAMPLES: usize = 1_000_000;
+
+/// The hip's path: time, position, and the index of the step each sample belongs to.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Trajectory {
+    /// Time since the first mid-stance.
+    pub t: Vec<f64>,
+    /// Horizontal hip position (the first stance foot at x = 0).
+    pub x: Vec<f64>,
+    /// Hip height (leg length 1: always √(1 − (x − foot)²)).
+    pub y: Vec<f64>,
+    /// The step of each sample.
+    pub step: Vec<usize>,
+    /// x of the stance foot of each step, and of the foot after the last heel-strike.
+    pub feet: Vec<f64>,
+}
+
+/// The hip's path through the steps, sampled every `dt` (plus the end of the walk).
+///
+/// # Formula
+/// Between mid-stance and heel-strike of a step from wᵢ with half-angle θ, the stance angle
+/// φ(t) inverts t = T½(wᵢ, φ) (Eqn 4); after heel-strike it rises from −θ, with
+/// t − t_hs = T½(wᵢ₊₁, θ) − T½(wᵢ₊₁, |φ|) (Eqn 8 run backwards from the next mid-stance).
+/// The hip is at (foot + sin φ, cos φ), a unit circle about the stance foot; the next foot
+/// lands 2 sin θ ahead.
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] when `dt` is not positive or the walk needs more than
+/// `max_samples` samples.
+pub fn trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Result<Trajectory, GaitError> {
+    let dt = positive("dt", dt)?;
+    let total: f64 = steps.iter().map(|s| s.control.step.step_time).sum();
+    let count = (total / dt).floor() + 2.0;
+    if !(count <= max_samples.min(MAX_TRAJECTORY_SAMPLES) as f64) {
+        return Err(GaitError::InvalidInput {
+            quantity: "dt",
+            detail: "is too small for this walk: the path would need more samples than allowed",
+        });
+    }
+    let mut out = Trajectory::default();
+    let (mut t0, mut foot) = (0.0, 0.0);
+    let mut next_sample = 0.0_f64;
+    for (k, s) in steps.iter().enumerate() {
+        let st = &s.control.step;
+        let angle = Angle::new(st.half_angle);
+        let (wi, wn, theta) = (st.measured_speed, st.next_speed, st.half_angle);
+        let t_hs = t0 + st.first_half_time;
+        let t_end = t0 + st.step_time;
+        out.feet.push(foot);
+        while next_sample < t_end {
+            let phi = if next_sample <= t_hs {
+                stance_angle(wi, theta, next_sample - t0)
+            } else {
+                -stance_angle(wn, theta, t_end - next_sample)
+            };
+            let f = if next_sample <= t_hs {
+                foot
+            } else {
+                foot + 2.0 * angle.sin()
+            };
+            out.t.push(next_sample);
+            out.x.push(f + phi.sin());
+            out.y.push(phi.cos());
+            out.step.push(k);
+            next_sample = out.t.len() as f64 * dt;
+        }
+        foot += 2.0 * angle.sin();
+        t0 = t_end;
+    }
+    // The walk's last mid-stance, exactly.
+    if !steps.is_empty() {
+        out.t.push(t0);
+        out.x.push(foot);
+        out.y.push(1.0);
+        out.step.push(steps.len() - 1);
+    }
+    out.feet.push(foot);
+    Ok(out)
+}
+
+/// The angle φ ∈ [0, θ] reached `t` after mid-stance at speed w: the root of T½(w, φ) = t.
+fn stance_angle(w: f64, theta: f64, t: f64) -> f64 {
+    if t <= 0.0 {
+        return 0.0;
+    }
+    let f = |phi: f64| super::half_step_time(w, phi).map_or(f64::INFINITY, |h| h - t);
+    brent(f, 0.0, theta).unwrap_or(theta)
+}

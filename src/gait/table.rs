@@ -1,0 +1,65 @@
+//! A controller tabulated over a grid of measured speeds: what an embedded controller
+//! interpolates between steps (as Cornell Ranger does).
+
+use rayon::prelude::*;
+
+use super::control::{Control, Objective, Strategy, control};
+use super::{GaitError, Limits, SteadyGait, positive};
+
+/// Grids at least this long are computed in parallel (below it, threads cost more than they save).
+pub const PARALLEL_ROWS: usize = 256;
+
+/// `count` evenly spaced speeds from `from` to `to`, both included.
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] for a speed outside (0, 1e6], `from > to`, `count` of 0, or a
+/// single row with `from ≠ to`.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::table::speed_grid;
+/// assert_eq!(speed_grid(0.2, 0.4, 3).unwrap(), vec![0.2, 0.30000000000000004, 0.4]);
+/// assert!(speed_grid(0.4, 0.2, 3).is_err());
+/// ```
+pub fn speed_grid(from: f64, to: f64, count: usize) -> Result<Vec<f64>, GaitError> {
+    let (from, to) = (positive("from_speed", from)?, positive("to_speed", to)?);
+    let bad = |quantity, detail| Err(GaitError::InvalidInput { quantity, detail });
+    if from > to {
+        return bad("to_speed", "must not be below from_speed");
+    }
+    match count {
+        0 => bad("count", "must be at least 1"),
+        1 if from != to => bad(
+            "count",
+            "must be at least 2 when from_speed differs from to_speed",
+        ),
+        1 => Ok(vec![from]),
+        n => Ok((0..n)
+            .map(|i| {
+                if i + 1 == n {
+                    to
+                } else {
+                    from + (to - from) * (i as f64) / ((n - 1) as f64)
+                }
+            })
+            .collect()),
+    }
+}
+
+/// The controller's answer at each speed, in order (in parallel for long grids).
+#[must_use]
+pub fn control_table(
+    nominal: &SteadyGait,
+    speeds: &[f64],
+    target: f64,
+    strategy: Strategy,
+    objective: Objective,
+    limits: &Limits,
+) -> Vec<Result<Control, GaitError>> {
+    let row = |&w: &f64| control(nominal, w, target, strategy, objective, limits);
+    if speeds.len() >= PARALLEL_ROWS {
+        speeds.par_iter().map(row).collect()
+    } else {
+        speeds.iter().map(row).collect()
+    }
+}
