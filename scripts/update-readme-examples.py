@@ -10,13 +10,15 @@ import urllib.request
 from pathlib import Path
 
 README = Path(__file__).resolve().parent.parent / "README.md"
-BLOCK = re.compile(r"```sh\n(curl -s [^\n]*)\n```\n```json\n(.*?)\n```", re.S)
+BLOCK = re.compile(r"```sh\n(curl -s [^\n]*)\n```\n```(json|csv)\n(.*?)```", re.S)
 
 
-def run(command: str) -> str:
+def run(command: str, kind: str) -> str:
     url = "http://" + command.split()[2]
     body = re.search(r"-d '(.*)'$", command)
     headers = {"content-type": "application/json"} if body else {}
+    if kind == "csv":
+        headers["accept"] = "text/csv"
     data = body.group(1).encode() if body else None
     request = urllib.request.Request(url, data=data, headers=headers)
     try:
@@ -24,12 +26,16 @@ def run(command: str) -> str:
             text = response.read()
     except urllib.error.HTTPError as error:
         text = error.read()
-    return json.dumps(json.loads(text), indent=2, ensure_ascii=False)
+    if kind == "csv":
+        return text.decode()
+    return json.dumps(json.loads(text), indent=2, ensure_ascii=False) + "\n"
 
 
 def main() -> int:
     readme = README.read_text()
-    updated = BLOCK.sub(lambda m: f"```sh\n{m.group(1)}\n```\n```json\n{run(m.group(1))}\n```", readme)
+    updated = BLOCK.sub(
+        lambda m: f"```sh\n{m.group(1)}\n```\n```{m.group(2)}\n{run(m.group(1), m.group(2))}```", readme
+    )
     README.write_text(updated)
     print("README examples updated" if updated != readme else "README examples already current")
     return 0

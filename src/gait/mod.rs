@@ -315,7 +315,7 @@ pub fn positive(quantity: &'static str, x: f64) -> Result<f64, GaitError> {
 /// # Errors
 /// [`GaitError::InvalidInput`] naming `quantity`.
 pub fn half_angle(quantity: &'static str, theta: f64) -> Result<f64, GaitError> {
-    if theta >= tol::MIN_HALF_ANGLE && theta < std::f64::consts::FRAC_PI_2 {
+    if (tol::MIN_HALF_ANGLE..std::f64::consts::FRAC_PI_2).contains(&theta) {
         Ok(theta)
     } else {
         Err(GaitError::InvalidInput {

@@ -95,14 +95,14 @@ impl Quantity {
         match self {
             Quantity::HalfAngle(x) => half_angle(name, x).map(|_| self),
             Quantity::InterlegAngle(x) => {
-                if x >= 2.0 * tol::MIN_HALF_ANGLE && x < std::f64::consts::PI {
+                if (2.0 * tol::MIN_HALF_ANGLE..std::f64::consts::PI).contains(&x) {
                     Ok(self)
                 } else {
                     bad("must be an angle in [2e-12, π) rad")
                 }
             }
             Quantity::StepLength(x) => {
-                if x >= 2.0 * tol::MIN_HALF_ANGLE && x < 2.0 {
+                if (2.0 * tol::MIN_HALF_ANGLE..2.0).contains(&x) {
                     Ok(self)
                 } else {
                     bad("must be a number in [2e-12, 2) leg lengths")

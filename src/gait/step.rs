@@ -132,7 +132,7 @@ pub fn half_step_time(w: f64, theta: f64) -> Option<f64> {
         return Some(0.0);
     }
     // Past π the closed form is not the integral; the walker's angles never come near it.
-    if !(theta >= f64::MIN_POSITIVE && theta <= std::f64::consts::PI) {
+    if !(f64::MIN_POSITIVE..=std::f64::consts::PI).contains(&theta) {
         return None;
     }
     half_step_time_at(w, Angle::new(theta))

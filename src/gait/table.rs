@@ -18,7 +18,8 @@ pub const PARALLEL_ROWS: usize = 256;
 /// # Examples
 /// ```
 /// use compass_gait::gait::table::speed_grid;
-/// assert_eq!(speed_grid(0.2, 0.4, 3).unwrap(), vec![0.2, 0.30000000000000004, 0.4]);
+/// assert_eq!(speed_grid(0.2, 0.4, 3).unwrap(), vec![0.2, 0.3, 0.4]);
+/// assert_eq!(speed_grid(0.2, 0.9, 8).unwrap()[3], 0.5);
 /// assert!(speed_grid(0.4, 0.2, 3).is_err());
 /// ```
 pub fn speed_grid(from: f64, to: f64, count: usize) -> Result<Vec<f64>, GaitError> {
@@ -34,15 +35,15 @@ pub fn speed_grid(from: f64, to: f64, count: usize) -> Result<Vec<f64>, GaitErro
             "must be at least 2 when from_speed differs from to_speed",
         ),
         1 => Ok(vec![from]),
-        n => Ok((0..n)
-            .map(|i| {
-                if i + 1 == n {
-                    to
-                } else {
-                    from + (to - from) * (i as f64) / ((n - 1) as f64)
-                }
-            })
-            .collect()),
+        // Each point rounded to 15 significant digits (a change below 1e-15 relative), so that
+        // a decimal grid prints as decimals: 0.4, not 0.39999999999999997.
+        n => {
+            let last = (n - 1) as f64;
+            let round15 = |x: f64| format!("{x:.14e}").parse().unwrap_or(x);
+            Ok((0..n)
+                .map(|i| round15((from * (last - i as f64) + to * i as f64) / last))
+                .collect())
+        }
     }
 }
 

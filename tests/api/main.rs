@@ -11,3 +11,4 @@ mod reach_http;
 mod readme;
 mod reference;
 mod service;
+mod walk_http;

@@ -5,8 +5,15 @@ use serde_json::Value;
 
 use crate::helpers::Server;
 
-/// (method, path, body, expected answer) of every example in the README.
-fn examples() -> Vec<(String, String, Option<String>, Value)> {
+/// What a README example expects back.
+enum Expected {
+    Json(Value),
+    Csv(String),
+}
+
+/// (path, body, expected answer) of every example in the README: a `sh` block holding one
+/// `curl` command, followed by a `json` or `csv` block.
+fn examples() -> Vec<(String, Option<String>, Expected)> {
     let readme = include_str!("../../README.md");
     let mut out = Vec::new();
     let mut lines = readme.lines().peekable();
@@ -19,20 +26,26 @@ fn examples() -> Vec<(String, String, Option<String>, Value)> {
         let Some(rest) = command.trim().strip_prefix("curl -s ") else {
             continue;
         };
-        if lines.peek().map(|l| l.trim()) != Some("```json") {
-            continue;
-        }
+        let kind = match lines.peek().map(|l| l.trim()) {
+            Some("```json") => "json",
+            Some("```csv") => "csv",
+            _ => continue,
+        };
         lines.next();
-        let json: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
-        let expected: Value =
-            serde_json::from_str(&json.join("\n")).expect("README json block parses");
+        let block: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
+        let expected = if kind == "json" {
+            Expected::Json(
+                serde_json::from_str(&block.join("\n")).expect("README json block parses"),
+            )
+        } else {
+            Expected::Csv(block.iter().map(|l| format!("{l}\n")).collect())
+        };
         let url = rest.split_whitespace().next().expect("url");
         let path = url.trim_start_matches("localhost:8080").to_owned();
         let body = rest
             .split_once("-d '")
             .map(|(_, b)| b.trim_end().trim_end_matches('\'').to_owned());
-        let method = if body.is_some() { "POST" } else { "GET" };
-        out.push((method.to_owned(), path, body, expected));
+        out.push((path, body, expected));
     }
     out
 }
@@ -73,21 +86,39 @@ fn same(a: &Value, b: &Value, at: &str) -> Result<(), String> {
 async fn every_readme_example_is_the_services_real_answer() {
     let examples = examples();
     assert!(
-        examples.len() >= 6,
+        examples.len() >= 9,
         "found only {} examples",
         examples.len()
     );
     let s = Server::start().await;
-    for (method, path, body, expected) in examples {
-        let answer = match (method.as_str(), body) {
-            ("POST", Some(b)) => s.post_raw(&path, "application/json", b).await,
-            _ => s.get(&path).await,
+    for (path, body, expected) in examples {
+        let accept = if matches!(expected, Expected::Csv(_)) {
+            "text/csv"
+        } else {
+            "application/json"
         };
-        if let Err(e) = same(&answer.json, &expected, "") {
-            panic!(
-                "README example {method} {path} differs at {e}\nservice said: {}",
-                answer.text
-            );
+        let request = match body {
+            Some(b) => s
+                .client
+                .post(format!("{}{path}", s.base))
+                .header("content-type", "application/json")
+                .body(b),
+            None => s.client.get(format!("{}{path}", s.base)),
+        };
+        let response = request
+            .header("accept", accept)
+            .send()
+            .await
+            .expect("request");
+        let text = response.text().await.expect("body");
+        match expected {
+            Expected::Json(want) => {
+                let got: Value = serde_json::from_str(&text).unwrap_or(Value::Null);
+                if let Err(e) = same(&got, &want, "") {
+                    panic!("README example {path} differs at {e}\nservice said: {text}");
+                }
+            }
+            Expected::Csv(want) => assert_eq!(text, want, "README example {path} (CSV)"),
         }
     }
 }
