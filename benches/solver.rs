@@ -2,6 +2,7 @@
 
 use std::hint::black_box;
 
+use compass_gait::gait::plan::plan;
 use compass_gait::gait::{
     GaitSpec, Limits, Objective, Quantity, Strategy, Units, capture, control, half_step_time,
     reachability, required_push_off, take_step,
@@ -160,6 +161,40 @@ fn controllers(c: &mut Criterion) {
     group.finish();
 }
 
+fn multi_step(c: &mut Criterion) {
+    let g = human();
+    let w0 = g.midstance_speed;
+    let mut group = c.benchmark_group("plan");
+    for (name, start) in [("one_step_from_0.5", 0.5), ("recovery_from_0.9", 0.9)] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                plan(
+                    &g,
+                    black_box(start),
+                    w0,
+                    10,
+                    Objective::NearestNominal,
+                    &Limits::NONE,
+                )
+            })
+        });
+    }
+    let weak = Limits::new(Some(0.1), None, None, None).unwrap();
+    group.bench_function("ten_weak_steps_from_0.05", |b| {
+        b.iter(|| {
+            plan(
+                &g,
+                black_box(0.05),
+                w0,
+                10,
+                Objective::NearestNominal,
+                &weak,
+            )
+        })
+    });
+    group.finish();
+}
+
 fn one_step(c: &mut Criterion) {
     c.bench_function("reachability", |b| {
         b.iter(|| reachability(black_box(0.3), black_box(0.5), &Limits::NONE))
@@ -169,5 +204,5 @@ fn one_step(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, kernels, steady, controllers, one_step);
+criterion_group!(benches, kernels, steady, controllers, one_step, multi_step);
 criterion_main!(benches);
