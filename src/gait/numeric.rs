@@ -57,6 +57,18 @@ const RF_SAFE: (f64, f64) = (1e-100, 1e100);
 /// `R_F(a², b², c²)` from the square roots `(a, b, c)` of its arguments: the first duplication
 /// needs no square root, and the squares may underflow (a walker nearly at rest) without harm.
 /// `None` when a root is negative or not finite, or two are zero.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::numeric::{carlson_rf, carlson_rf_from_roots};
+/// let direct = carlson_rf(0.25, 1.0, 4.0).unwrap();
+/// assert!((carlson_rf_from_roots((0.5, 1.0, 2.0)).unwrap() - direct).abs() < 1e-16);
+/// // Squares that underflow are no trouble: R_F(ε², 1, ε²) → ½ ln(16/(2ε)²) as ε → 0,
+/// // here ½ ln(4e400), though ε² = 1e-400 is below the smallest double.
+/// let tiny = carlson_rf_from_roots((1e-200, 1.0, 1e-200)).unwrap();
+/// let limit = 0.5 * (4f64.ln() + 400.0 * 10f64.ln());
+/// assert!((tiny - limit).abs() < 1e-12 * limit);
+/// ```
 #[must_use]
 pub fn carlson_rf_from_roots(r: (f64, f64, f64)) -> Option<f64> {
     carlson_rf_pair_from_roots(r, r).0
@@ -65,6 +77,15 @@ pub fn carlson_rf_from_roots(r: (f64, f64, f64)) -> Option<f64> {
 /// Two R_F at once, in lock-step, each given by the square roots of its arguments
 /// (see [`carlson_rf_from_roots`]): the two chains of square roots overlap in the pipeline.
 /// Iterating a lane past its own convergence only shrinks its truncation error further.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::numeric::{carlson_rf_from_roots, carlson_rf_pair_from_roots};
+/// let (a, b) = carlson_rf_pair_from_roots((0.3, 0.5, 0.31), (0.6, 0.7, 0.65));
+/// let close = |x: f64, y: f64| (x - y).abs() <= 4.0 * f64::EPSILON * y;
+/// assert!(close(a.unwrap(), carlson_rf_from_roots((0.3, 0.5, 0.31)).unwrap()));
+/// assert!(close(b.unwrap(), carlson_rf_from_roots((0.6, 0.7, 0.65)).unwrap()));
+/// ```
 #[must_use]
 pub fn carlson_rf_pair_from_roots(
     a: (f64, f64, f64),
@@ -241,6 +262,14 @@ pub fn brent(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64) -> Result<f64, Roo
 ///
 /// # Errors
 /// As [`brent`].
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::numeric::brent_with;
+/// let f = |x: f64| x.cos() - x;
+/// let r = brent_with(f, 0.0, f(0.0), 1.0, f(1.0)).unwrap();
+/// assert!(f(r).abs() < 1e-15);
+/// ```
 pub fn brent_with(
     mut f: impl FnMut(f64) -> f64,
     lo: f64,

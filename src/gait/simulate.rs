@@ -214,6 +214,26 @@ pub struct Trajectory {
 /// # Errors
 /// [`GaitError::InvalidInput`] when `dt` is not positive or the walk needs more than
 /// `max_samples` samples.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{GaitSpec, Limits, Objective, Quantity, Strategy};
+/// use compass_gait::gait::simulate::{Recovery, Simulation, simulate, trajectory};
+/// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
+/// let sim = Simulation {
+///     initial_speed: nominal.midstance_speed, nominal, step_count: 2, strategy: Strategy::Switching,
+///     objective: Objective::default(), limits: Limits::NONE,
+///     disturbances: vec![], target_changes: vec![], recovery: Recovery::None,
+/// };
+/// let walk = simulate(&sim).unwrap();
+/// let path = trajectory(&walk.steps, 0.05, 10_000).unwrap();
+/// // The hip stays on a unit circle about the stance foot, and ends over the last foot.
+/// for (&x, &y) in path.x.iter().zip(&path.y) {
+///     let foot = path.feet.iter().map(|f| (x - f).powi(2) + y * y).fold(f64::INFINITY, f64::min);
+///     assert!((foot - 1.0).abs() < 1e-12);
+/// }
+/// assert!((path.x.last().unwrap() - 2.0 * 0.73).abs() < 1e-12);
+/// ```
 pub fn trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Result<Trajectory, GaitError> {
     let dt = positive("dt", dt)?;
     let total: f64 = steps.iter().map(|s| s.control.step.step_time).sum();

@@ -199,6 +199,17 @@ impl GaitSpec {
     /// [`Reason::TakeoffBeforeHeelStrike`] (with the gait's margins) when the gait exists but
     /// leaves the ground; [`Reason::FallsBack`] when P₀ is too small for θ₀; [`Reason::AtRest`]
     /// when it would take unbounded time; [`Reason::NoSolution`] when no gait has both values.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::{GaitSpec, Quantity, Reason};
+    /// // (P₀, T₀) is solved on the push-off branch θ ↦ w₀(θ); it gives back both values.
+    /// let g = GaitSpec::new(Quantity::PushOff(0.2), Quantity::StepTime(1.8)).unwrap().solve().unwrap();
+    /// assert!((g.push_off - 0.2).abs() < 1e-15 && (g.step_time - 1.8).abs() < 1e-12);
+    /// // A long step at high speed leaves the ground (the corrected Eqn 14).
+    /// let e = GaitSpec::new(Quantity::HalfAngle(0.6), Quantity::MidstanceSpeed(0.7)).unwrap().solve().unwrap_err();
+    /// assert_eq!(e.reason(), Some(Reason::TakeoffBeforeHeelStrike));
+    /// ```
     pub fn solve(&self) -> Result<SteadyGait, GaitError> {
         let (mut theta, mut w, mut p, mut v, mut t) = (None, None, None, None, None);
         for q in [self.first, self.second] {

@@ -52,6 +52,15 @@ pub struct Energy {
 
 impl Energy {
     /// The books of a step with push-off `p`, speeds `v⁻`, `v⁺` and length `d`.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Energy;
+    /// // A steady step (v⁺ = v⁻): the collision takes back exactly the push-off's work.
+    /// let e = Energy::of(0.2, 0.5, 0.5, 0.7);
+    /// assert_eq!(e.push_off_work, 0.5 * 0.2 * 0.2);
+    /// assert!((e.collision_loss - e.push_off_work).abs() < 1e-17);
+    /// ```
     #[must_use]
     pub fn of(p: f64, v_minus: f64, v_plus: f64, d: f64) -> Self {
         let push_off_work = 0.5 * p * p;

@@ -48,6 +48,18 @@ pub fn speed_grid(from: f64, to: f64, count: usize) -> Result<Vec<f64>, GaitErro
 }
 
 /// The controller's answer at each speed, in order (in parallel for long grids).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{GaitSpec, Limits, Objective, Quantity, Strategy, Reason};
+/// use compass_gait::gait::table::{control_table, speed_grid};
+/// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
+/// let speeds = speed_grid(0.1, 0.9, 9).unwrap();
+/// let rows = control_table(&nominal, &speeds, nominal.midstance_speed, Strategy::PushOff, Objective::default(), &Limits::NONE);
+/// // Push-off control answers below the target and needs a pull well above it.
+/// assert!(rows[0].is_ok());
+/// assert_eq!(rows[7].as_ref().unwrap_err().reason(), Some(Reason::NegativePushOff));
+/// ```
 #[must_use]
 pub fn control_table(
     nominal: &SteadyGait,
