@@ -14,7 +14,7 @@ use super::model::{self, Errors, GaitIn, GroundForceOut, LimitsIn, StepOut, Unit
 use super::negotiate::{Format, csv_response};
 use crate::gait::control::Control;
 use crate::gait::plan::{MAX_PLAN_STEPS, plan};
-use crate::gait::simulate::{Recovery, Simulation, simulate, trajectory};
+use crate::gait::simulate::{Recovery, Simulation, Totals, simulate, trajectory};
 use crate::gait::table::{control_table, speed_grid};
 use crate::gait::{GaitError, GaitSpec, Limits, SteadyGait, Units};
 
@@ -38,24 +38,16 @@ pub struct TotalsOut {
     pub disturbance_work: f64,
 }
 
-impl TotalsOut {
-    fn of<'a>(steps: impl Iterator<Item = &'a Control>, disturbance_work: f64) -> Self {
-        let (mut n, mut time, mut distance, mut work, mut loss) = (0, 0.0, 0.0, 0.0, 0.0);
-        for c in steps {
-            n += 1;
-            time += c.step.step_time;
-            distance += c.step.step_length;
-            work += c.step.energy.push_off_work;
-            loss += c.step.energy.collision_loss;
-        }
+impl From<Totals> for TotalsOut {
+    fn from(t: Totals) -> Self {
         TotalsOut {
-            step_count: n,
-            time,
-            distance,
-            push_off_work: work,
-            collision_loss: loss,
-            cost_of_transport: if distance > 0.0 { work / distance } else { 0.0 },
-            disturbance_work,
+            step_count: t.step_count,
+            time: t.time,
+            distance: t.distance,
+            push_off_work: t.push_off_work,
+            collision_loss: t.collision_loss,
+            cost_of_transport: t.cost_of_transport(),
+            disturbance_work: t.disturbance_work,
         }
     }
 }
@@ -188,7 +180,7 @@ pub async fn post_plan(ApiJson(req): ApiJson<PlanRequest>) -> Result<Json<PlanOu
         reached: p.reached,
         target_speed: target,
         final_speed: p.final_speed(start),
-        totals: TotalsOut::of(p.steps.iter(), 0.0),
+        totals: Totals::of(p.steps.iter()).into(),
         steps: p
             .steps
             .iter()
@@ -685,17 +677,8 @@ pub async fn post_simulate(
             ),
             None => None,
         };
-        let disturbance_work = walk
-            .steps
-            .iter()
-            .map(|s| {
-                let after = s.control.step.measured_speed;
-                let before = after - s.delta_speed;
-                0.5 * (after - before) * (after + before)
-            })
-            .sum();
         Ok(SimulateOut {
-            totals: TotalsOut::of(walk.steps.iter().map(|s| &s.control), disturbance_work),
+            totals: walk.totals().into(),
             steps: walk
                 .steps
                 .iter()

@@ -74,6 +74,66 @@ pub struct Walk {
     pub fell: Option<Fall>,
 }
 
+impl Walk {
+    /// The sums over the walk; its disturbances' work is Σ ½((wᵢ + Δw)² − wᵢ²), so that
+    /// ½(w_end² − w_start²) = push-off work − collision loss + disturbance work.
+    #[must_use]
+    pub fn totals(&self) -> Totals {
+        let mut totals = Totals::of(self.steps.iter().map(|s| &s.control));
+        totals.disturbance_work = self
+            .steps
+            .iter()
+            .map(|s| {
+                let after = s.control.step.measured_speed;
+                let before = after - s.delta_speed;
+                0.5 * (after - before) * (after + before)
+            })
+            .sum();
+        totals
+    }
+}
+
+/// Sums over a sequence of steps: time, distance, energy.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Totals {
+    /// How many steps.
+    pub step_count: usize,
+    /// Σ T.
+    pub time: f64,
+    /// Σ D.
+    pub distance: f64,
+    /// Σ Wₚ.
+    pub push_off_work: f64,
+    /// Σ C.
+    pub collision_loss: f64,
+    /// Energy added by disturbances (simulations).
+    pub disturbance_work: f64,
+}
+
+impl Totals {
+    /// The sums over `steps` (no disturbances).
+    pub fn of<'a>(steps: impl Iterator<Item = &'a Control>) -> Self {
+        steps.fold(Totals::default(), |t, c| Totals {
+            step_count: t.step_count + 1,
+            time: t.time + c.step.step_time,
+            distance: t.distance + c.step.step_length,
+            push_off_work: t.push_off_work + c.step.energy.push_off_work,
+            collision_loss: t.collision_loss + c.step.energy.collision_loss,
+            disturbance_work: 0.0,
+        })
+    }
+
+    /// Σ Wₚ / Σ D (0 for no distance).
+    #[must_use]
+    pub fn cost_of_transport(&self) -> f64 {
+        if self.distance > 0.0 {
+            self.push_off_work / self.distance
+        } else {
+            0.0
+        }
+    }
+}
+
 /// Walks `sim.step_count` steps.
 ///
 /// # Errors
