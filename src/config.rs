@@ -31,6 +31,16 @@ pub enum Command {
     Healthcheck(HealthcheckArgs),
     /// Print the OpenAPI document (the same bytes as `openapi.yaml` and `GET /openapi.yaml`).
     Openapi,
+    /// Write the paper's four figures for its parameters as SVG files into a folder.
+    Figures(FiguresArgs),
+}
+
+/// Arguments of `compass-gait figures`.
+#[derive(Debug, Clone, Args)]
+pub struct FiguresArgs {
+    /// The folder to write `{feasible-region,controllers,basin,capture}.svg` into.
+    #[arg(default_value = "docs/figures")]
+    pub dir: std::path::PathBuf,
 }
 
 /// Arguments of `compass-gait healthcheck`.

@@ -5,14 +5,17 @@
 //! - [`gait`]: the solver. Pure and exact: plain functions and types, typed errors, no HTTP.
 //! - [`api`]: the HTTP layer. Routes, request/response types, the error type, the extractor,
 //!   middleware; thin handlers that convert, call [`gait`], convert back.
+//! - [`plot`]: the paper's figures drawn as SVG (plotters), from [`gait::figures`].
 //! - [`config`]: the command line and environment (`COMPASS_GAIT_*`).
 //! - [`telemetry`]: logs and the metrics registry.
 //! - This file: [`app`] builds the service, [`run`] serves it on a listener until a shutdown
-//!   signal, [`serve`] and [`healthcheck`] are what the binary's subcommands do.
+//!   signal, [`serve`], [`healthcheck`] and [`write_figures`] are what the binary's
+//!   subcommands do.
 
 pub mod api;
 pub mod config;
 pub mod gait;
+pub mod plot;
 pub mod telemetry;
 
 use std::future::Future;
@@ -111,6 +114,24 @@ pub async fn serve(config: Config) -> Result<(), Box<dyn std::error::Error>> {
     run(listener, config, shutdown_signal()).await?;
     tracing::info!("stopped");
     Ok(())
+}
+
+/// `compass-gait figures DIR`: writes the paper's four figures as `DIR/{name}.svg` (creating
+/// `DIR`), and returns the paths written.
+///
+/// # Errors
+/// A drawing or I/O error.
+pub fn write_figures(
+    dir: &std::path::Path,
+) -> Result<Vec<std::path::PathBuf>, Box<dyn std::error::Error>> {
+    std::fs::create_dir_all(dir)?;
+    let mut written = Vec::new();
+    for figure in gait::figures::Figure::ALL {
+        let path = dir.join(format!("{}.svg", figure.name()));
+        std::fs::write(&path, plot::paper_figure(figure)?)?;
+        written.push(path);
+    }
+    Ok(written)
 }
 
 /// `compass-gait healthcheck`: whether the server at `args.addr` answers `GET /healthz` with 200.

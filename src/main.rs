@@ -27,5 +27,15 @@ async fn main() -> ExitCode {
             print!("{}", compass_gait::api::docs::openapi_yaml());
             ExitCode::SUCCESS
         }
+        Command::Figures(args) => match compass_gait::write_figures(&args.dir) {
+            Ok(paths) => {
+                paths.iter().for_each(|p| println!("{}", p.display()));
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("compass-gait: {e}");
+                ExitCode::FAILURE
+            }
+        },
     }
 }

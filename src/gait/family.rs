@@ -91,6 +91,16 @@ impl Family {
         family
     }
 
+    /// The family without its minimum searched for: for callers that only evaluate P and the
+    /// force bound (the closed-form reachability test of the basin grid).
+    pub(crate) fn new_without_minimum(wi: f64, wt: f64) -> Self {
+        Family {
+            wi,
+            wt,
+            minimum: None,
+        }
+    }
+
     /// P(θ); at θ = 0 its limit.
     pub(crate) fn p(&self, theta: f64) -> f64 {
         push_off_at(self.wi, self.wt, theta)

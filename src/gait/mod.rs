@@ -14,10 +14,12 @@
 //!   feasible half-angle intervals (§5.4).
 //! - [`control`]: push-off, step-length, switching and optimal one-step control (§5.3).
 //! - [`reach`]: one-step reachability (§5.4, Fig 5) and [`capture`]: the capture point (§5.5).
+//! - [`figures`]: the data of Figs 3–6, their edges from the closed forms, the basin grid.
 
 pub mod capture;
 pub mod control;
 pub mod family;
+pub mod figures;
 pub mod numeric;
 pub mod reach;
 pub mod steady;
