@@ -6,6 +6,19 @@ info:
     name: MIT OR Apache-2.0
   version: 0.1.0
 paths:
+  /:
+    get:
+      tags:
+      - operations
+      summary: The home page.
+      operationId: index
+      responses:
+        '200':
+          description: 'An HTML page: the service, its figures, a steady-gait form'
+          content:
+            text/html; charset=utf-8:
+              schema:
+                type: string
   /capture:
     post:
       tags:
@@ -98,6 +111,1197 @@ paths:
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+  /figures/basin:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 5 data: the one-step basin of attraction, its four edges, and with `grid=true` the
+        reachable/unreachable grid (computed in parallel).
+      operationId: get_basin
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_from_speed
+        in: query
+        description: The smallest wᵢ on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_from_speed
+        in: query
+        description: The largest wᵢ on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: min_to_speed
+        in: query
+        description: The smallest wᵢ₊₁ on the vertical axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_to_speed
+        in: query
+        description: The largest wᵢ₊₁ on the vertical axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: |-
+          Samples along the right edge, and with `grid` per grid axis (default 201; at most
+          10001, or 1000 with a grid).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      - name: grid
+        in: query
+        description: |-
+          Also compute the reachable/unreachable grid, `resolution` × `resolution` cells over
+          the axes (JSON and CSV only; default false).
+        required: false
+        schema:
+          type: boolean
+      responses:
+        '200':
+          description: 'Fig 5''s edges and grid (CSV: `edge,from_speed,to_speed` for the edges, or with `grid=true` `from_speed,to_speed,reachable`, one row a cell)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/BasinOut'
+            text/csv:
+              schema:
+                type: string
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/basin.svg:
+    get:
+      tags:
+      - figures
+      summary: 'Fig 5 drawn: the basin grey, its right edge, steady walking on the red dashed diagonal.'
+      operationId: get_basin_svg
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_from_speed
+        in: query
+        description: The smallest wᵢ on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_from_speed
+        in: query
+        description: The largest wᵢ on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: min_to_speed
+        in: query
+        description: The smallest wᵢ₊₁ on the vertical axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_to_speed
+        in: query
+        description: The largest wᵢ₊₁ on the vertical axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: |-
+          Samples along the right edge, and with `grid` per grid axis (default 201; at most
+          10001, or 1000 with a grid).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      - name: grid
+        in: query
+        description: |-
+          Also compute the reachable/unreachable grid, `resolution` × `resolution` cells over
+          the axes (JSON and CSV only; default false).
+        required: false
+        schema:
+          type: boolean
+      responses:
+        '200':
+          description: Fig 5 as SVG
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/capture:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 6 data: the capture step against the mid-stance speed, and the speed where it stops
+        existing.
+      operationId: get_capture
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: 'Fig 6''s curve and edge (CSV: `measured_speed,half_angle,step_length`, one row a sample, empty cells past the edge)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CaptureFigureOut'
+            text/csv:
+              schema:
+                type: string
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/capture.svg:
+    get:
+      tags:
+      - figures
+      summary: 'Fig 6 drawn: the capture step length against the speed, ending at its edge.'
+      operationId: get_capture_svg
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: Fig 6 as SVG
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/controllers:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 3 data: push-off control's P and step-length control's θ against the measured speed
+        around the nominal gait, and where each controller and the switching controller answer,
+        with the edges computed from the model.
+      operationId: get_controllers
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: 'Fig 3''s curves and ranges (CSV: `measured_speed,push_off,half_angle,switching`, one row a sample, empty cells where a controller has no answer)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ControllersOut'
+            text/csv:
+              schema:
+                type: string
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/controllers.svg:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 3 drawn: push-off control blue dashed, step-length control red solid, grey where the
+        switching controller answers, white where it has no one-step answer.
+      operationId: get_controllers_svg
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: Fig 3 as SVG
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/feasible-region:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 4 data: the feasible steady gaits in the (w₀, θ₀) plane, below θ₀ = arccos((w₀² + 2)/3)
+        (the corrected Eqn 14), with the nominal gait.
+      operationId: get_feasible_region
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: 'Fig 4''s boundary (CSV: `midstance_speed,half_angle`, one row a sample)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FeasibleRegionOut'
+            text/csv:
+              schema:
+                type: string
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/feasible-region.svg:
+    get:
+      tags:
+      - figures
+      summary: 'Fig 4 drawn: the feasible region grey, its boundary, the nominal gait marked.'
+      operationId: get_feasible_region_svg
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: Fig 4 as SVG
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
   /gait:
     post:
       tags:
@@ -256,6 +1460,105 @@ components:
           type: number
           format: double
           description: P tried.
+    BasinEdgeName:
+      type: string
+      description: The edges of the basin (§5.4).
+      enum:
+      - bottom
+      - right
+      - top
+      - left
+    BasinEdgeOut:
+      type: object
+      description: One edge of the basin, as a polyline.
+      required:
+      - edge
+      - points
+      properties:
+        edge:
+          $ref: '#/components/schemas/BasinEdgeName'
+          description: Which edge.
+        points:
+          type: array
+          items:
+            $ref: '#/components/schemas/SpeedPairOut'
+          description: Its points, in counter-clockwise order around the basin.
+    BasinGridOut:
+      type: object
+      description: The reachable and unreachable cells of the basin.
+      required:
+      - from_speeds
+      - to_speeds
+      - reachable
+      properties:
+        from_speeds:
+          type: array
+          items:
+            type: number
+            format: double
+          description: wᵢ of each column.
+        reachable:
+          type: array
+          items:
+            type: array
+            items:
+              type: boolean
+          description: |-
+            `reachable[j][i]`: whether one step takes `from_speeds[i]` to `to_speeds[j]`, as
+            `POST /reachability` would say.
+        to_speeds:
+          type: array
+          items:
+            type: number
+            format: double
+          description: wᵢ₊₁ of each row.
+    BasinOut:
+      type: object
+      description: |-
+        Fig 5: the one-step basin of attraction in the (wᵢ, wᵢ₊₁) plane, bounded by its four
+        edges (the right one in closed form); with `grid=true` also a grid.
+      required:
+      - nominal
+      - min_from_speed
+      - max_from_speed
+      - min_to_speed
+      - max_to_speed
+      - capture_speed
+      - edges
+      properties:
+        capture_speed:
+          type: number
+          format: double
+          description: 'Where the right edge meets wᵢ₊₁ = 0: the capture edge of Fig 6.'
+        edges:
+          type: array
+          items:
+            $ref: '#/components/schemas/BasinEdgeOut'
+          description: 'The four edges, counter-clockwise: together a closed boundary of the basin.'
+        grid:
+          oneOf:
+          - $ref: '#/components/schemas/BasinGridOut'
+            description: The grid, when asked for with `grid=true`.
+          - type: 'null'
+        max_from_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, to.
+        max_to_speed:
+          type: number
+          format: double
+          description: The wᵢ₊₁ axis, to.
+        min_from_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, from.
+        min_to_speed:
+          type: number
+          format: double
+          description: The wᵢ₊₁ axis, from.
+        nominal:
+          $ref: '#/components/schemas/GaitOut'
+          description: The gait marked on the diagonal of steady gaits.
     BatchEntry:
       type: object
       description: 'One entry of a batch: the step, or the problem.'
@@ -281,6 +1584,55 @@ components:
           items:
             $ref: '#/components/schemas/BatchEntry'
           description: One entry per measured speed.
+    CaptureEdgeOut:
+      type: object
+      description: Where the capture step stops existing.
+      required:
+      - measured_speed
+      - half_angle
+      - step_length
+      properties:
+        half_angle:
+          type: number
+          format: double
+          description: θ of the capture step there, on the take-off bound of Eqn 3, rad.
+        measured_speed:
+          type: number
+          format: double
+          description: 'wᵢ at the edge: above it `POST /capture` answers 422 (`takeoff_before_heel_strike`).'
+        step_length:
+          type: number
+          format: double
+          description: D = 2 sin θ there.
+    CaptureFigureOut:
+      type: object
+      description: 'Fig 6: the one-step capture step length against the mid-stance speed, and its edge.'
+      required:
+      - nominal
+      - min_speed
+      - max_speed
+      - samples
+      - edge
+      properties:
+        edge:
+          $ref: '#/components/schemas/CaptureEdgeOut'
+          description: The speed where the capture step stops existing (closed form).
+        max_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, to.
+        min_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, from.
+        nominal:
+          $ref: '#/components/schemas/GaitOut'
+          description: The paper's nominal gait, for reference.
+        samples:
+          type: array
+          items:
+            $ref: '#/components/schemas/CaptureSampleOut'
+          description: Each sampled wᵢ, as `POST /capture` answers it.
     CaptureOut:
       type: object
       description: |-
@@ -360,6 +1712,28 @@ components:
             description: Units for the `si` object.
           - type: 'null'
       additionalProperties: false
+    CaptureSampleOut:
+      type: object
+      description: One sampled speed of Fig 6.
+      required:
+      - measured_speed
+      properties:
+        half_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: θ of the capture step, rad; null where none exists.
+        measured_speed:
+          type: number
+          format: double
+          description: wᵢ.
+        step_length:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: D = 2 sin θ; null where none exists.
     CaptureSi:
       type: object
       description: The capture step in SI units.
@@ -448,6 +1822,123 @@ components:
             description: Units for the nominal `human_speed_mps` and the `si` objects.
           - type: 'null'
       additionalProperties: false
+    ControllerSampleOut:
+      type: object
+      description: One measured speed of Fig 3.
+      required:
+      - measured_speed
+      properties:
+        half_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Step-length control's θ (P = P₀), rad; null where it has no answer.
+        measured_speed:
+          type: number
+          format: double
+          description: wᵢ.
+        push_off:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Push-off control's P (θ = θ₀); null where it has no answer.
+        switching:
+          oneOf:
+          - $ref: '#/components/schemas/StrategyUsed'
+            description: The controller the switching controller uses; null where it has no answer.
+          - type: 'null'
+    ControllersOut:
+      type: object
+      description: |-
+        Fig 3: push-off control's P and step-length control's θ against the measured speed wᵢ,
+        and where each controller, and the switching controller, answers.
+      required:
+      - nominal
+      - target_speed
+      - min_speed
+      - max_speed
+      - samples
+      - push_off_control
+      - step_length_control
+      - switching
+      properties:
+        max_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, to.
+        min_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, from.
+        nominal:
+          $ref: '#/components/schemas/GaitOut'
+          description: The gait controlled around.
+        push_off_control:
+          $ref: '#/components/schemas/CoverageOut'
+          description: Push-off control (§5.3.1).
+        samples:
+          type: array
+          items:
+            $ref: '#/components/schemas/ControllerSampleOut'
+          description: Each sampled wᵢ.
+        step_length_control:
+          $ref: '#/components/schemas/CoverageOut'
+          description: Step-length control (§5.3.2).
+        switching:
+          $ref: '#/components/schemas/CoverageOut'
+          description: 'The switching controller (§5.3.3): push-off control below w₀, step-length at or above.'
+        target_speed:
+          type: number
+          format: double
+          description: w* = w₀, the speed every step aims at.
+    CoverageOut:
+      type: object
+      description: Where a controller answers on the axis.
+      required:
+      - answers
+      - no_answer
+      - edges
+      properties:
+        answers:
+          type: array
+          items:
+            $ref: '#/components/schemas/SpeedIntervalOut'
+          description: The speeds where it answers (`POST /control` gives a step).
+        edges:
+          type: array
+          items:
+            $ref: '#/components/schemas/EdgeOut'
+          description: The edges between the two, computed from the model (bracketed roots).
+        no_answer:
+          type: array
+          items:
+            $ref: '#/components/schemas/SpeedIntervalOut'
+          description: The speeds where it has none (`POST /control` answers 422).
+    EdgeOut:
+      type: object
+      description: A speed where a controller starts or stops answering.
+      required:
+      - speed
+      - reason
+      properties:
+        reason:
+          $ref: '#/components/schemas/ReasonCode'
+          description: What `POST /control` answers just beyond it, on the side without an answer.
+        speed:
+          type: number
+          format: double
+          description: wᵢ at the edge.
+        value:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            The controller's output at the edge, from the side with an answer (P for push-off
+            control, θ for step-length control); null for the switching controller's edges where it
+            changes controller.
     EnergyOut:
       type: object
       description: The energy books of a step, per M g ℓ.
@@ -468,6 +1959,33 @@ components:
           type: number
           format: double
           description: Wₚ = P²/2, the push-off work.
+    FeasibleRegionOut:
+      type: object
+      description: |-
+        Fig 4: the feasible steady gaits `0 < θ₀ < arccos((w₀² + 2)/3)`, `0 < w₀ < 1` (the
+        corrected Eqn 14), and the nominal gait in it.
+      required:
+      - nominal
+      - min_speed
+      - max_speed
+      - boundary
+      properties:
+        boundary:
+          type: array
+          items:
+            $ref: '#/components/schemas/GaitPointOut'
+          description: The boundary θ₀(w₀) at each sampled w₀; the feasible gaits lie below it.
+        max_speed:
+          type: number
+          format: double
+          description: The w₀ axis, to.
+        min_speed:
+          type: number
+          format: double
+          description: The w₀ axis, from.
+        nominal:
+          $ref: '#/components/schemas/GaitOut'
+          description: 'The gait marked (the paper''s: human walking, §5.1).'
     FieldError:
       type: object
       description: |-
@@ -610,6 +2128,21 @@ components:
           type: number
           format: double
           description: T₀ = 2 T½(w₀, θ₀).
+    GaitPointOut:
+      type: object
+      description: A point of Fig 4's boundary.
+      required:
+      - midstance_speed
+      - half_angle
+      properties:
+        half_angle:
+          type: number
+          format: double
+          description: θ₀ = arccos((w₀² + 2)/3), rad.
+        midstance_speed:
+          type: number
+          format: double
+          description: w₀.
     GaitRequest:
       type: object
       description: A steady gait (as `GaitIn`), with optional units.
@@ -1036,6 +2569,36 @@ components:
       - at_rest
       - outside_limits
       - no_solution
+    SpeedIntervalOut:
+      type: object
+      description: A range of measured speeds.
+      required:
+      - min_speed
+      - max_speed
+      properties:
+        max_speed:
+          type: number
+          format: double
+          description: To.
+        min_speed:
+          type: number
+          format: double
+          description: From.
+    SpeedPairOut:
+      type: object
+      description: A point (wᵢ, wᵢ₊₁) of Fig 5.
+      required:
+      - from_speed
+      - to_speed
+      properties:
+        from_speed:
+          type: number
+          format: double
+          description: wᵢ.
+        to_speed:
+          type: number
+          format: double
+          description: wᵢ₊₁.
     StepOut:
       type: object
       description: 'One step: its controls, where it lands, its length, time, speed, energy and margins.'
@@ -1272,5 +2835,7 @@ tags:
   description: Steady (periodic) gaits
 - name: control
   description: One-step control, reachability and capture
+- name: figures
+  description: The paper's Figs 3-6 as data (JSON, CSV) and as SVG, for its parameters or others
 - name: operations
-  description: Health, readiness, metrics and this document
+  description: Health, readiness, metrics, this document and the home page

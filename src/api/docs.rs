@@ -59,12 +59,22 @@ pub struct Overloaded(pub Problem);
         super::health::readyz,
         super::health::metrics,
         super::health::openapi_yaml,
+        super::figures::get_feasible_region,
+        super::figures::get_feasible_region_svg,
+        super::figures::get_controllers,
+        super::figures::get_controllers_svg,
+        super::figures::get_basin,
+        super::figures::get_basin_svg,
+        super::figures::get_capture,
+        super::figures::get_capture_svg,
+        super::page::index,
     ),
     components(responses(BadRequest, PayloadTooLarge, UnsupportedMediaType, Unprocessable, NotAcceptable, Overloaded)),
     tags(
         (name = "gaits", description = "Steady (periodic) gaits"),
         (name = "control", description = "One-step control, reachability and capture"),
-        (name = "operations", description = "Health, readiness, metrics and this document"),
+        (name = "figures", description = "The paper's Figs 3-6 as data (JSON, CSV) and as SVG, for its parameters or others"),
+        (name = "operations", description = "Health, readiness, metrics, this document and the home page"),
     )
 )]
 struct ApiDoc;

@@ -4,12 +4,15 @@
 pub mod control;
 pub mod docs;
 pub mod error;
+pub mod figures;
 pub mod gait;
 pub mod health;
 pub mod json;
 mod middleware;
 pub mod model;
 pub mod negotiate;
+pub mod page;
+pub mod query;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -41,7 +44,8 @@ pub fn router(state: AppState) -> Router {
         .route("/healthz", get(health::healthz))
         .route("/readyz", get(health::readyz))
         .route("/metrics", get(health::metrics))
-        .route("/openapi.yaml", get(health::openapi_yaml));
+        .route("/openapi.yaml", get(health::openapi_yaml))
+        .route("/", get(page::index));
     let heavy = middleware::shed_load(heavy_routes(), &state.config);
     middleware::wrap(light.merge(heavy), &state).with_state(state)
 }
@@ -50,6 +54,20 @@ pub fn router(state: AppState) -> Router {
 /// share one concurrency limit, and past it are shed with 503 so the light routes stay fast.
 fn heavy_routes() -> Router<AppState> {
     Router::new()
+        .route(
+            "/figures/feasible-region",
+            get(figures::get_feasible_region),
+        )
+        .route(
+            "/figures/feasible-region.svg",
+            get(figures::get_feasible_region_svg),
+        )
+        .route("/figures/controllers", get(figures::get_controllers))
+        .route("/figures/controllers.svg", get(figures::get_controllers_svg))
+        .route("/figures/basin", get(figures::get_basin))
+        .route("/figures/basin.svg", get(figures::get_basin_svg))
+        .route("/figures/capture", get(figures::get_capture))
+        .route("/figures/capture.svg", get(figures::get_capture_svg))
 }
 
 /// Runs CPU-bound work (a grid, a table, a simulation) off the async runtime, so that it
