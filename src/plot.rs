@@ -9,11 +9,11 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::gait::figures::{
-    self as data, Basin, BasinEdge, CaptureCurve, Controllers, Coverage, DEFAULT_RESOLUTION, FeasibleRegion,
-    Figure, SpeedInterval, SpeedRange,
-};
 use crate::gait::MAX_FEASIBLE_HALF_ANGLE;
+use crate::gait::figures::{
+    self as data, Basin, BasinEdge, CaptureCurve, Controllers, Coverage, DEFAULT_RESOLUTION,
+    FeasibleRegion, Figure, SpeedInterval, SpeedRange,
+};
 
 /// Drawing failed (plotters reported an error: never expected for an in-memory SVG).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -192,9 +192,9 @@ fn region(
         .draw_series(std::iter::once(Polygon::new(clipped, color.filled())))
         .map_err(err)?;
     if let Some(label) = label {
-        series.label(label).legend(move |(x, y)| {
-            Rectangle::new([(x, y - 6), (x + 22, y + 6)], color.filled())
-        });
+        series
+            .label(label)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 22, y + 6)], color.filled()));
     }
     Ok(())
 }
@@ -453,8 +453,7 @@ pub fn controllers(c: &Controllers) -> Result<String, PlotError> {
         .switching
         .no_answer
         .iter()
-        .filter(|i| i.min_speed > w0)
-        .next_back()
+        .rfind(|i| i.min_speed > w0)
         .map(|i| 0.5 * (i.min_speed + i.max_speed));
     render(SIZE_TWO_PANELS, |root| {
         let (upper, lower) = root.split_vertically(SIZE_TWO_PANELS.1 / 2);
@@ -595,7 +594,10 @@ pub fn basin(b: &Basin) -> Result<String, PlotError> {
         note(
             &mut c,
             frame,
-            (b.capture_speed - 0.02, frame.y.0 + 0.03 * (frame.y.1 - frame.y.0)),
+            (
+                b.capture_speed - 0.02,
+                frame.y.0 + 0.03 * (frame.y.1 - frame.y.0),
+            ),
             &format!("{:.3}", b.capture_speed),
         )?;
         legend(&mut c, SeriesLabelPosition::UpperLeft)
@@ -615,10 +617,11 @@ pub fn capture(c: &CaptureCurve) -> Result<String, PlotError> {
     } else {
         Vec::new()
     };
-    points.extend(c
-        .samples
-        .iter()
-        .filter_map(|s| s.capture.map(|k| (s.measured_speed, k.step_length))));
+    points.extend(
+        c.samples
+            .iter()
+            .filter_map(|s| s.capture.map(|k| (s.measured_speed, k.step_length))),
+    );
     if c.edge_speed <= c.speeds.max() {
         points.push((c.edge_speed, edge_length));
     }

@@ -805,13 +805,7 @@ pub async fn get_basin(
     let input = BasinInput::try_from(q)?;
     blocking(move || {
         let nominal = solve(&input.nominal)?;
-        let b = figures::basin(
-            &nominal,
-            input.from,
-            input.to,
-            input.resolution,
-            input.grid,
-        )?;
+        let b = figures::basin(&nominal, input.from, input.to, input.resolution, input.grid)?;
         Ok(answer(format, &BasinOut::from(&b), || basin_csv(&b)))
     })
     .await

@@ -63,7 +63,10 @@ fn heavy_routes() -> Router<AppState> {
             get(figures::get_feasible_region_svg),
         )
         .route("/figures/controllers", get(figures::get_controllers))
-        .route("/figures/controllers.svg", get(figures::get_controllers_svg))
+        .route(
+            "/figures/controllers.svg",
+            get(figures::get_controllers_svg),
+        )
         .route("/figures/basin", get(figures::get_basin))
         .route("/figures/basin.svg", get(figures::get_basin_svg))
         .route("/figures/capture", get(figures::get_capture))

@@ -375,10 +375,10 @@ pub fn controllers(
         .collect();
 
     let (theta0, p0) = (nominal.half_angle, nominal.push_off);
-    let push_off_slacks: [&(dyn Fn(f64) -> f64 + Sync); 2] = [
-        &|w| super::required_push_off(w, target, theta0),
-        &|w| super::step::margin(w, theta0) - tol::FORCE_FLOOR,
-    ];
+    let push_off_slacks: [&(dyn Fn(f64) -> f64 + Sync); 2] =
+        [&|w| super::required_push_off(w, target, theta0), &|w| {
+            super::step::margin(w, theta0) - tol::FORCE_FLOOR
+        }];
     let step_length_slack = |w: f64| step_length_slack(w, target, p0);
     let mut push_off_edges = Vec::new();
     for f in push_off_slacks {
@@ -665,11 +665,7 @@ impl BasinGrid {
     ///
     /// # Errors
     /// [`GaitError::InvalidInput`] for a resolution outside [2, 1000].
-    pub fn compute(
-        from: SpeedRange,
-        to: SpeedRange,
-        resolution: usize,
-    ) -> Result<Self, GaitError> {
+    pub fn compute(from: SpeedRange, to: SpeedRange, resolution: usize) -> Result<Self, GaitError> {
         Self::build(from, to, resolution, true)
     }
 

@@ -3,7 +3,9 @@
 
 mod helpers;
 
+mod browser;
 mod control_http;
+mod figures;
 mod gait_http;
 mod hostile;
 mod properties;
