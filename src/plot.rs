@@ -9,7 +9,6 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::gait::MAX_FEASIBLE_HALF_ANGLE;
 use crate::gait::figures::{
     self as data, Basin, BasinEdge, CaptureCurve, Controllers, Coverage, DEFAULT_RESOLUTION,
     FeasibleRegion, Figure, SpeedInterval, SpeedRange,
@@ -421,7 +420,12 @@ pub fn controllers(c: &Controllers) -> Result<String, PlotError> {
         .fold(c.nominal.push_off, f64::max);
     // Room above the curves for the legend.
     let top = speed_frame(c.speeds, (0.0, nice_ceiling(1.6 * p_max)));
-    let bottom = speed_frame(c.speeds, (0.0, MAX_FEASIBLE_HALF_ANGLE.min(0.9)));
+    let theta_max = c
+        .samples
+        .iter()
+        .filter_map(|s| s.half_angle)
+        .fold(c.nominal.half_angle, f64::max);
+    let bottom = speed_frame(c.speeds, (0.0, nice_ceiling(1.6 * theta_max)));
     // The samples, and each curve's end points exactly at its edges.
     let with_edges = |values: Vec<(f64, Option<f64>)>, coverage: &Coverage| {
         let mut values = values;

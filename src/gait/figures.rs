@@ -67,17 +67,6 @@ impl Figure {
             Figure::Capture => "capture",
         }
     }
-
-    /// Its number in the paper.
-    #[must_use]
-    pub const fn number(self) -> u8 {
-        match self {
-            Figure::FeasibleRegion => 4,
-            Figure::Controllers => 3,
-            Figure::Basin => 5,
-            Figure::Capture => 6,
-        }
-    }
 }
 
 /// The nominal gait of the paper's figures: the §5.1 human gait at 1.3 m/s with g = 10 m/s²,

@@ -527,3 +527,31 @@ async fn the_home_page_is_self_contained_with_the_four_figures() {
         assert!(page.contains(text), "the page lacks {text}");
     }
 }
+
+#[test]
+fn the_spec_documents_the_figure_routes_and_their_parameters() {
+    let spec = compass_gait::api::docs::openapi_yaml();
+    for name in ["feasible-region", "controllers", "basin", "capture"] {
+        for path in [format!("/figures/{name}:"), format!("/figures/{name}.svg:")] {
+            assert!(spec.contains(&format!("\n  {path}\n")), "spec lacks {path}");
+        }
+    }
+    assert!(spec.contains("\n  /:\n"), "spec lacks the home page");
+    for param in [
+        "resolution",
+        "min_speed",
+        "max_speed",
+        "min_from_speed",
+        "max_to_speed",
+        "grid",
+        "human_speed_mps",
+        "gravity_mps2",
+        "step_length",
+    ] {
+        assert!(
+            spec.contains(&format!("- name: {param}\n        in: query")),
+            "spec lacks the query parameter {param}"
+        );
+    }
+    assert!(spec.contains("image/svg+xml") && spec.contains("text/csv"));
+}

@@ -26,7 +26,11 @@ fn examples() -> Vec<(String, String, Option<String>, Value)> {
         let json: Vec<&str> = lines.by_ref().take_while(|l| l.trim() != "```").collect();
         let expected: Value =
             serde_json::from_str(&json.join("\n")).expect("README json block parses");
-        let url = rest.split_whitespace().next().expect("url");
+        let url = rest
+            .split_whitespace()
+            .next()
+            .expect("url")
+            .trim_matches('\'');
         let path = url.trim_start_matches("localhost:8080").to_owned();
         let body = rest
             .split_once("-d '")
