@@ -1936,9 +1936,9 @@ components:
           - 'null'
           format: double
           description: |-
-            The controller's output at the edge, from the side with an answer (P for push-off
-            control, θ for step-length control); null for the switching controller's edges where it
-            changes controller.
+            The controller's output at the edge, a hair (1e-10 relative) inside the side with an
+            answer: P for push-off control, θ for step-length control (for the switching controller,
+            that of the controller it uses there).
     EnergyOut:
       type: object
       description: The energy books of a step, per M g ℓ.

@@ -302,9 +302,9 @@ pub struct EdgeOut {
     pub speed: f64,
     /// What `POST /control` answers just beyond it, on the side without an answer.
     pub reason: ReasonCode,
-    /// The controller's output at the edge, from the side with an answer (P for push-off
-    /// control, θ for step-length control); null for the switching controller's edges where it
-    /// changes controller.
+    /// The controller's output at the edge, a hair (1e-10 relative) inside the side with an
+    /// answer: P for push-off control, θ for step-length control (for the switching controller,
+    /// that of the controller it uses there).
     pub value: Option<f64>,
 }
 

@@ -6,6 +6,7 @@
 //! `CHROMIUM` names another binary.
 
 use std::process::{Command, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use crate::helpers::Server;
@@ -25,15 +26,18 @@ fn chromium() -> String {
 /// The DOM of `url` after its scripts ran (and the fetches they started finished), from
 /// headless Chromium with a fresh profile; bounded by [`BROWSER_TIMEOUT`].
 fn dump_dom(url: &str) -> String {
+    static RUNS: AtomicUsize = AtomicUsize::new(0);
     let profile = std::env::temp_dir().join(format!(
         "compass-gait-chromium-{}-{}",
         std::process::id(),
-        Instant::now().elapsed().as_nanos() ^ url.len() as u128
+        RUNS.fetch_add(1, Ordering::Relaxed)
     ));
     let _ = std::fs::remove_dir_all(&profile);
     std::fs::create_dir_all(&profile).expect("profile dir");
     let out_path = profile.join("dom.html");
     let out = std::fs::File::create(&out_path).expect("dom file");
+    let err_path = profile.join("stderr.txt");
+    let err = std::fs::File::create(&err_path).expect("stderr file");
     let mut child = Command::new(chromium())
         .args([
             "--headless",
@@ -52,7 +56,7 @@ fn dump_dom(url: &str) -> String {
         .arg(url)
         .stdin(Stdio::null())
         .stdout(out)
-        .stderr(Stdio::null())
+        .stderr(err)
         .spawn()
         .expect("start chromium");
     let start = Instant::now();
@@ -69,8 +73,13 @@ fn dump_dom(url: &str) -> String {
         std::thread::sleep(Duration::from_millis(50));
     };
     let dom = std::fs::read_to_string(&out_path).unwrap_or_default();
+    let stderr = std::fs::read_to_string(&err_path).unwrap_or_default();
     let _ = std::fs::remove_dir_all(&profile);
-    assert!(status.success(), "chromium exited with {status}");
+    assert!(
+        status.success(),
+        "chromium exited with {status}: {}",
+        stderr.lines().rev().take(10).collect::<Vec<_>>().join("\n")
+    );
     dom
 }
 

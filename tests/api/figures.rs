@@ -555,3 +555,48 @@ fn the_spec_documents_the_figure_routes_and_their_parameters() {
     }
     assert!(spec.contains("image/svg+xml") && spec.contains("text/csv"));
 }
+
+#[tokio::test]
+async fn odd_queries_are_never_a_server_error() {
+    let s = Server::start().await;
+    let long = "9".repeat(5000);
+    let queries = [
+        "resolution=".to_owned(),
+        "min_speed=".to_owned(),
+        "resolution=%ZZ".to_owned(),
+        "%E2%82%AC=1".to_owned(),
+        "=&&=".to_owned(),
+        format!("resolution={long}"),
+        format!("min_speed=0.{long}"),
+        "min_speed=1e-320&max_speed=1e-310&resolution=3".to_owned(),
+        "min_speed=0.9999999999999999&max_speed=1".to_owned(),
+        "human_speed_mps=1e300".to_owned(),
+        "human_speed_mps=5".to_owned(),
+        "push_off=1e6&speed=1e6".to_owned(),
+        "midstance_speed=0.999&half_angle=1e-9".to_owned(),
+        "grid=true&resolution=2&min_from_speed=0.5&max_from_speed=0.5000000001".to_owned(),
+    ];
+    for name in [
+        "feasible-region",
+        "controllers",
+        "basin",
+        "capture",
+        "feasible-region.svg",
+        "controllers.svg",
+        "basin.svg",
+        "capture.svg",
+    ] {
+        for q in &queries {
+            let (status, _, body) = get_as(&s, &format!("/figures/{name}?{q}"), "*/*").await;
+            assert!(
+                status == 200 || status == 422,
+                "{name}?{}: {status} {body}",
+                &q[..q.len().min(80)]
+            );
+            assert!(
+                !body.contains("NaN") && !body.contains("inf\""),
+                "{name}?{q}"
+            );
+        }
+    }
+}
