@@ -16,10 +16,12 @@
 //! - [`reach`]: one-step reachability (§5.4, Fig 5) and [`capture`]: the capture point (§5.5).
 //! - [`plan`]: the fewest-step recovery within limits; [`simulate`]: many steps with pushes and
 //!   target changes, and the hip's path; [`table`]: a controller over a grid of speeds.
+//! - [`figures`]: the data of Figs 3–6, their edges from the closed forms, the basin grid.
 
 pub mod capture;
 pub mod control;
 pub mod family;
+pub mod figures;
 pub mod numeric;
 pub mod plan;
 pub mod reach;

@@ -40,7 +40,11 @@ fn examples() -> Vec<(String, Option<String>, Expected)> {
         } else {
             Expected::Csv(block.iter().map(|l| format!("{l}\n")).collect())
         };
-        let url = rest.split_whitespace().next().expect("url");
+        let url = rest
+            .split_whitespace()
+            .next()
+            .expect("url")
+            .trim_matches('\'');
         let path = url.trim_start_matches("localhost:8080").to_owned();
         let body = rest
             .split_once("-d '")

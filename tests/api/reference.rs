@@ -164,6 +164,38 @@ fn half_step_time_matches_quadrature_to_1e_13_relative() {
     }
 }
 
+/// T½ of a walker nearly at rest (w down to 1e-300, θ from the shortest step 1e-12), below the
+/// table's range: mpmath's `elliprf` at 50 digits at these exact doubles (its own R_F, not the
+/// solver's duplication code); each agrees with the asymptote ln(8 tan(θ/4)/w) to the digits
+/// shown, as it must for w ≪ θ.
+#[test]
+fn half_step_time_of_a_walker_nearly_at_rest_matches_mpmath_to_1e_13_relative() {
+    let mut worst = Worst::new("half_step_time");
+    for (w, theta, want) in [
+        (1e-20, 1e-12, 19.11382792451231),
+        (1e-20, 0.3, 45.542753700951465),
+        (1e-20, 0.8, 46.535164683980604),
+        (1e-100, 1e-12, 203.32063536403598),
+        (1e-100, 0.3, 229.74956114047512),
+        (1e-100, 0.8, 230.74197212350427),
+        (1e-200, 1e-12, 433.57914466344056),
+        (1e-200, 0.3, 460.0080704398797),
+        (1e-200, 0.8, 461.0004814229088),
+        (1e-300, 0.3, 690.2665797392842),
+        (1e-300, 0.8, 691.2589907223133),
+    ] {
+        let got = half_step_time(w, theta).unwrap_or_else(|| panic!("no T½ for w={w}, θ={theta}"));
+        worst.check(
+            "half_step_time (slow)",
+            got,
+            want,
+            1e-13,
+            0.0,
+            &format!("w={w:e}, θ={theta}"),
+        );
+    }
+}
+
 #[test]
 fn the_step_map_matches_the_high_precision_step_on_every_feasible_row() {
     let mut worst = Worst::new("step_map");
