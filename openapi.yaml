@@ -6,6 +6,19 @@ info:
     name: MIT OR Apache-2.0
   version: 0.1.0
 paths:
+  /:
+    get:
+      tags:
+      - operations
+      summary: The home page.
+      operationId: index
+      responses:
+        '200':
+          description: 'An HTML page: the service, its figures, a steady-gait form'
+          content:
+            text/html; charset=utf-8:
+              schema:
+                type: string
   /capture:
     post:
       tags:
@@ -98,6 +111,1286 @@ paths:
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+  /control/plan:
+    post:
+      tags:
+      - control
+      summary: |-
+        The fewest feasible steps (up to `max_steps`) that bring the walker to the target within the
+        limits: one when one suffices, a short recovery from beyond one-step reach.
+      operationId: post_plan
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/PlanRequest'
+            examples:
+              recover from a hard push:
+                value:
+                  measured_speed: 0.9
+                  nominal:
+                    human_speed_mps: 1.3
+              within actuator limits:
+                value:
+                  limits:
+                    max_push_off: 0.3
+                  max_steps: 20
+                  measured_speed: 0.1
+                  nominal:
+                    human_speed_mps: 1.3
+        required: true
+      responses:
+        '200':
+          description: The plan (reached or not)
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PlanOut'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+  /control/table:
+    post:
+      tags:
+      - control
+      summary: |-
+        A controller tabulated over evenly spaced measured speeds, as an embedded controller
+        interpolates it; each row has the step or the reason there is none. JSON, or CSV with
+        `Accept: text/csv`.
+      operationId: post_table
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/TableRequest'
+            examples:
+              the switching controller:
+                value:
+                  count: 9
+                  from_speed: 0.1
+                  nominal:
+                    human_speed_mps: 1.3
+                  to_speed: 0.9
+        required: true
+      responses:
+        '200':
+          description: The table
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/TableOut'
+            text/csv:
+              schema:
+                type: string
+              example: measured_speed,ok,half_angle,...
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/basin:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 5 data: the one-step basin of attraction, its four edges, and with `grid=true` the
+        reachable/unreachable grid (computed in parallel).
+      operationId: get_basin
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_from_speed
+        in: query
+        description: The smallest wᵢ on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_from_speed
+        in: query
+        description: The largest wᵢ on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: min_to_speed
+        in: query
+        description: The smallest wᵢ₊₁ on the vertical axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_to_speed
+        in: query
+        description: The largest wᵢ₊₁ on the vertical axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: |-
+          Samples along the right edge, and with `grid` per grid axis (default 201; at most
+          10001, or 1000 with a grid).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      - name: grid
+        in: query
+        description: |-
+          Also compute the reachable/unreachable grid, `resolution` × `resolution` cells over
+          the axes (JSON and CSV only; default false).
+        required: false
+        schema:
+          type: boolean
+      responses:
+        '200':
+          description: 'Fig 5''s edges and grid (CSV: `edge,from_speed,to_speed` for the edges, or with `grid=true` `from_speed,to_speed,reachable`, one row a cell)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/BasinOut'
+            text/csv:
+              schema:
+                type: string
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/basin.svg:
+    get:
+      tags:
+      - figures
+      summary: 'Fig 5 drawn: the basin grey, its right edge, steady walking on the red dashed diagonal.'
+      operationId: get_basin_svg
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_from_speed
+        in: query
+        description: The smallest wᵢ on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_from_speed
+        in: query
+        description: The largest wᵢ on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: min_to_speed
+        in: query
+        description: The smallest wᵢ₊₁ on the vertical axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_to_speed
+        in: query
+        description: The largest wᵢ₊₁ on the vertical axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: |-
+          Samples along the right edge, and with `grid` per grid axis (default 201; at most
+          10001, or 1000 with a grid).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      - name: grid
+        in: query
+        description: |-
+          Also compute the reachable/unreachable grid, `resolution` × `resolution` cells over
+          the axes (JSON and CSV only; default false).
+        required: false
+        schema:
+          type: boolean
+      responses:
+        '200':
+          description: Fig 5 as SVG
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/capture:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 6 data: the capture step against the mid-stance speed, and the speed where it stops
+        existing.
+      operationId: get_capture
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: 'Fig 6''s curve and edge (CSV: `measured_speed,half_angle,step_length`, one row a sample, empty cells past the edge)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/CaptureFigureOut'
+            text/csv:
+              schema:
+                type: string
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/capture.svg:
+    get:
+      tags:
+      - figures
+      summary: 'Fig 6 drawn: the capture step length against the speed, ending at its edge.'
+      operationId: get_capture_svg
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: Fig 6 as SVG
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/controllers:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 3 data: push-off control's P and step-length control's θ against the measured speed
+        around the nominal gait, and where each controller and the switching controller answer,
+        with the edges computed from the model.
+      operationId: get_controllers
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: 'Fig 3''s curves and ranges (CSV: `measured_speed,push_off,half_angle,switching`, one row a sample, empty cells where a controller has no answer)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/ControllersOut'
+            text/csv:
+              schema:
+                type: string
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/controllers.svg:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 3 drawn: push-off control blue dashed, step-length control red solid, grey where the
+        switching controller answers, white where it has no one-step answer.
+      operationId: get_controllers_svg
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: Fig 3 as SVG
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/feasible-region:
+    get:
+      tags:
+      - figures
+      summary: |-
+        Fig 4 data: the feasible steady gaits in the (w₀, θ₀) plane, below θ₀ = arccos((w₀² + 2)/3)
+        (the corrected Eqn 14), with the nominal gait.
+      operationId: get_feasible_region
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: 'Fig 4''s boundary (CSV: `midstance_speed,half_angle`, one row a sample)'
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/FeasibleRegionOut'
+            text/csv:
+              schema:
+                type: string
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
+  /figures/feasible-region.svg:
+    get:
+      tags:
+      - figures
+      summary: 'Fig 4 drawn: the feasible region grey, its boundary, the nominal gait marked.'
+      operationId: get_feasible_region_svg
+      parameters:
+      - name: half_angle
+        in: query
+        description: |-
+          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
+          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
+          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 'Nominal gait: 2θ₀, rad.'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: midstance_speed
+        in: query
+        description: 'Nominal gait: w₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: push_off
+        in: query
+        description: 'Nominal gait: P₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: speed
+        in: query
+        description: 'Nominal gait: V₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: 'Nominal gait: T₀.'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+        example: 1.3
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: gravity_mps2
+        in: query
+        description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: max_speed
+        in: query
+        description: The largest speed on the horizontal axis (default 1).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: resolution
+        in: query
+        description: Samples along the axis, both ends included (default 201).
+        required: false
+        schema:
+          type: integer
+          maximum: 10001
+          minimum: 2
+      responses:
+        '200':
+          description: Fig 4 as SVG
+          content:
+            image/svg+xml:
+              schema:
+                type: string
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
   /gait:
     post:
       tags:
@@ -239,6 +1532,70 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+  /simulate:
+    post:
+      tags:
+      - control
+      summary: |-
+        Walks `step_count` steps from `initial_speed` under a controller, with pushes at mid-stance
+        and target changes; records every step, where it fell and why, and on request the hip path.
+      operationId: post_simulate
+      requestBody:
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/SimulateRequest'
+            examples:
+              a gait switch:
+                value:
+                  initial_speed: 0.37428616014110433
+                  nominal:
+                    human_speed_mps: 1.3
+                  step_count: 4
+                  strategy: optimal
+                  target_changes:
+                  - step: 2
+                    target_speed: 0.5
+              a hard push, recovered by a plan, with the hip path:
+                value:
+                  disturbances:
+                  - delta_speed: 0.55
+                    step: 1
+                  initial_speed: 0.37428616014110433
+                  nominal:
+                    human_speed_mps: 1.3
+                  recovery: plan
+                  step_count: 6
+                  strategy: optimal
+                  trajectory:
+                    dt: 0.1
+              a push, recovered in one step:
+                value:
+                  disturbances:
+                  - delta_speed: 0.15
+                    step: 2
+                  initial_speed: 0.37428616014110433
+                  nominal:
+                    human_speed_mps: 1.3
+                  step_count: 6
+        required: true
+      responses:
+        '200':
+          description: The walk
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SimulateOut'
+        '400':
+          $ref: '#/components/responses/BadRequest'
+        '413':
+          $ref: '#/components/responses/PayloadTooLarge'
+        '415':
+          $ref: '#/components/responses/UnsupportedMediaType'
+        '422':
+          $ref: '#/components/responses/Unprocessable'
+        '503':
+          $ref: '#/components/responses/Overloaded'
 components:
   schemas:
     AttemptOut:
@@ -256,6 +1613,105 @@ components:
           type: number
           format: double
           description: P tried.
+    BasinEdgeName:
+      type: string
+      description: The edges of the basin (§5.4).
+      enum:
+      - bottom
+      - right
+      - top
+      - left
+    BasinEdgeOut:
+      type: object
+      description: One edge of the basin, as a polyline.
+      required:
+      - edge
+      - points
+      properties:
+        edge:
+          $ref: '#/components/schemas/BasinEdgeName'
+          description: Which edge.
+        points:
+          type: array
+          items:
+            $ref: '#/components/schemas/SpeedPairOut'
+          description: Its points, in counter-clockwise order around the basin.
+    BasinGridOut:
+      type: object
+      description: The reachable and unreachable cells of the basin.
+      required:
+      - from_speeds
+      - to_speeds
+      - reachable
+      properties:
+        from_speeds:
+          type: array
+          items:
+            type: number
+            format: double
+          description: wᵢ of each column.
+        reachable:
+          type: array
+          items:
+            type: array
+            items:
+              type: boolean
+          description: |-
+            `reachable[j][i]`: whether one step takes `from_speeds[i]` to `to_speeds[j]`, as
+            `POST /reachability` would say.
+        to_speeds:
+          type: array
+          items:
+            type: number
+            format: double
+          description: wᵢ₊₁ of each row.
+    BasinOut:
+      type: object
+      description: |-
+        Fig 5: the one-step basin of attraction in the (wᵢ, wᵢ₊₁) plane, bounded by its four
+        edges (the right one in closed form); with `grid=true` also a grid.
+      required:
+      - nominal
+      - min_from_speed
+      - max_from_speed
+      - min_to_speed
+      - max_to_speed
+      - capture_speed
+      - edges
+      properties:
+        capture_speed:
+          type: number
+          format: double
+          description: 'Where the right edge meets wᵢ₊₁ = 0: the capture edge of Fig 6.'
+        edges:
+          type: array
+          items:
+            $ref: '#/components/schemas/BasinEdgeOut'
+          description: 'The four edges, counter-clockwise: together a closed boundary of the basin.'
+        grid:
+          oneOf:
+          - $ref: '#/components/schemas/BasinGridOut'
+            description: The grid, when asked for with `grid=true`.
+          - type: 'null'
+        max_from_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, to.
+        max_to_speed:
+          type: number
+          format: double
+          description: The wᵢ₊₁ axis, to.
+        min_from_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, from.
+        min_to_speed:
+          type: number
+          format: double
+          description: The wᵢ₊₁ axis, from.
+        nominal:
+          $ref: '#/components/schemas/GaitOut'
+          description: The gait marked on the diagonal of steady gaits.
     BatchEntry:
       type: object
       description: 'One entry of a batch: the step, or the problem.'
@@ -281,6 +1737,55 @@ components:
           items:
             $ref: '#/components/schemas/BatchEntry'
           description: One entry per measured speed.
+    CaptureEdgeOut:
+      type: object
+      description: Where the capture step stops existing.
+      required:
+      - measured_speed
+      - half_angle
+      - step_length
+      properties:
+        half_angle:
+          type: number
+          format: double
+          description: θ of the capture step there, on the take-off bound of Eqn 3, rad.
+        measured_speed:
+          type: number
+          format: double
+          description: 'wᵢ at the edge: above it `POST /capture` answers 422 (`takeoff_before_heel_strike`).'
+        step_length:
+          type: number
+          format: double
+          description: D = 2 sin θ there.
+    CaptureFigureOut:
+      type: object
+      description: 'Fig 6: the one-step capture step length against the mid-stance speed, and its edge.'
+      required:
+      - nominal
+      - min_speed
+      - max_speed
+      - samples
+      - edge
+      properties:
+        edge:
+          $ref: '#/components/schemas/CaptureEdgeOut'
+          description: The speed where the capture step stops existing (closed form).
+        max_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, to.
+        min_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, from.
+        nominal:
+          $ref: '#/components/schemas/GaitOut'
+          description: The paper's nominal gait, for reference.
+        samples:
+          type: array
+          items:
+            $ref: '#/components/schemas/CaptureSampleOut'
+          description: Each sampled wᵢ, as `POST /capture` answers it.
     CaptureOut:
       type: object
       description: |-
@@ -360,6 +1865,28 @@ components:
             description: Units for the `si` object.
           - type: 'null'
       additionalProperties: false
+    CaptureSampleOut:
+      type: object
+      description: One sampled speed of Fig 6.
+      required:
+      - measured_speed
+      properties:
+        half_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: θ of the capture step, rad; null where none exists.
+        measured_speed:
+          type: number
+          format: double
+          description: wᵢ.
+        step_length:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: D = 2 sin θ; null where none exists.
     CaptureSi:
       type: object
       description: The capture step in SI units.
@@ -463,6 +1990,141 @@ components:
           properties:
             measured_speeds:
               type: array
+    ControllerSampleOut:
+      type: object
+      description: One measured speed of Fig 3.
+      required:
+      - measured_speed
+      properties:
+        half_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Step-length control's θ (P = P₀), rad; null where it has no answer.
+        measured_speed:
+          type: number
+          format: double
+          description: wᵢ.
+        push_off:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Push-off control's P (θ = θ₀); null where it has no answer.
+        switching:
+          oneOf:
+          - $ref: '#/components/schemas/StrategyUsed'
+            description: The controller the switching controller uses; null where it has no answer.
+          - type: 'null'
+    ControllersOut:
+      type: object
+      description: |-
+        Fig 3: push-off control's P and step-length control's θ against the measured speed wᵢ,
+        and where each controller, and the switching controller, answers.
+      required:
+      - nominal
+      - target_speed
+      - min_speed
+      - max_speed
+      - samples
+      - push_off_control
+      - step_length_control
+      - switching
+      properties:
+        max_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, to.
+        min_speed:
+          type: number
+          format: double
+          description: The wᵢ axis, from.
+        nominal:
+          $ref: '#/components/schemas/GaitOut'
+          description: The gait controlled around.
+        push_off_control:
+          $ref: '#/components/schemas/CoverageOut'
+          description: Push-off control (§5.3.1).
+        samples:
+          type: array
+          items:
+            $ref: '#/components/schemas/ControllerSampleOut'
+          description: Each sampled wᵢ.
+        step_length_control:
+          $ref: '#/components/schemas/CoverageOut'
+          description: Step-length control (§5.3.2).
+        switching:
+          $ref: '#/components/schemas/CoverageOut'
+          description: 'The switching controller (§5.3.3): push-off control below w₀, step-length at or above.'
+        target_speed:
+          type: number
+          format: double
+          description: w* = w₀, the speed every step aims at.
+    CoverageOut:
+      type: object
+      description: Where a controller answers on the axis.
+      required:
+      - answers
+      - no_answer
+      - edges
+      properties:
+        answers:
+          type: array
+          items:
+            $ref: '#/components/schemas/SpeedIntervalOut'
+          description: The speeds where it answers (`POST /control` gives a step).
+        edges:
+          type: array
+          items:
+            $ref: '#/components/schemas/EdgeOut'
+          description: The edges between the two, computed from the model (bracketed roots).
+        no_answer:
+          type: array
+          items:
+            $ref: '#/components/schemas/SpeedIntervalOut'
+          description: The speeds where it has none (`POST /control` answers 422).
+    DisturbanceIn:
+      type: object
+      description: A push at mid-stance.
+      required:
+      - step
+      - delta_speed
+      properties:
+        delta_speed:
+          type: number
+          format: double
+          description: The change of the mid-stance speed.
+          example: 0.15
+        step:
+          type: integer
+          format: int32
+          description: The step at whose mid-stance it acts (from 0).
+          minimum: 0
+      additionalProperties: false
+    EdgeOut:
+      type: object
+      description: A speed where a controller starts or stops answering.
+      required:
+      - speed
+      - reason
+      properties:
+        reason:
+          $ref: '#/components/schemas/ReasonCode'
+          description: What `POST /control` answers just beyond it, on the side without an answer.
+        speed:
+          type: number
+          format: double
+          description: wᵢ at the edge.
+        value:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            The controller's output at the edge, a hair (1e-10 relative) inside the side with an
+            answer: P for push-off control, θ for step-length control (for the switching controller,
+            that of the controller it uses there).
     EnergyOut:
       type: object
       description: The energy books of a step, per M g ℓ.
@@ -483,6 +2145,63 @@ components:
           type: number
           format: double
           description: Wₚ = P²/2, the push-off work.
+    FallOut:
+      type: object
+      description: Where and why a simulated walker fell.
+      required:
+      - step
+      - reason
+      - detail
+      properties:
+        detail:
+          type: string
+          description: Why, in words.
+        failed_margins:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/MarginName'
+          description: The margins that were too small.
+        ground_force:
+          oneOf:
+          - $ref: '#/components/schemas/GroundForceOut'
+            description: The margins of the step tried, when one was.
+          - type: 'null'
+        reason:
+          $ref: '#/components/schemas/ReasonCode'
+          description: Why.
+        step:
+          type: integer
+          description: The step at whose mid-stance no feasible step existed.
+          minimum: 0
+    FeasibleRegionOut:
+      type: object
+      description: |-
+        Fig 4: the feasible steady gaits `0 < θ₀ < arccos((w₀² + 2)/3)`, `0 < w₀ < 1` (the
+        corrected Eqn 14), and the nominal gait in it.
+      required:
+      - nominal
+      - min_speed
+      - max_speed
+      - boundary
+      properties:
+        boundary:
+          type: array
+          items:
+            $ref: '#/components/schemas/GaitPointOut'
+          description: The boundary θ₀(w₀) at each sampled w₀; the feasible gaits lie below it.
+        max_speed:
+          type: number
+          format: double
+          description: The w₀ axis, to.
+        min_speed:
+          type: number
+          format: double
+          description: The w₀ axis, from.
+        nominal:
+          $ref: '#/components/schemas/GaitOut'
+          description: 'The gait marked (the paper''s: human walking, §5.1).'
     FieldError:
       type: object
       description: |-
@@ -845,6 +2564,21 @@ components:
           type: number
           format: double
           description: T₀ = 2 T½(w₀, θ₀).
+    GaitPointOut:
+      type: object
+      description: A point of Fig 4's boundary.
+      required:
+      - midstance_speed
+      - half_angle
+      properties:
+        half_angle:
+          type: number
+          format: double
+          description: θ₀ = arccos((w₀² + 2)/3), rad.
+        midstance_speed:
+          type: number
+          format: double
+          description: w₀.
     GaitRequest:
       allOf:
       - type: object
@@ -1262,21 +2996,22 @@ components:
       - min_half_angle
       - max_half_angle
       - min_push_off
+      - max_push_off
       properties:
         max_half_angle:
           type: number
           format: double
           description: Largest θ, rad.
         max_push_off:
-          type:
-          - number
-          - 'null'
+          type: number
           format: double
-          description: Largest push-off over the interval; null when unbounded (P → ∞ as θ → 0).
+          description: |-
+            Largest push-off over the interval (at most 1e6, the model's range: P grows without
+            bound as θ → 0 when speeding up).
         min_half_angle:
           type: number
           format: double
-          description: 'Smallest θ, rad (0: the interval reaches down to arbitrarily short steps).'
+          description: Smallest θ, rad (at least 1e-12, the shortest step the model allows).
         min_push_off:
           type: number
           format: double
@@ -1358,6 +3093,93 @@ components:
           - $ref: '#/components/schemas/ReasonCode'
             description: Why not, when it is not.
           - type: 'null'
+    PlanOut:
+      type: object
+      description: A multi-step recovery plan.
+      required:
+      - reached
+      - target_speed
+      - final_speed
+      - steps
+      - totals
+      properties:
+        detail:
+          type:
+          - string
+          - 'null'
+          description: Why, in words.
+        final_speed:
+          type: number
+          format: double
+          description: 'The speed after the last step: the target when reached, else the closest approach.'
+        reached:
+          type: boolean
+          description: Whether the last step lands on the target.
+        reason:
+          oneOf:
+          - $ref: '#/components/schemas/ReasonCode'
+            description: Why the target is not reached, when it is not.
+          - type: 'null'
+        steps:
+          type: array
+          items:
+            $ref: '#/components/schemas/StepOut'
+          description: The steps, in order (the fewest that reach the target; each feasible).
+        target_speed:
+          type: number
+          format: double
+          description: The target speed.
+        totals:
+          $ref: '#/components/schemas/TotalsOut'
+          description: Sums over the steps.
+    PlanRequest:
+      type: object
+      description: '`POST /control/plan` body.'
+      required:
+      - nominal
+      - measured_speed
+      properties:
+        limits:
+          oneOf:
+          - $ref: '#/components/schemas/LimitsIn'
+            description: Limits on every step.
+          - type: 'null'
+        max_steps:
+          type:
+          - integer
+          - 'null'
+          format: int32
+          description: The most steps the plan may take (default 10).
+          example: 10
+          maximum: 1000
+          minimum: 1
+        measured_speed:
+          type: number
+          format: double
+          description: wᵢ, the mid-stance speed now.
+          example: 0.9
+          maximum: 1000000
+          exclusiveMinimum: 0
+        nominal:
+          $ref: '#/components/schemas/GaitIn'
+          description: The nominal gait (its w₀ is the default target).
+        objective:
+          $ref: '#/components/schemas/ObjectiveIn'
+          description: How each step is chosen among those that land where the plan needs (default `nearest_nominal`).
+        target_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'The speed to reach (default: the nominal w₀).'
+          maximum: 1000000
+          exclusiveMinimum: 0
+        units:
+          oneOf:
+          - $ref: '#/components/schemas/UnitsIn'
+            description: Units for the nominal `human_speed_mps` and the `si` objects.
+          - type: 'null'
+      additionalProperties: false
     Problem:
       type: object
       description: An RFC 9457 problem-details body.
@@ -1491,6 +3313,155 @@ components:
       - at_rest
       - outside_limits
       - no_solution
+    RecoveryIn:
+      type: string
+      description: What the walker does when its controller has no one-step answer.
+      enum:
+      - none
+      - plan
+    SimStepOut:
+      allOf:
+      - $ref: '#/components/schemas/StepOut'
+        description: The step.
+      - type: object
+        required:
+        - step
+        - delta_speed
+        - planned
+        properties:
+          delta_speed:
+            type: number
+            format: double
+            description: The disturbance applied at its mid-stance (0 when none); `measured_speed` includes it.
+          planned:
+            type: boolean
+            description: Whether the step came from a recovery plan.
+          step:
+            type: integer
+            description: The step's index, from 0.
+            minimum: 0
+      description: 'One simulated step: a full step answer, its index and the push at its mid-stance.'
+    SimulateOut:
+      type: object
+      description: A simulated walk.
+      required:
+      - steps
+      - totals
+      properties:
+        fell:
+          oneOf:
+          - $ref: '#/components/schemas/FallOut'
+            description: Null when every step was taken; else where and why the walker fell.
+          - type: 'null'
+        steps:
+          type: array
+          items:
+            $ref: '#/components/schemas/SimStepOut'
+          description: The steps taken.
+        totals:
+          $ref: '#/components/schemas/TotalsOut'
+          description: Sums over the steps.
+        trajectory:
+          oneOf:
+          - $ref: '#/components/schemas/TrajectoryOut'
+            description: The hip's path, when asked for.
+          - type: 'null'
+    SimulateRequest:
+      type: object
+      description: '`POST /simulate` body.'
+      required:
+      - nominal
+      - initial_speed
+      - step_count
+      properties:
+        disturbances:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/DisturbanceIn'
+          description: Pushes at mid-stance.
+          maxItems: 10000
+        initial_speed:
+          type: number
+          format: double
+          description: The mid-stance speed of step 0.
+          example: 0.37
+          maximum: 1000000
+          exclusiveMinimum: 0
+        limits:
+          oneOf:
+          - $ref: '#/components/schemas/LimitsIn'
+            description: Limits on every step.
+          - type: 'null'
+        nominal:
+          $ref: '#/components/schemas/GaitIn'
+          description: The nominal gait; its w₀ is the target until a target change.
+        objective:
+          $ref: '#/components/schemas/ObjectiveIn'
+          description: For `optimal` and for recovery plans (default `nearest_nominal`).
+        recovery:
+          $ref: '#/components/schemas/RecoveryIn'
+          description: What to do when the controller has no one-step answer (default `none`).
+        step_count:
+          type: integer
+          format: int32
+          description: How many steps to walk (at most 10000 by default).
+          example: 10
+          maximum: 10000
+          minimum: 0
+        strategy:
+          $ref: '#/components/schemas/StrategyIn'
+          description: The controller (default `switching`).
+        target_changes:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/TargetChangeIn'
+          description: Target changes (gait switches).
+          maxItems: 10000
+        trajectory:
+          oneOf:
+          - $ref: '#/components/schemas/TrajectoryIn'
+            description: Sample the hip's path every `dt`.
+          - type: 'null'
+        units:
+          oneOf:
+          - $ref: '#/components/schemas/UnitsIn'
+            description: Units for the nominal `human_speed_mps` and the `si` objects.
+          - type: 'null'
+      additionalProperties: false
+    SpeedIntervalOut:
+      type: object
+      description: A range of measured speeds.
+      required:
+      - min_speed
+      - max_speed
+      properties:
+        max_speed:
+          type: number
+          format: double
+          description: To.
+        min_speed:
+          type: number
+          format: double
+          description: From.
+    SpeedPairOut:
+      type: object
+      description: A point (wᵢ, wᵢ₊₁) of Fig 5.
+      required:
+      - from_speed
+      - to_speed
+      properties:
+        from_speed:
+          type: number
+          format: double
+          description: wᵢ.
+        to_speed:
+          type: number
+          format: double
+          description: wᵢ₊₁.
     StepOut:
       type: object
       description: 'One step: its controls, where it lands, its length, time, speed, energy and margins.'
@@ -1642,6 +3613,284 @@ components:
       - push_off
       - step_length
       - optimal
+    TableOut:
+      type: object
+      description: A control table.
+      required:
+      - target_speed
+      - rows
+      properties:
+        rows:
+          type: array
+          items:
+            $ref: '#/components/schemas/TableRow'
+          description: The rows, by increasing measured speed.
+        target_speed:
+          type: number
+          format: double
+          description: The speed every row aims at.
+    TableRequest:
+      type: object
+      description: '`POST /control/table` body.'
+      required:
+      - nominal
+      - from_speed
+      - to_speed
+      - count
+      properties:
+        count:
+          type: integer
+          format: int32
+          description: Rows, evenly spaced from `from_speed` to `to_speed` (at most 10000 by default).
+          example: 81
+          maximum: 10000
+          minimum: 1
+        from_speed:
+          type: number
+          format: double
+          description: The first measured speed of the grid.
+          example: 0.1
+          maximum: 1000000
+          exclusiveMinimum: 0
+        limits:
+          oneOf:
+          - $ref: '#/components/schemas/LimitsIn'
+            description: Limits on every step.
+          - type: 'null'
+        nominal:
+          $ref: '#/components/schemas/GaitIn'
+          description: The nominal gait (its w₀ is the default target).
+        objective:
+          $ref: '#/components/schemas/ObjectiveIn'
+          description: For `optimal` (default `nearest_nominal`).
+        strategy:
+          $ref: '#/components/schemas/StrategyIn'
+          description: The controller (default `switching`).
+        target_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'The speed each row''s step aims at (default: the nominal w₀).'
+          maximum: 1000000
+          exclusiveMinimum: 0
+        to_speed:
+          type: number
+          format: double
+          description: The last measured speed of the grid.
+          example: 0.9
+          maximum: 1000000
+          exclusiveMinimum: 0
+        units:
+          oneOf:
+          - $ref: '#/components/schemas/UnitsIn'
+            description: Units for the nominal `human_speed_mps`.
+          - type: 'null'
+      additionalProperties: false
+    TableRow:
+      type: object
+      description: 'One row of a control table: the controls at one measured speed, or why there are none.'
+      required:
+      - measured_speed
+      - ok
+      properties:
+        collision_loss:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: C.
+        first_half_time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: T½(wᵢ, θ), mid-stance to heel-strike.
+        half_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: θ, rad.
+        interleg_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 2θ, rad.
+        measured_speed:
+          type: number
+          format: double
+          description: wᵢ.
+        min_ground_force:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The least of the three ground-force margins.
+        next_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: wᵢ₊₁ from the step map.
+        ok:
+          type: boolean
+          description: Whether the controller has a step here.
+        push_off:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: P.
+        push_off_work:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Wₚ.
+        reason:
+          oneOf:
+          - $ref: '#/components/schemas/ReasonCode'
+            description: Why there is no step, when there is none.
+          - type: 'null'
+        step_length:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: D.
+        step_time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: T.
+        strategy_used:
+          oneOf:
+          - $ref: '#/components/schemas/StrategyUsed'
+            description: The controller that chose the step.
+          - type: 'null'
+    TargetChangeIn:
+      type: object
+      description: A new target speed from a step on (a gait switch, §5.4).
+      required:
+      - step
+      - target_speed
+      properties:
+        step:
+          type: integer
+          format: int32
+          description: The first step that aims at the new target.
+          minimum: 0
+        target_speed:
+          type: number
+          format: double
+          description: The new target speed.
+          example: 0.5
+          maximum: 1000000
+          exclusiveMinimum: 0
+      additionalProperties: false
+    TotalsOut:
+      type: object
+      description: Sums over a sequence of steps.
+      required:
+      - step_count
+      - time
+      - distance
+      - push_off_work
+      - collision_loss
+      - cost_of_transport
+      - disturbance_work
+      properties:
+        collision_loss:
+          type: number
+          format: double
+          description: Σ C, the collision losses.
+        cost_of_transport:
+          type: number
+          format: double
+          description: Σ Wₚ / Σ D.
+        distance:
+          type: number
+          format: double
+          description: Distance walked, Σ D.
+        disturbance_work:
+          type: number
+          format: double
+          description: |-
+            Energy the disturbances added, Σ ½((wᵢ + Δw)² − wᵢ²) (simulations; 0 for plans). The books
+            balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work.
+        push_off_work:
+          type: number
+          format: double
+          description: Σ Wₚ, the push-off work.
+        step_count:
+          type: integer
+          description: Number of steps.
+          minimum: 0
+        time:
+          type: number
+          format: double
+          description: Total time, Σ T.
+    TrajectoryIn:
+      type: object
+      description: Whether to sample the hip's path, and how finely.
+      required:
+      - dt
+      properties:
+        dt:
+          type: number
+          format: double
+          description: The sampling interval (non-dimensional time).
+          example: 0.05
+          exclusiveMinimum: 0
+      additionalProperties: false
+    TrajectoryOut:
+      type: object
+      description: The hip's path, sampled in time across the steps.
+      required:
+      - dt
+      - t
+      - x
+      - y
+      - step
+      - feet
+      properties:
+        dt:
+          type: number
+          format: double
+          description: The sampling interval.
+        feet:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Where each stance foot stood, and the foot after the last heel-strike.
+        step:
+          type: array
+          items:
+            type: integer
+            minimum: 0
+          description: The step of each sample.
+        t:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Time since the first mid-stance (the last sample is the walk's last mid-stance).
+        x:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Hip position, forward (the first stance foot at 0).
+        y:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Hip height (on a unit circle about the stance foot).
     UnitsIn:
       type: object
       description: |-
@@ -1727,5 +3976,7 @@ tags:
   description: Steady (periodic) gaits
 - name: control
   description: One-step control, reachability and capture
+- name: figures
+  description: The paper's Figs 3-6 as data (JSON, CSV) and as SVG, for its parameters or others
 - name: operations
-  description: Health, readiness, metrics and this document
+  description: Health, readiness, metrics, this document and the home page

@@ -31,6 +31,16 @@ pub enum Command {
     Healthcheck(HealthcheckArgs),
     /// Print the OpenAPI document (the same bytes as `openapi.yaml` and `GET /openapi.yaml`).
     Openapi,
+    /// Write the paper's four figures for its parameters as SVG files into a folder.
+    Figures(FiguresArgs),
+}
+
+/// Arguments of `compass-gait figures`.
+#[derive(Debug, Clone, Args)]
+pub struct FiguresArgs {
+    /// The folder to write `{feasible-region,controllers,basin,capture}.svg` into.
+    #[arg(default_value = "docs/figures")]
+    pub dir: std::path::PathBuf,
 }
 
 /// Arguments of `compass-gait healthcheck`.
@@ -90,6 +100,23 @@ pub struct Config {
     /// Longest batch in `POST /control` (`measured_speeds`).
     #[arg(long, env = "COMPASS_GAIT_MAX_BATCH", default_value_t = 1024)]
     pub max_batch: usize,
+    /// Most rows of a `POST /control/table`.
+    #[arg(long, env = "COMPASS_GAIT_MAX_TABLE_ROWS", default_value_t = 10_000)]
+    pub max_table_rows: usize,
+    /// Most steps of a `POST /simulate` (and entries of its `disturbances`, `target_changes`).
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_MAX_SIMULATION_STEPS",
+        default_value_t = 10_000
+    )]
+    pub max_simulation_steps: usize,
+    /// Most hip-path samples of a `POST /simulate` trajectory.
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_MAX_TRAJECTORY_SAMPLES",
+        default_value_t = 200_000
+    )]
+    pub max_trajectory_samples: usize,
     /// Origins allowed by CORS, comma-separated; `*` for any. Empty (the default): CORS off.
     #[arg(
         long,

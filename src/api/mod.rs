@@ -4,12 +4,16 @@
 pub mod control;
 pub mod docs;
 pub mod error;
+pub mod figures;
 pub mod gait;
 pub mod health;
 pub mod json;
 pub mod middleware;
 pub mod model;
 pub mod negotiate;
+pub mod page;
+pub mod query;
+pub mod walk;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -36,12 +40,14 @@ pub fn router(state: AppState) -> Router {
     let light = Router::new()
         .route("/gait", post(gait::post_gait))
         .route("/control", post(control::post_control))
+        .route("/control/plan", post(walk::post_plan))
         .route("/reachability", post(gait::post_reachability))
         .route("/capture", post(gait::post_capture))
         .route("/healthz", get(health::healthz))
         .route("/readyz", get(health::readyz))
         .route("/metrics", get(health::metrics))
-        .route("/openapi.yaml", get(health::openapi_yaml));
+        .route("/openapi.yaml", get(health::openapi_yaml))
+        .route("/", get(page::index));
     let heavy = middleware::shed_load(heavy_routes(), &state.config);
     middleware::wrap(light.merge(heavy), &state).with_state(state)
 }
@@ -50,6 +56,25 @@ pub fn router(state: AppState) -> Router {
 /// share one concurrency limit, and past it are shed with 503 so the light routes stay fast.
 fn heavy_routes() -> Router<AppState> {
     Router::new()
+        .route("/control/table", post(walk::post_table))
+        .route("/simulate", post(walk::post_simulate))
+        .route(
+            "/figures/feasible-region",
+            get(figures::get_feasible_region),
+        )
+        .route(
+            "/figures/feasible-region.svg",
+            get(figures::get_feasible_region_svg),
+        )
+        .route("/figures/controllers", get(figures::get_controllers))
+        .route(
+            "/figures/controllers.svg",
+            get(figures::get_controllers_svg),
+        )
+        .route("/figures/basin", get(figures::get_basin))
+        .route("/figures/basin.svg", get(figures::get_basin_svg))
+        .route("/figures/capture", get(figures::get_capture))
+        .route("/figures/capture.svg", get(figures::get_capture_svg))
 }
 
 /// Runs CPU-bound work (a grid, a table, a simulation) off the async runtime, so that it

@@ -4,7 +4,9 @@
 mod helpers;
 
 mod binary;
+mod browser;
 mod control_http;
+mod figures;
 mod fuzz;
 mod gait_http;
 mod hostile;
@@ -15,3 +17,4 @@ mod readme;
 mod reference;
 mod resilience;
 mod service;
+mod walk_http;
