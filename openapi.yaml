@@ -2099,7 +2099,8 @@ components:
         step:
           type: integer
           format: int32
-          description: The step at whose mid-stance it acts (from 0).
+          description: The step at whose mid-stance it acts (from 0; below `step_count`).
+          maximum: 9999
           minimum: 0
       additionalProperties: false
     EdgeOut:
@@ -3781,7 +3782,8 @@ components:
         step:
           type: integer
           format: int32
-          description: The first step that aims at the new target.
+          description: The first step that aims at the new target (below `step_count`).
+          maximum: 9999
           minimum: 0
         target_speed:
           type: number

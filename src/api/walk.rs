@@ -430,7 +430,8 @@ pub async fn post_table(
 #[derive(Debug, Clone, Copy, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DisturbanceIn {
-    /// The step at whose mid-stance it acts (from 0).
+    /// The step at whose mid-stance it acts (from 0; below `step_count`).
+    #[schema(maximum = 9999)]
     pub step: u32,
     /// The change of the mid-stance speed.
     #[schema(example = 0.15)]
@@ -441,7 +442,8 @@ pub struct DisturbanceIn {
 #[derive(Debug, Clone, Copy, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TargetChangeIn {
-    /// The first step that aims at the new target.
+    /// The first step that aims at the new target (below `step_count`).
+    #[schema(maximum = 9999)]
     pub step: u32,
     /// The new target speed.
     #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.5)]
@@ -616,6 +618,27 @@ pub async fn post_simulate(
                 name,
                 format!("at most {} entries", config.max_simulation_steps),
             );
+        }
+    }
+    // A step the simulation never takes is a mistake, not something to ignore.
+    let steps = [
+        (
+            "disturbances",
+            disturbances.iter().map(|d| d.step).collect::<Vec<_>>(),
+        ),
+        (
+            "target_changes",
+            target_changes.iter().map(|t| t.step).collect(),
+        ),
+    ];
+    for (list, steps) in steps {
+        for (i, step) in steps.into_iter().enumerate() {
+            if step as usize >= step_count {
+                errors.push(
+                    format!("/{list}/{i}/step"),
+                    format!("must be a step of the simulation: below step_count ({step_count})"),
+                );
+            }
         }
     }
     for (i, d) in disturbances.iter().enumerate() {

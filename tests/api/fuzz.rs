@@ -19,8 +19,34 @@ use tower::ServiceExt;
 
 const ENDPOINTS: [&str; 4] = ["/gait", "/control", "/reachability", "/capture"];
 
+/// The heavy POST endpoints: plans, tables, simulations.
+const WALK_ENDPOINTS: [&str; 3] = ["/control/plan", "/control/table", "/simulate"];
+
 /// Keys that may be `null` in a successful answer (documented as nullable).
 const NULLABLE: [&str; 2] = ["max_push_off", "choice"];
+
+/// In plans, tables and simulations also: a table row where no step works has no controls, a
+/// walk that did not fall has no `fell`, and so on (each documented as nullable).
+const WALK_NULLABLE: [&str; 18] = [
+    "max_push_off",
+    "choice",
+    "target_speed",
+    "max_steps",
+    "half_angle",
+    "interleg_angle",
+    "push_off",
+    "next_speed",
+    "step_length",
+    "step_time",
+    "first_half_time",
+    "push_off_work",
+    "collision_loss",
+    "min_ground_force",
+    "strategy_used",
+    "reason",
+    "fell",
+    "trajectory",
+];
 
 fn config() -> ProptestConfig {
     let cases = std::env::var("PROPTEST_CASES")
@@ -91,7 +117,13 @@ fn post_and_check(path: &str, content_type: &str, body: Vec<u8>) -> Result<(), T
         .map_err(|e| TestCaseError::fail(format!("not JSON ({e}): {}", shown())))?;
     if status == StatusCode::OK {
         prop_assert_eq!(&response_type, "application/json", "{}", shown());
-        check_success(&answer, "").map_err(|e| TestCaseError::fail(format!("{e}: {}", shown())))?;
+        let nullable: &[&str] = if WALK_ENDPOINTS.contains(&path) {
+            &WALK_NULLABLE
+        } else {
+            &NULLABLE
+        };
+        check_success(&answer, "", nullable)
+            .map_err(|e| TestCaseError::fail(format!("{e}: {}", shown())))?;
     } else {
         prop_assert_eq!(&response_type, "application/problem+json", "{}", shown());
         prop_assert_eq!(&answer["status"], status.as_u16(), "{}", shown());
@@ -104,17 +136,17 @@ fn post_and_check(path: &str, content_type: &str, body: Vec<u8>) -> Result<(), T
 
 /// No `null` but where documented (a NaN would serialize as one), and every step or gait that
 /// is an answer (not the failed attempt of a problem) has positive ground-force margins.
-fn check_success(v: &Value, at: &str) -> Result<(), String> {
+fn check_success(v: &Value, at: &str, nullable: &[&str]) -> Result<(), String> {
     match v {
         Value::Object(o) => {
             for (k, x) in o {
                 let here = format!("{at}/{k}");
                 match x {
-                    Value::Null if !NULLABLE.contains(&k.as_str()) => {
+                    Value::Null if !nullable.contains(&k.as_str()) => {
                         return Err(format!("null at {here}"));
                     }
-                    // A batch entry's problem carries the margins that failed.
-                    _ if k == "problem" => {}
+                    // A batch entry's problem, and a fall, carry the margins that failed.
+                    _ if k == "problem" || k == "fell" => {}
                     Value::Object(g) if k == "ground_force" => {
                         for (margin, f) in g {
                             if !f.as_f64().is_some_and(|f| f > 0.0 && f.is_finite()) {
@@ -122,7 +154,7 @@ fn check_success(v: &Value, at: &str) -> Result<(), String> {
                             }
                         }
                     }
-                    _ => check_success(x, &here)?,
+                    _ => check_success(x, &here, nullable)?,
                 }
             }
             Ok(())
@@ -130,7 +162,7 @@ fn check_success(v: &Value, at: &str) -> Result<(), String> {
         Value::Array(a) => a
             .iter()
             .enumerate()
-            .try_for_each(|(i, x)| check_success(x, &format!("{at}/{i}"))),
+            .try_for_each(|(i, x)| check_success(x, &format!("{at}/{i}"), nullable)),
         Value::Number(n) if !n.as_f64().is_some_and(f64::is_finite) => Err(format!("{n} at {at}")),
         _ => Ok(()),
     }
@@ -184,7 +216,7 @@ fn json_number() -> impl Strategy<Value = Value> + Clone {
 }
 
 /// Every key a request may have, and some it may not.
-const KEYS: [&str; 28] = [
+const KEYS: [&str; 35] = [
     "half_angle",
     "interleg_angle",
     "step_length",
@@ -210,6 +242,13 @@ const KEYS: [&str; 28] = [
     "min_ground_force",
     "from_speed",
     "to_speed",
+    "initial_speed",
+    "step_count",
+    "disturbances",
+    "target_changes",
+    "trajectory",
+    "recovery",
+    "max_steps",
     "",
     "sped",
     "a/b~c",
@@ -312,6 +351,31 @@ fn two_quantities() -> impl Strategy<Value = Value> {
         })
 }
 
+/// A nominal gait: mostly one that exists.
+fn nominal() -> impl Strategy<Value = Value> {
+    prop_oneof![
+        3 => prop::sample::select(vec![
+            json!({"step_length": 0.73, "speed": 0.41}),
+            json!({"human_speed_mps": 1.3}),
+            json!({"half_angle": 0.3, "midstance_speed": 0.3}),
+        ]),
+        1 => gait(),
+    ]
+}
+
+fn strategy() -> impl Strategy<Value = Option<Value>> {
+    maybe(
+        prop::sample::select(vec![
+            "switching",
+            "push_off",
+            "step_length",
+            "optimal",
+            "magic",
+        ])
+        .prop_map(|s| json!(s)),
+    )
+}
+
 fn maybe(v: impl Strategy<Value = Value>) -> impl Strategy<Value = Option<Value>> {
     prop::option::weighted(0.5, v)
 }
@@ -343,14 +407,7 @@ fn near_valid(path: &'static str) -> BoxedStrategy<Value> {
             .prop_map(|(g, u)| with(g, vec![("units", u)]))
             .boxed(),
         "/control" => (
-            prop_oneof![
-                3 => prop::sample::select(vec![
-                    json!({"step_length": 0.73, "speed": 0.41}),
-                    json!({"human_speed_mps": 1.3}),
-                    json!({"half_angle": 0.3, "midstance_speed": 0.3}),
-                ]),
-                1 => gait(),
-            ],
+            nominal(),
             prop_oneof![
                 speed().prop_map(|w| ("measured_speed", w)),
                 prop::collection::vec(speed(), 0..12)
@@ -397,6 +454,65 @@ fn near_valid(path: &'static str) -> BoxedStrategy<Value> {
                 )
             })
             .boxed(),
+        "/control/plan" => (
+            nominal(),
+            speed(),
+            maybe(speed()),
+            maybe((0u32..40).prop_map(|n| json!(n))),
+            limits(),
+        )
+            .prop_map(|(nominal, w, target, max_steps, limits)| {
+                with(
+                    json!({"nominal": nominal, "measured_speed": w}),
+                    vec![
+                        ("target_speed", target),
+                        ("max_steps", max_steps),
+                        ("limits", limits),
+                    ],
+                )
+            })
+            .boxed(),
+        "/control/table" => (nominal(), speed(), speed(), 0u32..300, strategy(), limits())
+            .prop_map(|(nominal, a, b, count, strategy, limits)| {
+                with(
+                    json!({"nominal": nominal, "from_speed": a, "to_speed": b, "count": count}),
+                    vec![("strategy", strategy), ("limits", limits)],
+                )
+            })
+            .boxed(),
+        "/simulate" => (
+            nominal(),
+            speed(),
+            0u32..60,
+            strategy(),
+            prop::collection::vec((0u32..70, -0.5..0.5f64), 0..4),
+            prop::collection::vec((0u32..70, speed()), 0..3),
+            maybe(prop_oneof![Just(json!("none")), Just(json!("plan"))]),
+            maybe((0.0..0.5f64).prop_map(|dt| json!({"dt": dt}))),
+        )
+            .prop_map(
+                |(nominal, w, n, strategy, pushes, changes, recovery, trajectory)| {
+                    let pushes: Vec<Value> = pushes
+                        .into_iter()
+                        .map(|(k, dw)| json!({"step": k, "delta_speed": dw}))
+                        .collect();
+                    let changes: Vec<Value> = changes
+                        .into_iter()
+                        .map(|(k, t)| json!({"step": k, "target_speed": t}))
+                        .collect();
+                    with(
+                        json!({"nominal": nominal, "initial_speed": w, "step_count": n}),
+                        vec![
+                            ("strategy", strategy),
+                            ("disturbances", Some(Value::Array(pushes))),
+                            ("target_changes", Some(Value::Array(changes))),
+                            ("recovery", recovery),
+                            ("trajectory", trajectory),
+                        ],
+                    )
+                },
+            )
+            .boxed(),
         _ => (speed(), limits(), units())
             .prop_map(|(w, l, u)| with(json!({"speed": w}), vec![("limits", l), ("units", u)]))
             .boxed(),
@@ -418,7 +534,7 @@ proptest! {
                 .prop_map(|mut v| { v.insert(0, b'{'); v }),
         ],
     ) {
-        for path in ENDPOINTS {
+        for path in ENDPOINTS.iter().chain(&WALK_ENDPOINTS) {
             post_and_check(path, "application/json", body.clone())?;
         }
     }
@@ -426,7 +542,7 @@ proptest! {
     #[test]
     fn arbitrary_json_is_answered_with_a_problem_or_a_sound_answer(value in any_json()) {
         let body = serde_json::to_vec(&value).expect("serialize");
-        for path in ENDPOINTS {
+        for path in ENDPOINTS.iter().chain(&WALK_ENDPOINTS) {
             post_and_check(path, "application/json", body.clone())?;
         }
     }
@@ -458,16 +574,115 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: config().cases / 4 + 1, ..config() })]
+
+    #[test]
+    fn near_valid_plans_tables_and_walks_get_sound_answers(
+        plan in near_valid("/control/plan"),
+        table in near_valid("/control/table"),
+        walk in near_valid("/simulate"),
+    ) {
+        for (path, body) in [("/control/plan", plan), ("/control/table", table), ("/simulate", walk)] {
+            post_and_check(path, "application/json", serde_json::to_vec(&body).expect("serialize"))?;
+        }
+    }
+
+    #[test]
+    fn any_figure_query_is_answered_without_a_5xx_and_draws_no_nan(
+        figure in prop::sample::select(vec!["feasible-region", "controllers", "basin", "capture"]),
+        svg in any::<bool>(),
+        query in prop::collection::vec(
+            (
+                prop::sample::select(vec![
+                    "resolution", "min_speed", "max_speed", "min_from_speed", "max_from_speed",
+                    "min_to_speed", "max_to_speed", "grid", "half_angle", "step_length", "speed",
+                    "midstance_speed", "push_off", "step_time", "human_speed_mps",
+                    "leg_length_m", "gravity_mps2", "bogus",
+                ]),
+                prop_oneof![
+                    number().prop_map(|x| x.to_string()),
+                    (0u32..400).prop_map(|n| n.to_string()),
+                    prop::sample::select(vec!["true", "false", "", "NaN", "inf", "-1", "1e999", "%ZZ", "0x10"])
+                        .prop_map(str::to_owned),
+                ],
+            ),
+            0..5,
+        ),
+    ) {
+        let query: Vec<String> = query.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        let path = format!("/figures/{figure}{}?{}", if svg { ".svg" } else { "" }, query.join("&"));
+        get_and_check(&path)?;
+    }
+}
+
+/// `GET path`: never a 5xx; a problem+json when not 200; SVG that is SVG and has no NaN.
+fn get_and_check(path: &str) -> Result<(), TestCaseError> {
+    let (runtime, app) = harness();
+    let request = Request::get(path).body(Body::empty()).expect("request");
+    let (status, content_type, bytes) = runtime.block_on(async {
+        let response = tokio::time::timeout(
+            std::time::Duration::from_secs(30),
+            app.clone().oneshot(request),
+        )
+        .await
+        .expect("no answer within 30 s")
+        .expect("infallible");
+        let status = response.status();
+        let content_type = response
+            .headers()
+            .get(header::CONTENT_TYPE)
+            .and_then(|v| v.to_str().ok())
+            .unwrap_or("")
+            .to_owned();
+        let bytes = axum::body::to_bytes(response.into_body(), usize::MAX)
+            .await
+            .expect("body");
+        (status, content_type, bytes)
+    });
+    let text = String::from_utf8_lossy(&bytes);
+    let shown = || {
+        format!(
+            "{path} -> {status} {}",
+            text.chars().take(400).collect::<String>()
+        )
+    };
+    prop_assert!([200, 400, 422].contains(&status.as_u16()), "{}", shown());
+    if status != StatusCode::OK {
+        prop_assert_eq!(
+            content_type.as_str(),
+            "application/problem+json",
+            "{}",
+            shown()
+        );
+        let answer: Value = serde_json::from_slice(&bytes)
+            .map_err(|e| TestCaseError::fail(format!("not JSON ({e}): {}", shown())))?;
+        prop_assert_eq!(&answer["status"], status.as_u16(), "{}", shown());
+    } else if path.contains(".svg") {
+        prop_assert!(content_type.starts_with("image/svg+xml"), "{}", shown());
+        prop_assert!(text.contains("<svg"), "{}", shown());
+        prop_assert!(
+            !text.contains("NaN") && !text.contains("inf\""),
+            "{}",
+            shown()
+        );
+    } else {
+        let answer: Result<Value, _> = serde_json::from_slice(&bytes);
+        prop_assert!(answer.is_ok(), "{}", shown());
+    }
+    Ok(())
+}
+
 #[test]
 fn the_fuzzer_itself_flags_a_nan_written_as_null() {
     // `check_success` must be able to fail: a NaN that serde_json wrote as null.
     let answer = json!({"half_angle": null, "ground_force": {"midstance": 0.5}});
-    assert!(check_success(&answer, "").is_err());
+    assert!(check_success(&answer, "", &NULLABLE).is_err());
     let answer = json!({"ground_force": {"midstance": -0.1}});
-    assert!(check_success(&answer, "").is_err());
+    assert!(check_success(&answer, "", &NULLABLE).is_err());
     let answer =
         json!({"results": [{"problem": {"ground_force": {"midstance": -0.1}}}], "choice": null});
-    assert!(check_success(&answer, "").is_ok());
+    assert!(check_success(&answer, "", &NULLABLE).is_ok());
 }
 
 #[test]
@@ -476,7 +691,7 @@ fn near_valid_requests_often_get_past_validation_to_the_solver() {
     use proptest::test_runner::TestRunner;
     let (runtime, app) = harness();
     let mut runner = TestRunner::deterministic();
-    for path in ENDPOINTS {
+    for path in ENDPOINTS.into_iter().chain(WALK_ENDPOINTS) {
         let strategy = near_valid(path);
         let (mut solved, mut physical) = (0, 0);
         for _ in 0..300 {
@@ -567,4 +782,40 @@ fn numbers_are_read_as_the_nearest_double_so_bounds_hold_exactly() {
     );
     let parsed: f64 = compass_gait::api::json::parse(b"0.30000000000000004").expect("parse");
     assert_eq!(parsed, 0.1 + 0.2);
+}
+
+/// Found by schemathesis: a step index past the spec's int32 (2147483648) was accepted, and
+/// so was any step the simulation never takes, silently ignored. Now each must be a step of
+/// the simulation.
+#[test]
+fn a_push_or_target_change_at_a_step_the_walk_never_takes_is_422_with_its_pointer() {
+    let (runtime, app) = harness();
+    let body = json!({
+        "nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37, "step_count": 10,
+        "disturbances": [{"step": 2, "delta_speed": 0.1}, {"step": 10, "delta_speed": 0.1}],
+        "target_changes": [{"step": 2147483648u64, "target_speed": 0.5}],
+    });
+    let request = Request::post("/simulate")
+        .header(header::CONTENT_TYPE, "application/json")
+        .body(Body::from(serde_json::to_vec(&body).expect("serialize")))
+        .expect("request");
+    let response = runtime
+        .block_on(app.clone().oneshot(request))
+        .expect("infallible");
+    assert_eq!(response.status(), StatusCode::UNPROCESSABLE_ENTITY);
+    let bytes = runtime
+        .block_on(axum::body::to_bytes(response.into_body(), usize::MAX))
+        .expect("body");
+    let problem: Value = serde_json::from_slice(&bytes).expect("json");
+    let pointers: Vec<&str> = problem["errors"]
+        .as_array()
+        .expect("errors")
+        .iter()
+        .filter_map(|e| e["pointer"].as_str())
+        .collect();
+    assert_eq!(
+        pointers,
+        ["/disturbances/1/step", "/target_changes/0/step"],
+        "{problem}"
+    );
 }
