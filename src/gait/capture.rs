@@ -41,8 +41,9 @@ impl Capture {
 /// The one-step capture point from mid-stance speed `speed`.
 ///
 /// # Formula
-/// P = 0, wᵢ₊₁ = 0 in Eqn 9: θ solves `√(wᵢ² + 4 sin²(θ/2)) cos 2θ = 2 sin(θ/2)`; the left
-/// side minus the right decreases on (0, π/4) from wᵢ to −2 sin(π/8), so the root is unique.
+/// P = 0, wᵢ₊₁ = 0 in Eqn 9: θ solves `√(wᵢ² + 4 sin²(θ/2)) cos 2θ = 2 sin(θ/2)`, solved in
+/// the equivalent form `wᵢ cos 2θ = 2 sin(θ/2) sin 2θ` (square both sides; cos 2θ > 0), whose
+/// two sides differ by a function decreasing on (0, π/4) from wᵢ to −2 sin(π/8): one root.
 ///
 /// # Errors
 /// [`GaitError::InvalidInput`] for a speed outside (0, 1e6]; [`Reason::TakeoffBeforeHeelStrike`]
@@ -59,20 +60,30 @@ impl Capture {
 /// ```
 pub fn capture(speed: f64, limits: &Limits) -> Result<Capture, GaitError> {
     let wi = positive("speed", speed)?;
+    // √(w² + 4s²) cos 2θ = 2s, squared and rearranged (cos 2θ > 0 on the bracket):
+    // w cos 2θ = 2s sin 2θ, the same root without the cancellation of the first form.
     let g = |t: f64| {
         let a = Angle::new(t);
-        (wi * wi + a.rise()).sqrt() * a.double().1 - 2.0 * a.s
+        let (sin2, cos2) = a.double();
+        wi * cos2 - 2.0 * a.s * sin2
     };
-    let theta = brent(g, 0.0, FRAC_PI_4)
+    if wi < 2.0 * tol::MIN_HALF_ANGLE * tol::MIN_HALF_ANGLE {
+        // The root is below √(wᵢ/2) < 1e-12: shorter than the shortest step.
+        return Err(at_rest(wi));
+    }
+    // For small wᵢ the root is near √(wᵢ/2) (wᵢ ≈ 2θ² there); bracket it tightly when that
+    // bracket holds, which spares the search hundreds of halvings for a slow walker.
+    let guess = (0.5 * wi).sqrt().min(FRAC_PI_4 / 2.0);
+    let (lo, hi) = (0.5 * guess, (2.0 * guess).min(FRAC_PI_4));
+    let (lo, hi) = if g(lo) > 0.0 && g(hi) < 0.0 {
+        (lo, hi)
+    } else {
+        (0.0, FRAC_PI_4)
+    };
+    let theta = brent(g, lo, hi)
         .map_err(|_| GaitError::no_solution(format!("no capture step found from {wi}")))?;
     if theta < tol::MIN_HALF_ANGLE {
-        return Err(GaitError::physical(
-            Reason::AtRest,
-            format!(
-                "at mid-stance speed {wi:e} the walker is at rest already: the capture step would be shorter than 2e-12"
-            ),
-            None,
-        ));
+        return Err(at_rest(wi));
     }
     let v_minus = (wi * wi + rise(theta)).sqrt();
     let v_plus = 2.0 * (0.5 * theta).sin();
@@ -122,4 +133,14 @@ pub fn capture(speed: f64, limits: &Limits) -> Result<Capture, GaitError> {
         energy: Energy::of(0.0, v_minus, v_plus, step_length),
         ground_force,
     })
+}
+
+fn at_rest(wi: f64) -> GaitError {
+    GaitError::physical(
+        Reason::AtRest,
+        format!(
+            "at mid-stance speed {wi:e} the walker is at rest already: the capture step would be shorter than 2e-12"
+        ),
+        None,
+    )
 }

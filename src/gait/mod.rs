@@ -62,9 +62,9 @@ pub mod tol {
     /// the required one, so that a step on the bound passes its own margin check despite the
     /// rounding of its margins (about 1e-16).
     pub const MARGIN_SLACK: f64 = 1e-13;
-    /// A push-off computed as within this of 0 (or just above `max_push_off`) is taken as on
-    /// the bound: it is the rounding of a root there, not a real push-off or violation. It
-    /// moves the next speed by less than 1e-14.
+    /// A push-off computed as within this of 0 (or just above `max_push_off`, relative to
+    /// it) is taken as on the bound: it is the rounding of a root there, not a real push-off
+    /// or violation. It moves v⁺ by less than 1e-15 (the next speed w by about 1e-15·v⁺/w).
     pub const PUSH_OFF_SNAP: f64 = 1e-15;
     /// The smallest half-angle of a step, rad: a step of 2e-12 leg lengths is no step, and
     /// below it the step's trigonometry runs into subnormal numbers.

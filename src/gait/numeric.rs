@@ -33,26 +33,10 @@ pub fn carlson_rf(x: f64, y: f64, z: f64) -> Option<f64> {
     if !rf_arguments_valid(x, y, z) {
         return None;
     }
-    // R_F(λx, λy, λz) = R_F(x, y, z)/√λ: far from 1, work on the arguments over their largest,
-    // so that the products of square roots neither overflow nor lose bits to subnormals.
-    let m = x.max(y).max(z);
-    if !(RF_SAFE.0..=RF_SAFE.1).contains(&m) {
-        return carlson_rf(x / m, y / m, z / m)
-            .map(|v| v / m.sqrt())
-            .filter(|v| v.is_finite());
-    }
-    let mut d = Duplication::new(x, y, z);
-    for _ in 0..tol::RF_MAX_ITERATIONS {
-        if d.converged() {
-            break;
-        }
-        d.step();
-    }
-    d.value()
+    // From the roots: the square roots halve the exponents' spread, and the first duplication
+    // comes free.
+    carlson_rf_from_roots((x.sqrt(), y.sqrt(), z.sqrt()))
 }
-
-/// Arguments of R_F are used unscaled within this range.
-const RF_SAFE: (f64, f64) = (1e-100, 1e100);
 
 /// `R_F(a², b², c²)` from the square roots `(a, b, c)` of its arguments: the first duplication
 /// needs no square root, and the squares may underflow (a walker nearly at rest) without harm.
@@ -91,9 +75,13 @@ pub fn carlson_rf_pair_from_roots(
     a: (f64, f64, f64),
     b: (f64, f64, f64),
 ) -> (Option<f64>, Option<f64>) {
-    let (Some((a, ka)), Some((b, kb))) = (normalised_roots(a), normalised_roots(b)) else {
+    let (Some((na, ka)), Some((nb, kb))) = (normalised_roots(a), normalised_roots(b)) else {
         return (lane(a), lane(b));
     };
+    if far_apart(na).is_some() || far_apart(nb).is_some() {
+        return (lane(a), lane(b));
+    }
+    let (a, b) = (na, nb);
     let sq = |r: (f64, f64, f64)| (r.0 * r.0, r.1 * r.1, r.2 * r.2);
     let ((ax, ay, az), (bx, by, bz)) = (sq(a), sq(b));
     let (mut da, mut db) = (Duplication::new(ax, ay, az), Duplication::new(bx, by, bz));
@@ -108,12 +96,32 @@ pub fn carlson_rf_pair_from_roots(
         da.step();
         db.step();
     }
-    (da.value().map(|v| v / ka), db.value().map(|v| v / kb))
+    let finite = |v: Option<f64>, k: f64| v.map(|v| v / k).filter(|v| v.is_finite());
+    (finite(da.value(), ka), finite(db.value(), kb))
+}
+
+/// When two roots are below 1e-9 of the third, `Some(R_F)` from the limit
+/// `R_F(a², b², c²) → ln(4b / (a + c)) / b` for a, c ≪ b (DLMF 19.27 (ii)), exact to below
+/// 1e-17 relative there; the duplication would lose digits to subnormals or never start.
+fn far_apart(r: (f64, f64, f64)) -> Option<f64> {
+    let (big, small) = if r.0 >= r.1 && r.0 >= r.2 {
+        (r.0, r.1 + r.2)
+    } else if r.1 >= r.2 {
+        (r.1, r.0 + r.2)
+    } else {
+        (r.2, r.0 + r.1)
+    };
+    (small > 0.0 && small <= 1e-9 * big)
+        .then(|| (4f64.ln() + big.ln() - small.ln()) / big)
+        .filter(|v| v.is_finite())
 }
 
 /// One lane of [`carlson_rf_pair_from_roots`] on its own (the other lane was invalid).
 fn lane(r: (f64, f64, f64)) -> Option<f64> {
     let (r, k) = normalised_roots(r)?;
+    if let Some(v) = far_apart(r) {
+        return Some(v / k).filter(|v| v.is_finite());
+    }
     let mut d = Duplication::new(r.0 * r.0, r.1 * r.1, r.2 * r.2);
     if !d.converged() {
         d.step_with_roots(r.0, r.1, r.2);
@@ -124,7 +132,7 @@ fn lane(r: (f64, f64, f64)) -> Option<f64> {
         }
         d.step();
     }
-    d.value().map(|v| v / k)
+    d.value().map(|v| v / k).filter(|v| v.is_finite())
 }
 
 /// Roots scaled by their largest `k` when it is far from 1 (R_F(k²x, ...) = R_F(x, ...)/k),

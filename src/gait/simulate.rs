@@ -2,7 +2,7 @@
 //! path in time.
 
 use super::control::{Control, Objective, Strategy, control};
-use super::numeric::brent;
+use super::numeric::brent_with;
 use super::plan::plan;
 use super::step::Angle;
 use super::{GaitError, Limits, Reason, SteadyGait, positive};
@@ -180,6 +180,19 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
             target = t;
         }
         let disturbed = w + delta;
+        if disturbed > super::tol::INPUT_CEILING {
+            let error = GaitError::physical(
+                Reason::TakeoffBeforeHeelStrike,
+                format!(
+                    "the disturbance Δw = {delta} at step {k} throws the walker off the ground (mid-stance speed {disturbed:e} ≥ 1)"
+                ),
+                None,
+            );
+            return Ok(Walk {
+                steps,
+                fell: Some(Fall { step: k, error }),
+            });
+        }
         if !(disturbed > 0.0) {
             let error = GaitError::physical(
                 if disturbed == 0.0 {
@@ -345,11 +358,21 @@ pub fn trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Result<Traj
     Ok(out)
 }
 
-/// The angle φ ∈ [0, θ] reached `t` after mid-stance at speed w: the root of T½(w, φ) = t.
+/// The angle φ ∈ [0, θ] reached `t` after mid-stance at speed w: the root of T½(w, φ) = t,
+/// found in ln φ (T½ grows like ln φ once φ ≫ w, so a walker nearly at rest needs it), on the
+/// bracket [t·w, θ] (T½(w, φ) ≤ φ/w puts the root above t·w).
 fn stance_angle(w: f64, theta: f64, t: f64) -> f64 {
     if t <= 0.0 {
         return 0.0;
     }
-    let f = |phi: f64| super::half_step_time(w, phi).map_or(f64::INFINITY, |h| h - t);
-    brent(f, 0.0, theta).unwrap_or(theta)
+    let lo = (t * w).clamp(f64::MIN_POSITIVE, theta);
+    let f = |u: f64| super::half_step_time(w, u.exp()).map_or(f64::INFINITY, |h| h - t);
+    let (f_lo, f_hi) = (f(lo.ln()), f(theta.ln()));
+    if f_hi <= 0.0 {
+        return theta;
+    }
+    if f_lo >= 0.0 {
+        return lo;
+    }
+    brent_with(f, lo.ln(), f_lo, theta.ln(), f_hi).map_or(theta, f64::exp)
 }

@@ -154,10 +154,19 @@ pub(crate) fn half_step_time_at(w: f64, a: Angle) -> Option<f64> {
     if !(w.is_finite() && w > 0.0) {
         return None;
     }
-    let v = (w * w + a.rise()).sqrt();
-    carlson_rf_from_roots((w * a.c, v, w))
-        .map(|r| 2.0 * a.s * r)
+    // v = √(w² + 4 sin²(θ/2)), without overflow or underflow of the squares.
+    let v = w.hypot(2.0 * a.s);
+    nearly_at_rest(w, v, a)
+        .or_else(|| carlson_rf_from_roots((w * a.c, v, w)).map(|r| 2.0 * a.s * r))
         .filter(|t| t.is_finite())
+}
+
+/// T½ for w ≤ 1e-9 v (a walker nearly at rest): R_F's limit for two small roots,
+/// `R_F((wc)², v², w²) → ln(4v / (w(1 + c))) / v`, with the logarithm split so that a subnormal
+/// w keeps its digits (`w c` would round). Exact to below 1e-17 relative there.
+#[inline]
+fn nearly_at_rest(w: f64, v: f64, a: Angle) -> Option<f64> {
+    (w > 0.0 && w <= 1e-9 * v).then(|| 2.0 * a.s * (4f64.ln() + v.ln() - w.ln() - a.c.ln_1p()) / v)
 }
 
 /// T½(w₁, θ) and T½(w₂, θ) together, given v₁ = √(w₁² + 4 sin²(θ/2)) and v₂ likewise (the
@@ -172,6 +181,9 @@ pub(crate) fn half_step_times_at(
     a: Angle,
 ) -> (Option<f64>, Option<f64>) {
     let ok = |w: f64| w.is_finite() && w > 0.0;
+    if nearly_at_rest(w1, v1, a).is_some() || nearly_at_rest(w2, v2, a).is_some() {
+        return (half_step_time_at(w1, a), half_step_time_at(w2, a));
+    }
     let (r1, r2) = carlson_rf_pair_from_roots((w1 * a.c, v1, w1), (w2 * a.c, v2, w2));
     let t = |w: f64, r: Option<f64>| {
         r.filter(|_| ok(w))

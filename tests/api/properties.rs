@@ -723,12 +723,10 @@ proptest! {
                 // v⁺ = v⁻ cos 2θ with P = 0.
                 let v_plus = c.before_heel_strike_speed * (2.0 * c.half_angle).cos();
                 prop_assert!((v_plus - c.after_heel_strike_speed).abs() <= 1e-14 * v_plus, "{v_plus} vs {}", c.after_heel_strike_speed);
-                // The root is the capture point to 1e-12. (Below wᵢ ~ 1e-3 the solver's form of
-                // the condition cancels: see `capture_of_a_slow_walker_is_accurate`, ignored.)
-                if w >= 1e-3 {
-                    let r = capture_residual(w, c.half_angle);
-                    prop_assert!(r.abs() <= 1e-12, "capture({w}) at θ = {}: residual {r:e}", c.half_angle);
-                }
+                // The root is the capture point to 1e-12, down to the slowest walker (see
+                // `capture_of_a_slow_walker_is_accurate`).
+                let r = capture_residual(w, c.half_angle);
+                prop_assert!(r.abs() <= 1e-12, "capture({w}) at θ = {}: residual {r:e}", c.half_angle);
                 // All of the kinetic energy above rest is lost at heel-strike.
                 let v2 = c.before_heel_strike_speed.powi(2);
                 prop_assert!((e.collision_loss - 0.5 * w * w).abs() <= 8.0 * f64::EPSILON * (v2 + w * w), "C = {} for w = {w}", e.collision_loss);
@@ -1831,7 +1829,6 @@ fn a_lossless_collision_loses_nothing() {
 // Still open.
 
 #[test]
-#[ignore = "solver bug: half_step_time(5e-324, 0.3) = 4.87e19, the integral is 743.93; T½(2.2e-308, 5.4e-14) is off by 2e-6 (R_F's first duplication multiplies the roots w·c, v, w into subnormals once w·θ ≲ 1e-300; take_step's first_half_time too)"]
 fn half_step_time_of_a_subnormal_speed_is_accurate() {
     // Reference values by mpmath (elliprf at 50 digits) at the exact doubles; they agree with
     // ln(8 tan(θ/4)/w) to every digit shown.
@@ -1861,7 +1858,6 @@ fn half_step_time_of_a_subnormal_speed_is_accurate() {
 }
 
 #[test]
-#[ignore = "solver bug: half_step_time(1e200, 0.3) is None (w² overflows), though documented for every w > 0; T½ = 3.0e-201"]
 fn half_step_time_of_a_huge_speed_has_a_value() {
     for w in [1.4e154, 1e200, 1e300, f64::MAX] {
         let t = half_step_time(w, 0.3);
@@ -1875,7 +1871,6 @@ fn half_step_time_of_a_huge_speed_has_a_value() {
 }
 
 #[test]
-#[ignore = "solver bug: carlson_rf(0, 5e-324, f64::MAX) is None, R_F = 5.4334e-152; carlson_rf(0, 1e-20, 1e300) is off by 1.5e-8 (scaled by the largest, the middle argument underflows to a subnormal or a second zero)"]
 fn carlson_rf_of_arguments_spread_beyond_the_double_range_has_a_value() {
     // mpmath elliprf at 50 digits.
     for ((x, y, z), want) in [
@@ -1892,7 +1887,6 @@ fn carlson_rf_of_arguments_spread_beyond_the_double_range_has_a_value() {
 }
 
 #[test]
-#[ignore = "solver bug: capture loses accuracy below a speed of ~1e-3 (θ off by ~ε/w relative: 2e-5 at 1e-12, 14% at 1e-16) and says AtRest from ~1e-20, though θ = 7.07e-12 ≥ 1e-12 at w = 1e-22"]
 fn capture_of_a_slow_walker_is_accurate() {
     // The solver's condition √(w² + 4 sin²(θ/2)) cos 2θ − 2 sin(θ/2) is a difference of two
     // terms ≈ θ that agree to O(θ³); w cos 2θ − 2 sin(θ/2) sin 2θ (the same condition,
@@ -1913,7 +1907,6 @@ fn capture_of_a_slow_walker_is_accurate() {
 }
 
 #[test]
-#[ignore = "solver bug: a simulated push to a speed above 1e6 ends the walk with InvalidInput { quantity: \"measured_speed\" }, an argument the caller never gave (HTTP: reason no_solution, detail \"invalid measured_speed\")"]
 fn a_push_past_the_input_ceiling_is_a_fall_for_a_physical_reason() {
     let nominal = human_nominal();
     let sim = Simulation {
@@ -1935,7 +1928,6 @@ fn a_push_past_the_input_ceiling_is_a_fall_for_a_physical_reason() {
 }
 
 #[test]
-#[ignore = "solver bug: half_step_time(1e-200, 1e-300) = 1.57e-100, the integral is θ/w = 1e-100; half_step_time(5e-324, 5.3e-167) is None, the integral is 362 (v⁻ = √(w² + 4 sin²(θ/2)) underflows to 0; hypot would not)"]
 fn half_step_time_of_a_tiny_angle_at_a_tiny_speed_is_accurate() {
     // For θ ≪ w the integrand is 1/w to O(θ²/w²): T½ = θ/w.
     for (w, theta) in [
@@ -1962,7 +1954,6 @@ fn half_step_time_of_a_tiny_angle_at_a_tiny_speed_is_accurate() {
 }
 
 #[test]
-#[ignore = "solver bug: the hip path of a walker starting below ~1e-92 jumps to the heel-strike posture mid-stance (from 1e-100, sample 492 at t = 49.2: x = 1.05e-79 then sin θ₀ = 0.3666): the stance-angle root is beyond 200 Brent steps from [0, θ] and the fallback is θ"]
 fn the_hip_path_of_a_walker_starting_nearly_at_rest_is_continuous() {
     let nominal = human_nominal();
     for w in [1e-95, 1e-100, 1e-150, 1e-300] {
@@ -2001,7 +1992,6 @@ fn the_hip_path_of_a_walker_starting_nearly_at_rest_is_continuous() {
 }
 
 #[test]
-#[ignore = "solver bug: carlson_rf_from_roots((0, 5e-324, 2.4e-317)) = Some(inf): R_F = 7.5e317 overflows, where every answer should be finite (carlson_rf filters such values out)"]
 fn carlson_rf_from_roots_that_overflow_has_no_value() {
     for r in [(0.0, 5e-324, 2.384266e-317), (5e-324, 5e-324, 5e-324)] {
         let v = carlson_rf_from_roots(r);
