@@ -55,7 +55,7 @@ pub fn carlson_rf(x: f64, y: f64, z: f64) -> Option<f64> {
 /// ```
 #[must_use]
 pub fn carlson_rf_from_roots(r: (f64, f64, f64)) -> Option<f64> {
-    carlson_rf_pair_from_roots(r, r).0
+    lane(r)
 }
 
 /// Two R_F at once, in lock-step, each given by the square roots of its arguments
@@ -116,7 +116,7 @@ fn far_apart(r: (f64, f64, f64)) -> Option<f64> {
         .filter(|v| v.is_finite())
 }
 
-/// One lane of [`carlson_rf_pair_from_roots`] on its own (the other lane was invalid).
+/// One R_F from its roots (see [`carlson_rf_from_roots`]).
 fn lane(r: (f64, f64, f64)) -> Option<f64> {
     let (r, k) = normalised_roots(r)?;
     if let Some(v) = far_apart(r) {

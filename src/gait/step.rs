@@ -154,8 +154,14 @@ pub(crate) fn half_step_time_at(w: f64, a: Angle) -> Option<f64> {
     if !(w.is_finite() && w > 0.0) {
         return None;
     }
-    // v = √(w² + 4 sin²(θ/2)), without overflow or underflow of the squares.
-    let v = w.hypot(2.0 * a.s);
+    // v = √(w² + 4 sin²(θ/2)); `hypot` (slower) only where the squares could overflow or
+    // underflow.
+    let two_s = 2.0 * a.s;
+    let v = if (1e-150..1e150).contains(&w) && two_s > 1e-150 {
+        (w * w + two_s * two_s).sqrt()
+    } else {
+        w.hypot(two_s)
+    };
     nearly_at_rest(w, v, a)
         .or_else(|| carlson_rf_from_roots((w * a.c, v, w)).map(|r| 2.0 * a.s * r))
         .filter(|t| t.is_finite())
