@@ -14,7 +14,7 @@ BLOCK = re.compile(r"```sh\n(curl -s [^\n]*)\n```\n```(json|csv)\n(.*?)```", re.
 
 
 def run(command: str, kind: str) -> str:
-    url = "http://" + command.split()[2]
+    url = "http://" + command.split()[2].strip("'")
     body = re.search(r"-d '(.*)'$", command)
     headers = {"content-type": "application/json"} if body else {}
     if kind == "csv":

@@ -2,11 +2,12 @@
 //! free" of MODEL.md). Every answer is a [`Step`] computed by the step map from the chosen
 //! controls, so its `next_speed` is what the walker would really do.
 
-use super::family::{Family, HalfAngleInterval, required_push_off, snap};
+use super::family::{Family, HalfAngleInterval, push_off_with, snap};
 use super::numeric::brent_with;
+use super::step::{Angle, take_step_at};
 use super::{
-    GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, positive, take_step,
-    target, tol,
+    GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, half_angle, positive,
+    take_step, target, tol,
 };
 
 /// Which controller chooses the step.
@@ -136,12 +137,13 @@ fn push_off_control(
     wt: f64,
     limits: &Limits,
 ) -> Result<Control, GaitError> {
-    let theta = nominal.half_angle;
+    let theta = half_angle("half_angle", nominal.half_angle)?;
+    let angle = Angle::new(theta);
     let p = snap(
-        required_push_off(wi, wt, theta),
+        push_off_with(wi, wt, angle),
         limits.max_push_off().unwrap_or(f64::INFINITY),
     );
-    let step = take_step(wi, theta, p, limits)?;
+    let step = take_step_at(wi, theta, angle, p, limits)?;
     Ok(Control {
         step,
         target_speed: wt,

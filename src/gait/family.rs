@@ -48,7 +48,12 @@ fn push_off_at(wi: f64, wt: f64, theta: f64) -> f64 {
             0.0
         };
     }
-    let angle = Angle::new(theta);
+    push_off_with(wi, wt, Angle::new(theta))
+}
+
+/// P(θ) for θ > 0 given by its [`Angle`].
+#[inline]
+pub(crate) fn push_off_with(wi: f64, wt: f64, angle: Angle) -> f64 {
     let r = angle.rise();
     let a = (wi * wi + r).sqrt();
     let b = (wt * wt + r).sqrt();
@@ -174,6 +179,17 @@ impl Family {
         if fa.signum() == fb.signum() || fa.is_nan() || fb.is_nan() {
             return None;
         }
+        // A large level on the falling branch near θ = 0, where P ≈ (wᵢ₊₁ − wᵢ)/(2θ): a
+        // hyperbola over many decades, which costs Brent dozens of halvings on [a, b]. Its
+        // approximate root brackets the root within a factor 2 (checked before use).
+        let guess = (self.wt - self.wi) / (2.0 * level);
+        if level > 0.0 && guess > a && guess < b {
+            let (lo, hi) = ((0.5 * guess).max(a), (2.0 * guess).min(b));
+            let (f_lo, f_hi) = (f(lo), f(hi));
+            if f_lo.signum() == fa.signum() && f_hi.signum() == fb.signum() {
+                return brent_with(f, lo, f_lo, hi, f_hi).ok();
+            }
+        }
         brent_with(f, a, fa, b, fb).ok()
     }
 
@@ -285,11 +301,11 @@ impl Family {
     }
 }
 
-/// A push-off on a band edge up to rounding is put on the edge.
+/// A push-off on a band edge (0 or `top`) up to rounding is put on the edge.
 pub(crate) fn snap(p: f64, top: f64) -> f64 {
     if p.abs() < tol::PUSH_OFF_SNAP {
         0.0
-    } else if p > top && p <= top * (1.0 + tol::PUSH_OFF_SNAP) + tol::PUSH_OFF_SNAP {
+    } else if top.is_finite() && (p - top).abs() <= top * tol::PUSH_OFF_SNAP + tol::PUSH_OFF_SNAP {
         top
     } else {
         p

@@ -7,7 +7,8 @@
 //! nothing of HTTP: plain functions and types, typed errors, no panics, no NaN out.
 //!
 //! # Layout
-//! - [`numeric`]: Carlson's R_F, Brent's root finder, golden-section minimum.
+//! - [`numeric`]: Carlson's R_F, Brent's root finder, golden-section minimum; [`trig`]: sin and
+//!   cos of small angles in one evaluation.
 //! - [`step`]: the step map (Eqns 1–12), ground-force margins, energy, [`step::take_step`].
 //! - [`steady`]: steady (periodic) gaits from any two quantities (§5.1, §5.2, Eqn 13).
 //! - [`family`]: the push-off family P(θ) that takes wᵢ to wᵢ₊₁, its monotone pieces and the
@@ -29,6 +30,7 @@ pub mod simulate;
 pub mod steady;
 pub mod step;
 pub mod table;
+pub mod trig;
 pub mod units;
 
 use std::fmt;

@@ -116,6 +116,58 @@ fn far_apart(r: (f64, f64, f64)) -> Option<f64> {
         .filter(|v| v.is_finite())
 }
 
+/// R_F from roots known to be finite, positive and within a factor 1e9 of one another (the
+/// arguments of a step's half-step times): the duplication without the checks and rescaling
+/// of [`carlson_rf_from_roots`], whose value it is, for `N` such triples at once in lock-step
+/// (their square roots overlap in the pipeline). A lane that converged early takes the other
+/// lanes' extra duplications, which only shrink its truncation error.
+#[inline]
+pub(crate) fn rf_from_roots_unchecked<const N: usize>(roots: [(f64, f64, f64); N]) -> [f64; N] {
+    let mut r = roots;
+    let x0: [f64; N] = std::array::from_fn(|i| r[i].0 * r[i].0);
+    let y0: [f64; N] = std::array::from_fn(|i| r[i].1 * r[i].1);
+    let z0: [f64; N] = std::array::from_fn(|i| r[i].2 * r[i].2);
+    let a0: [f64; N] = std::array::from_fn(|i| (x0[i] + y0[i] + z0[i]) * (1.0 / 3.0));
+    // Carlson's bound: stop once 4^-n · Q < A_n, with Q = (3ε)^(-1/8) · max|A₀ − x₀|.
+    let mut q: [f64; N] = std::array::from_fn(|i| {
+        tol::RF_SERIES_FACTOR
+            * (a0[i] - x0[i])
+                .abs()
+                .max((a0[i] - y0[i]).abs())
+                .max((a0[i] - z0[i]).abs())
+    });
+    let (mut x, mut y, mut z, mut a, mut scale) = (x0, y0, z0, a0, 1.0);
+    for _ in 0..tol::RF_MAX_ITERATIONS {
+        if (0..N).all(|i| q[i] < a[i]) {
+            break;
+        }
+        for i in 0..N {
+            let (sx, sy, sz) = r[i];
+            let lambda = sx * sy + sx * sz + sy * sz;
+            a[i] = (a[i] + lambda) * 0.25;
+            x[i] = (x[i] + lambda) * 0.25;
+            y[i] = (y[i] + lambda) * 0.25;
+            z[i] = (z[i] + lambda) * 0.25;
+            q[i] *= 0.25;
+            r[i] = (x[i].sqrt(), y[i].sqrt(), z[i].sqrt());
+        }
+        scale *= 4.0;
+    }
+    std::array::from_fn(|i| {
+        let inv = 1.0 / (a[i] * scale);
+        let dx = (a0[i] - x0[i]) * inv;
+        let dy = (a0[i] - y0[i]) * inv;
+        let dz = -dx - dy;
+        let e2 = dx * dy - dz * dz;
+        let e3 = dx * dy * dz;
+        let series = 1.0
+            + e3 * (1.0 / 14.0 + 3.0 * e3 / 104.0)
+            + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 * e3 / 44.0 - 5.0 * e2 * e2 / 208.0
+                + e2 * e3 / 16.0);
+        series / a[i].sqrt()
+    })
+}
+
 /// One R_F from its roots (see [`carlson_rf_from_roots`]).
 fn lane(r: (f64, f64, f64)) -> Option<f64> {
     let (r, k) = normalised_roots(r)?;

@@ -1,6 +1,6 @@
 //! One step, mid-stance to mid-stance (Eqns 1–12): speeds, ground-force margins, time, energy.
 
-use super::numeric::{carlson_rf_from_roots, carlson_rf_pair_from_roots};
+use super::numeric::{carlson_rf_from_roots, carlson_rf_pair_from_roots, rf_from_roots_unchecked};
 use super::{Attempt, GaitError, Limits, Margin, Reason, half_angle, positive, tol};
 
 /// The three ground-force margins `F = cos φ − φ̇²` of a step, each at the point of its arc
@@ -162,9 +162,20 @@ pub(crate) fn half_step_time_at(w: f64, a: Angle) -> Option<f64> {
     } else {
         w.hypot(two_s)
     };
+    if typical(w, v) {
+        let [r] = rf_from_roots_unchecked([(w * a.c, v, w)]);
+        return Some(2.0 * a.s * r).filter(|t| t.is_finite());
+    }
     nearly_at_rest(w, v, a)
         .or_else(|| carlson_rf_from_roots((w * a.c, v, w)).map(|r| 2.0 * a.s * r))
         .filter(|t| t.is_finite())
+}
+
+/// Whether T½'s roots (w cos(θ/2), v, w) are ordinary: within a factor 1e9 of each other and
+/// far from the ends of the double range, so that the unchecked duplication applies.
+#[inline]
+fn typical(w: f64, v: f64) -> bool {
+    w >= 1e-9 * v && (1e-100..1e100).contains(&w) && v < 1e100
 }
 
 /// T½ for w ≤ 1e-9 v (a walker nearly at rest): R_F's limit for two small roots,
@@ -187,6 +198,11 @@ pub(crate) fn half_step_times_at(
     a: Angle,
 ) -> (Option<f64>, Option<f64>) {
     let ok = |w: f64| w.is_finite() && w > 0.0;
+    if typical(w1, v1) && typical(w2, v2) {
+        let [r1, r2] = rf_from_roots_unchecked([(w1 * a.c, v1, w1), (w2 * a.c, v2, w2)]);
+        let t = |r: f64| Some(2.0 * a.s * r).filter(|t| t.is_finite());
+        return (t(r1), t(r2));
+    }
     if nearly_at_rest(w1, v1, a).is_some() || nearly_at_rest(w2, v2, a).is_some() {
         return (half_step_time_at(w1, a), half_step_time_at(w2, a));
     }
@@ -212,7 +228,7 @@ pub(crate) struct Angle {
 impl Angle {
     #[inline]
     pub(crate) fn new(theta: f64) -> Self {
-        let (s, c) = (0.5 * theta).sin_cos();
+        let (s, c) = super::trig::sin_cos(0.5 * theta);
         Angle { s, c }
     }
     /// 4 sin²(θ/2) = 2(1 − cos θ).
@@ -295,6 +311,19 @@ pub fn take_step(
 ) -> Result<Step, GaitError> {
     let wi = positive("measured_speed", measured_speed)?;
     let theta = half_angle("half_angle", theta)?;
+    take_step_at(wi, theta, Angle::new(theta), push_off, limits)
+}
+
+/// [`take_step`] with θ already validated and its [`Angle`] known (callers that computed the
+/// push-off from the same angle save a `sin_cos`).
+pub(crate) fn take_step_at(
+    measured_speed: f64,
+    theta: f64,
+    a: Angle,
+    push_off: f64,
+    limits: &Limits,
+) -> Result<Step, GaitError> {
+    let wi = positive("measured_speed", measured_speed)?;
     let p = push_off;
     if p.is_nan() {
         return Err(GaitError::InvalidInput {
@@ -312,7 +341,6 @@ pub fn take_step(
             format!("the step needs a push-off of {p:e}, beyond the model's range (|P| ≤ 1e6)");
         return Err(GaitError::physical(reason, detail, None));
     }
-    let a = Angle::new(theta);
     let two_s = 2.0 * a.s;
     let v_minus = (wi * wi + two_s * two_s).sqrt();
     let (sin2, cos2) = a.double();
