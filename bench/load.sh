@@ -5,11 +5,20 @@
 #
 #   bench/load.sh            # 20 s per endpoint, the service's default logging
 #   DURATION=5 LOG=warn bench/load.sh
+#
+# On a machine with at least 2 CPUs the server is pinned to CPU 0 and wrk to CPU 1 (taskset),
+# so that the load generator does not steal the server's time; PIN=0 turns that off.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DURATION=${DURATION:-20}
 CONNECTIONS=${CONNECTIONS:-64}
 THREADS=${THREADS:-2}
+PIN=${PIN:-1}
+server_cpu=() client_cpu=()
+if [ "$PIN" = 1 ] && [ "$(nproc)" -ge 2 ] && command -v taskset >/dev/null; then
+    server_cpu=(taskset -c 0) client_cpu=(taskset -c 1)
+    THREADS=${THREADS_PINNED:-1}
+fi
 LOG=${LOG:-info}
 
 if ! command -v wrk >/dev/null; then
@@ -18,7 +27,7 @@ if ! command -v wrk >/dev/null; then
 fi
 cargo build --release --quiet --bin compass-gait
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-target/release/compass-gait --addr "127.0.0.1:$port" --log "$LOG" >/dev/null 2>&1 &
+"${server_cpu[@]}" target/release/compass-gait --addr "127.0.0.1:$port" --log "$LOG" >/dev/null 2>&1 &
 server=$!
 trap 'kill $server 2>/dev/null; wait $server 2>/dev/null || true' EXIT
 for _ in $(seq 100); do
@@ -39,7 +48,9 @@ endpoints=(
 # wrk's latency lines are like "50%  310.00us"; print them in µs.
 to_us() { awk '{v=$1; if (v ~ /us$/) {sub(/us/,"",v); print v} else if (v ~ /ms$/) {sub(/ms/,"",v); print v*1000} else if (v ~ /s$/) {sub(/s/,"",v); print v*1e6}}'; }
 
-printf 'wrk -t%s -c%s -d%ss, logging %s, %s\n\n' "$THREADS" "$CONNECTIONS" "$DURATION" "$LOG" "$(nproc) CPUs"
+pinning="not pinned"
+[ ${#server_cpu[@]} -gt 0 ] && pinning="server on CPU 0, wrk on CPU 1"
+printf 'wrk -t%s -c%s -d%ss, logging %s, %s CPUs, %s\n\n' "$THREADS" "$CONNECTIONS" "$DURATION" "$LOG" "$(nproc)" "$pinning"
 printf '%-26s %12s %10s %10s %8s %9s\n' endpoint 'requests/s' 'p50 µs' 'p99 µs' errors 'ratio'
 base=""
 for entry in "${endpoints[@]}"; do
@@ -47,9 +58,9 @@ for entry in "${endpoints[@]}"; do
     body=${entry#*|}
     path=$(echo "$name" | awk '{print $2}')
     if [ -z "$body" ]; then
-        out=$(wrk -t"$THREADS" -c"$CONNECTIONS" -d"${DURATION}s" --latency "http://127.0.0.1:$port$path")
+        out=$("${client_cpu[@]}" wrk -t"$THREADS" -c"$CONNECTIONS" -d"${DURATION}s" --latency "http://127.0.0.1:$port$path")
     else
-        out=$(BODY="$body" wrk -t"$THREADS" -c"$CONNECTIONS" -d"${DURATION}s" --latency -s bench/post.lua "http://127.0.0.1:$port$path")
+        out=$(BODY="$body" "${client_cpu[@]}" wrk -t"$THREADS" -c"$CONNECTIONS" -d"${DURATION}s" --latency -s bench/post.lua "http://127.0.0.1:$port$path")
     fi
     rps=$(echo "$out" | awk '/Requests\/sec/ {print $2}')
     p50=$(echo "$out" | awk '$1 == "50%" {print $2}' | to_us)

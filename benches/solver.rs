@@ -3,6 +3,7 @@
 use std::hint::black_box;
 
 use compass_gait::gait::plan::plan;
+use compass_gait::gait::table::{control_table, speed_grid};
 use compass_gait::gait::{
     GaitSpec, Limits, Objective, Quantity, Strategy, Units, capture, control, half_step_time,
     reachability, required_push_off, take_step,
@@ -195,6 +196,49 @@ fn multi_step(c: &mut Criterion) {
     group.finish();
 }
 
+fn large(c: &mut Criterion) {
+    let g = human();
+    let w0 = g.midstance_speed;
+    let speeds = speed_grid(0.01, 0.99, 10_000).unwrap();
+    let mut group = c.benchmark_group("control_table_10000_rows");
+    group.sample_size(10);
+    for (name, strategy) in [
+        ("switching", Strategy::Switching),
+        ("optimal", Strategy::Optimal),
+    ] {
+        group.bench_function(format!("{name}/rayon"), |b| {
+            b.iter(|| {
+                control_table(
+                    &g,
+                    black_box(&speeds),
+                    w0,
+                    strategy,
+                    Objective::NearestNominal,
+                    &Limits::NONE,
+                )
+            })
+        });
+        group.bench_function(format!("{name}/serial"), |b| {
+            b.iter(|| {
+                speeds
+                    .iter()
+                    .map(|&w| {
+                        control(
+                            &g,
+                            w,
+                            w0,
+                            strategy,
+                            Objective::NearestNominal,
+                            &Limits::NONE,
+                        )
+                    })
+                    .collect::<Vec<_>>()
+            })
+        });
+    }
+    group.finish();
+}
+
 fn one_step(c: &mut Criterion) {
     c.bench_function("reachability", |b| {
         b.iter(|| reachability(black_box(0.3), black_box(0.5), &Limits::NONE))
@@ -204,5 +248,13 @@ fn one_step(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, kernels, steady, controllers, one_step, multi_step);
+criterion_group!(
+    benches,
+    kernels,
+    steady,
+    controllers,
+    one_step,
+    multi_step,
+    large
+);
 criterion_main!(benches);

@@ -34,11 +34,11 @@ use crate::config::{Config, HealthcheckArgs};
 /// The state the service starts with.
 #[must_use]
 pub fn state(config: Config) -> AppState {
-    AppState {
-        config: Arc::new(config),
-        draining: Arc::new(AtomicBool::new(false)),
-        metrics: telemetry::metrics(),
-    }
+    AppState::new(
+        config,
+        Arc::new(AtomicBool::new(false)),
+        telemetry::metrics(),
+    )
 }
 
 /// The whole service as a router (tests drive it without a socket).

@@ -205,9 +205,7 @@ pub async fn post_control(
     ApiJson(req): ApiJson<ControlRequest>,
 ) -> Result<Json<ControlOut>, ApiError> {
     let input = ControlInput::new(req, state.config.max_batch)?;
-    let nominal = input
-        .nominal
-        .solve()
+    let nominal = model::nominal_gait(&input.nominal)
         .map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))?;
     let target = input.target.unwrap_or(nominal.midstance_speed);
     let solve = |w: f64| {

@@ -66,6 +66,14 @@ fn is_json(headers: &HeaderMap) -> bool {
 /// [`ApiError::Malformed`] for bad syntax or trailing data, [`ApiError::Invalid`] for a body
 /// that does not fit `T`.
 pub fn parse<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
+    // The fast path: no path tracking (it allocates a string per key). Only a body that fails
+    // is decoded again, with the path, to say where.
+    let mut de = serde_json::Deserializer::from_slice(bytes);
+    if let Ok(value) = T::deserialize(strict::Strict(&mut de))
+        && de.end().is_ok()
+    {
+        return Ok(value);
+    }
     let mut de = serde_json::Deserializer::from_slice(bytes);
     // Strict: a struct only from a JSON object, never from an array of its fields.
     let value: T = serde_path_to_error::deserialize(strict::Strict(&mut de)).map_err(|e| {

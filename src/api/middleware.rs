@@ -19,7 +19,7 @@ use tokio::sync::{OwnedSemaphorePermit, Semaphore};
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::request_id::{
-    MakeRequestUuid, PropagateRequestIdLayer, RequestId, SetRequestIdLayer,
+    MakeRequestId, PropagateRequestIdLayer, RequestId, SetRequestIdLayer,
 };
 use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
@@ -68,7 +68,7 @@ pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
                         .latency_unit(tower_http::LatencyUnit::Micros),
                 ),
         )
-        .layer(SetRequestIdLayer::new(REQUEST_ID, MakeRequestUuid));
+        .layer(SetRequestIdLayer::new(REQUEST_ID, CountedRequestId::new()));
     let origins = config.cors_origins();
     if !origins.is_empty() {
         let allow = if origins.contains(&"*") {
@@ -123,6 +123,82 @@ async fn limit_heavy(State(limit): State<HeavyLimit>, req: Request, next: Next) 
     HEAVY_PERMIT.scope(Arc::new(permit), next.run(req)).await
 }
 
+/// The method as a static label value (no allocation per request).
+fn static_method(m: &Method) -> &'static str {
+    match *m {
+        Method::GET => "GET",
+        Method::POST => "POST",
+        Method::HEAD => "HEAD",
+        Method::OPTIONS => "OPTIONS",
+        Method::PUT => "PUT",
+        Method::DELETE => "DELETE",
+        Method::PATCH => "PATCH",
+        _ => "other",
+    }
+}
+
+/// The status code as a static string, for the codes the service answers with.
+fn static_status(s: axum::http::StatusCode) -> &'static str {
+    match s.as_u16() {
+        200 => "200",
+        204 => "204",
+        400 => "400",
+        404 => "404",
+        405 => "405",
+        406 => "406",
+        408 => "408",
+        413 => "413",
+        415 => "415",
+        422 => "422",
+        500 => "500",
+        503 => "503",
+        504 => "504",
+        // Any other code (rare) is allocated by the caller.
+        _ => "other",
+    }
+}
+
+/// Request ids without a system call per request: a random 64-bit prefix drawn once per
+/// process (so replicas differ) and a counter, shaped like a UUID.
+#[derive(Clone)]
+struct CountedRequestId {
+    prefix: u64,
+    next: Arc<std::sync::atomic::AtomicU64>,
+}
+
+impl CountedRequestId {
+    fn new() -> Self {
+        use std::hash::{BuildHasher, Hasher};
+        // RandomState is seeded from the OS's randomness: a cheap 64-bit random number.
+        let mut h = std::collections::hash_map::RandomState::new().build_hasher();
+        h.write_u128(
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_nanos()),
+        );
+        CountedRequestId {
+            prefix: h.finish(),
+            next: Arc::new(std::sync::atomic::AtomicU64::new(0)),
+        }
+    }
+}
+
+impl MakeRequestId for CountedRequestId {
+    fn make_request_id<B>(&mut self, _request: &axum::http::Request<B>) -> Option<RequestId> {
+        let n = self.next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let p = self.prefix;
+        let id = format!(
+            "{:08x}-{:04x}-{:04x}-{:04x}-{:012x}",
+            p >> 32,
+            (p >> 16) & 0xffff,
+            p & 0xffff,
+            (n >> 48) & 0xffff,
+            n & 0xffff_ffff_ffff
+        );
+        HeaderValue::from_str(&id).ok().map(RequestId::new)
+    }
+}
+
 async fn not_found(uri: Uri) -> ApiError {
     ApiError::NotFound(uri.path().chars().take(200).collect())
 }
@@ -158,15 +234,20 @@ async fn record_metrics(req: Request, next: Next) -> Response {
         .get::<MatchedPath>()
         .map_or("unmatched", MatchedPath::as_str)
         .to_owned();
-    let method = req.method().as_str().to_owned();
+    let method = static_method(req.method());
     let response = next.run(req).await;
-    let labels = [
-        ("method", method),
-        ("route", route),
-        ("status", response.status().as_str().to_owned()),
+    let status = response.status();
+    let status = match static_status(status) {
+        "other" => metrics::SharedString::from(status.as_str().to_owned()),
+        code => metrics::SharedString::from(code),
+    };
+    let labels = vec![
+        metrics::Label::from_static_parts("method", method),
+        metrics::Label::new("route", route),
+        metrics::Label::new("status", status),
     ];
-    metrics::counter!("compass_gait_http_requests_total", &labels).increment(1);
-    metrics::histogram!("compass_gait_http_request_duration_seconds", &labels)
+    metrics::counter!("compass_gait_http_requests_total", labels.clone()).increment(1);
+    metrics::histogram!("compass_gait_http_request_duration_seconds", labels)
         .record(start.elapsed().as_secs_f64());
     response
 }

@@ -24,15 +24,37 @@ use metrics_exporter_prometheus::PrometheusHandle;
 
 use crate::config::Config;
 
-/// What every handler may need.
+/// What every handler may need; cloned for every request, so one `Arc` for all of it.
 #[derive(Clone)]
-pub struct AppState {
+pub struct AppState(Arc<Shared>);
+
+/// The contents of [`AppState`].
+pub struct Shared {
     /// The configuration.
-    pub config: Arc<Config>,
+    pub config: Config,
     /// Set once shutdown starts: readiness turns 503.
     pub draining: Arc<AtomicBool>,
     /// The Prometheus registry's handle.
     pub metrics: PrometheusHandle,
+}
+
+impl AppState {
+    /// The state for this configuration, readiness flag and metrics registry.
+    #[must_use]
+    pub fn new(config: Config, draining: Arc<AtomicBool>, metrics: PrometheusHandle) -> Self {
+        AppState(Arc::new(Shared {
+            config,
+            draining,
+            metrics,
+        }))
+    }
+}
+
+impl std::ops::Deref for AppState {
+    type Target = Shared;
+    fn deref(&self) -> &Shared {
+        &self.0
+    }
 }
 
 /// The service: every route and the middleware around them.

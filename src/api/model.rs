@@ -278,6 +278,38 @@ pub fn gait_spec(gait: &GaitIn, units: &Units, at: &str, errors: &mut Errors) ->
     errors.solver(at, GaitSpec::new(va?, vb?))
 }
 
+/// The nominal gait of a controller request, remembered per worker thread: a walking robot
+/// sends the same nominal with every step, and its solve (a root search, ~1 µs) need not be
+/// repeated. The memo holds answers only (never errors); the solver is deterministic, so an
+/// answer from the memo is the answer the solver would give.
+///
+/// # Errors
+/// The solver's, for a nominal gait with no feasible solution.
+pub fn nominal_gait(spec: &GaitSpec) -> Result<SteadyGait, GaitError> {
+    use std::cell::RefCell;
+    const SLOTS: usize = 8;
+    thread_local! {
+        static MEMO: RefCell<(usize, [Option<(GaitSpec, SteadyGait)>; SLOTS])> =
+            const { RefCell::new((0, [None; SLOTS])) };
+    }
+    let hit = MEMO.with_borrow(|(_, slots)| {
+        slots
+            .iter()
+            .flatten()
+            .find(|(s, _)| s == spec)
+            .map(|(_, g)| *g)
+    });
+    if let Some(g) = hit {
+        return Ok(g);
+    }
+    let gait = spec.solve()?;
+    MEMO.with_borrow_mut(|(next, slots)| {
+        slots[*next] = Some((*spec, gait));
+        *next = (*next + 1) % SLOTS;
+    });
+    Ok(gait)
+}
+
 /// `Some(x)` when `x` is in (0, 1e6], else records an error at `pointer`.
 pub fn speed(x: f64, pointer: &str, errors: &mut Errors) -> Option<f64> {
     errors.at(pointer, crate::gait::positive("speed", x))

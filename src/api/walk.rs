@@ -76,8 +76,7 @@ fn common(
 }
 
 fn solve_nominal(spec: &GaitSpec) -> Result<SteadyGait, ApiError> {
-    spec.solve()
-        .map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))
+    model::nominal_gait(spec).map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))
 }
 
 // ---------------------------------------------------------------------------------------------
