@@ -288,9 +288,10 @@ pub fn gait_spec(gait: &GaitIn, units: &Units, at: &str, errors: &mut Errors) ->
 pub fn nominal_gait(spec: &GaitSpec) -> Result<SteadyGait, GaitError> {
     use std::cell::RefCell;
     const SLOTS: usize = 8;
+    /// A ring of the last solves: the next slot to fill, and the slots.
+    type Memo = (usize, [Option<(GaitSpec, SteadyGait)>; SLOTS]);
     thread_local! {
-        static MEMO: RefCell<(usize, [Option<(GaitSpec, SteadyGait)>; SLOTS])> =
-            const { RefCell::new((0, [None; SLOTS])) };
+        static MEMO: RefCell<Memo> = const { RefCell::new((0, [None; SLOTS])) };
     }
     let hit = MEMO.with_borrow(|(_, slots)| {
         slots
