@@ -694,3 +694,24 @@ impl CaptureOut {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_nominal_memo_gives_each_spec_its_own_gait_through_evictions() {
+        let spec = |d: f64| GaitSpec::new(Quantity::StepLength(d), Quantity::Speed(0.4)).unwrap();
+        // More specs than slots, twice over, interleaved: every answer is the solver's.
+        for round in 0..2 {
+            for k in 0..20 {
+                let s = spec(0.5 + 0.01 * f64::from(k));
+                assert_eq!(nominal_gait(&s).unwrap(), s.solve().unwrap(), "round {round}, spec {k}");
+                let first = spec(0.5);
+                assert_eq!(nominal_gait(&first).unwrap(), first.solve().unwrap());
+            }
+        }
+        let bad = GaitSpec::new(Quantity::HalfAngle(0.8), Quantity::MidstanceSpeed(0.9)).unwrap();
+        assert_eq!(nominal_gait(&bad).unwrap_err(), bad.solve().unwrap_err());
+    }
+}
