@@ -8,16 +8,20 @@ use std::time::Instant;
 use compass_gait::gait::{GaitSpec, Limits, Objective, Quantity, Strategy, capture, control};
 use serde_json::{Value, json};
 
-/// Calls `f` until `budget` seconds have passed (at least 3 times), returning its last value
+/// Calls `f` until `budget` seconds have passed (at least 256 times), returning its last value
 /// and the mean nanoseconds per call.
 fn time<T>(budget: f64, mut f: impl FnMut() -> T) -> (T, f64) {
     let start = Instant::now();
     let mut n = 0u64;
     loop {
+        // The clock is read once per 256 calls, so that it costs nothing per call.
+        for _ in 0..255 {
+            std::hint::black_box(f());
+        }
         let v = std::hint::black_box(f());
-        n += 1;
+        n += 256;
         let elapsed = start.elapsed().as_secs_f64();
-        if n >= 3 && elapsed >= budget {
+        if elapsed >= budget {
             return (v, elapsed * 1e9 / n as f64);
         }
     }
