@@ -62,7 +62,6 @@ pub fn router(state: AppState) -> Router {
     let light = Router::new()
         .route("/gait", post(gait::post_gait))
         .route("/control", post(control::post_control))
-        .route("/control/plan", post(walk::post_plan))
         .route("/reachability", post(gait::post_reachability))
         .route("/capture", post(gait::post_capture))
         .route("/healthz", get(health::healthz))
@@ -78,6 +77,7 @@ pub fn router(state: AppState) -> Router {
 /// share one concurrency limit, and past it are shed with 503 so the light routes stay fast.
 fn heavy_routes() -> Router<AppState> {
     Router::new()
+        .route("/control/plan", post(walk::post_plan))
         .route("/control/table", post(walk::post_table))
         .route("/simulate", post(walk::post_simulate))
         .route(

@@ -706,7 +706,11 @@ mod tests {
         for round in 0..2 {
             for k in 0..20 {
                 let s = spec(0.5 + 0.01 * f64::from(k));
-                assert_eq!(nominal_gait(&s).unwrap(), s.solve().unwrap(), "round {round}, spec {k}");
+                assert_eq!(
+                    nominal_gait(&s).unwrap(),
+                    s.solve().unwrap(),
+                    "round {round}, spec {k}"
+                );
                 let first = spec(0.5);
                 assert_eq!(nominal_gait(&first).unwrap(), first.solve().unwrap());
             }

@@ -143,6 +143,7 @@ pub struct PlanOut {
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
+        (status = 503, response = super::docs::Overloaded),
     )
 )]
 pub async fn post_plan(ApiJson(req): ApiJson<PlanRequest>) -> Result<Json<PlanOut>, ApiError> {
@@ -167,14 +168,14 @@ pub async fn post_plan(ApiJson(req): ApiJson<PlanRequest>) -> Result<Json<PlanOu
     };
     let nominal = solve_nominal(&c.nominal)?;
     let target = target.unwrap_or(nominal.midstance_speed);
-    let p = plan(
-        &nominal,
-        start,
-        target,
-        max_steps,
-        req.objective.into(),
-        &c.limits,
-    )?;
+    // Up to 1000 steps of bisection on reachability: milliseconds, off the async runtime.
+    let (objective, limits, units) = (req.objective.into(), c.limits, c.units);
+    let p = super::blocking(move || {
+        Ok(plan(
+            &nominal, start, target, max_steps, objective, &limits,
+        )?)
+    })
+    .await?;
     Ok(Json(PlanOut {
         reached: p.reached,
         target_speed: target,
@@ -183,7 +184,7 @@ pub async fn post_plan(ApiJson(req): ApiJson<PlanRequest>) -> Result<Json<PlanOu
         steps: p
             .steps
             .iter()
-            .map(|s| StepOut::from_control(s, c.units.as_ref()))
+            .map(|s| StepOut::from_control(s, units.as_ref()))
             .collect(),
         reason: p
             .shortfall
