@@ -1,5 +1,6 @@
 //! Logs (tracing, text or JSON) and the Prometheus metrics registry.
 
+use std::io::IsTerminal;
 use std::sync::OnceLock;
 
 use metrics_exporter_prometheus::{Matcher, PrometheusBuilder, PrometheusHandle};
@@ -23,7 +24,10 @@ pub fn init_logs(
     let filter = EnvFilter::try_new(filter)?;
     let builder = tracing_subscriber::fmt()
         .with_env_filter(filter)
-        .with_target(false);
+        .with_target(false)
+        // Colour only for a person at a terminal: a container's log collector, a file or a pipe
+        // gets plain text, and `NO_COLOR` turns colour off everywhere.
+        .with_ansi(std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none());
     // An error here only means a subscriber is already installed (tests, a second call).
     let _ = match format {
         LogFormat::Text => builder.try_init(),

@@ -252,7 +252,7 @@ async fn json_logs_are_one_json_object_a_line_and_carry_the_request_id() {
 }
 
 #[test]
-fn text_logs_are_the_default_and_are_not_json() {
+fn text_logs_are_the_default_are_not_json_and_carry_no_colour_codes_into_a_pipe() {
     let mut child = Command::new(env!("CARGO_BIN_EXE_compass-gait"))
         .args(["--addr", "127.0.0.1:0"])
         .env_remove("COMPASS_GAIT_LOG_FORMAT")
@@ -274,6 +274,8 @@ fn text_logs_are_the_default_and_are_not_json() {
     let first = first.expect("no log line within 10 s");
     assert!(first.contains("listening"), "{first}");
     assert!(serde_json::from_str::<Value>(&first).is_err(), "{first}");
+    // A log collector reading a pipe must not get terminal escape sequences.
+    assert!(!first.contains('\u{1b}'), "{first:?}");
 }
 
 #[test]
