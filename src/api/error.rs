@@ -117,7 +117,8 @@ pub struct Problem {
     /// A physical failure: the margins of the step tried, when one was.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ground_force: Option<GroundForceOut>,
-    /// A physical failure: the margins that were too small.
+    /// A physical failure: the margins that were too small; empty when the failure is not
+    /// about a margin (no step could be tried: an unreachable speed, a walker at rest).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub failed_margins: Option<Vec<MarginName>>,
     /// A physical failure: the controls of the step tried, when one was.
@@ -173,6 +174,7 @@ impl Problem {
                     detail,
                 );
                 p.reason = Some(reason.into());
+                p.failed_margins = Some(Vec::new());
                 if let Some(a) = failure.and_then(|f| f.attempt.as_ref()) {
                     p.ground_force = Some(GroundForceOut::from(&a.ground_force));
                     p.failed_margins = Some(a.failed_margins.iter().map(|&m| m.into()).collect());

@@ -66,7 +66,7 @@ pub struct ReachabilityRequest {
     pub to_speed: f64,
     /// Actuator and safety limits.
     pub limits: Option<LimitsIn>,
-    /// Units for the `si` object of the recommended step.
+    /// Units for the `si` objects of the answer, its intervals and its recommended step.
     pub units: Option<UnitsIn>,
 }
 
@@ -82,6 +82,27 @@ pub struct IntervalOut {
     /// Largest push-off over the interval (at most 1e6, the model's range: P grows without
     /// bound as θ → 0 when speeding up).
     pub max_push_off: f64,
+    /// The push-off range in N·s, when `units` were given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<IntervalSi>,
+}
+
+/// An interval's push-off range in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
+pub struct IntervalSi {
+    /// Least push-off, N·s.
+    pub min_push_off_ns: f64,
+    /// Largest push-off, N·s.
+    pub max_push_off_ns: f64,
+}
+
+/// The two speeds of a reachability question in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
+pub struct ReachabilitySi {
+    /// Hip speed at mid-stance now, m/s.
+    pub from_speed_mps: f64,
+    /// Hip speed wanted at the next mid-stance, m/s.
+    pub to_speed_mps: f64,
 }
 
 /// Whether one step takes the walker from one mid-stance speed to another.
@@ -103,6 +124,9 @@ pub struct ReachabilityOut {
     /// Why not, in words, when unreachable.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub detail: Option<String>,
+    /// SI values, when `units` were given (the intervals and the choice carry their own).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<ReachabilitySi>,
 }
 
 /// Validated reachability or capture inputs.
@@ -169,6 +193,7 @@ pub async fn post_reachability(
         return Err(ApiError::Internal);
     };
     let r = gait::reachability(wi, wt, &input.limits)?;
+    let units = input.units.as_ref();
     Ok(Json(ReachabilityOut {
         from_speed: wi,
         to_speed: wt,
@@ -181,18 +206,26 @@ pub async fn post_reachability(
                 max_half_angle: i.max_half_angle,
                 min_push_off: i.min_push_off,
                 max_push_off: i.max_push_off,
+                si: units.map(|u| IntervalSi {
+                    min_push_off_ns: u.impulse_ns(i.min_push_off),
+                    max_push_off_ns: u.impulse_ns(i.max_push_off),
+                }),
             })
             .collect(),
         choice: r
             .choice
             .as_ref()
-            .map(|s| StepOut::new(s, wt, Strategy::Optimal, input.units.as_ref())),
+            .map(|s| StepOut::new(s, wt, Strategy::Optimal, units)),
         reason: r
             .unreachable
             .as_ref()
             .and_then(gait::GaitError::reason)
             .map(Into::into),
         detail: r.unreachable.as_ref().map(ToString::to_string),
+        si: units.map(|u| ReachabilitySi {
+            from_speed_mps: u.speed_mps(wi),
+            to_speed_mps: u.speed_mps(wt),
+        }),
     }))
 }
 

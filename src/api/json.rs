@@ -79,7 +79,7 @@ pub fn parse<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
     let value: T = serde_path_to_error::deserialize(strict::Strict(&mut de)).map_err(|e| {
         let mut pointer = pointer_of(e.path());
         let inner = e.inner();
-        let message = inner.to_string();
+        let message = plain_words(&inner.to_string());
         match inner.classify() {
             // A body that does not fit is only "invalid" if it is JSON at all.
             serde_json::error::Category::Data if !well_formed(bytes) => ApiError::Malformed(
@@ -108,6 +108,25 @@ pub fn parse<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, ApiError> {
     de.end()
         .map_err(|e| ApiError::Malformed(FieldError::new("", format!("malformed JSON: {e}"))))?;
     Ok(value)
+}
+
+/// serde's message in the API's words: "a number", not "f64".
+pub(crate) fn plain_words(message: &str) -> String {
+    let mut out = message.to_owned();
+    for (rust, words) in [
+        ("expected f64", "expected a number"),
+        ("expected f32", "expected a number"),
+        ("expected u64", "expected a whole number ≥ 0"),
+        ("expected u32", "expected a whole number from 0 to 4294967295"),
+        ("expected usize", "expected a whole number ≥ 0"),
+        ("expected u16", "expected a whole number from 0 to 65535"),
+        ("expected u8", "expected a whole number from 0 to 255"),
+        ("floating point `", "the number `"),
+        ("integer `", "the whole number `"),
+    ] {
+        out = out.replace(rust, words);
+    }
+    out
 }
 
 /// Whether `bytes` is exactly one JSON value (checked only on the error path).
@@ -165,6 +184,29 @@ mod tests {
             Err(ApiError::Malformed(e)) => (e.pointer.clone(), true),
             other => panic!("unexpected {other:?}"),
         }
+    }
+
+    #[test]
+    fn a_wrong_type_says_what_is_expected_in_the_api_s_words() {
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct N {
+            count: u32,
+        }
+        let detail = |body: &str| match parse::<N>(body.as_bytes()) {
+            Err(ApiError::Invalid(e)) => e[0].detail.clone(),
+            other => panic!("unexpected {other:?}"),
+        };
+        let d = detail(r#"{"count": 2.5}"#);
+        assert!(d.contains("the number `2.5`"), "{d}");
+        assert!(d.contains("a whole number from 0 to 4294967295"), "{d}");
+        assert!(!d.contains("u32") && !d.contains("floating point"), "{d}");
+        let d = pointer(r#"{"inner": {"x": "a"}}"#);
+        assert_eq!(d.0, "/inner/x");
+        let Err(ApiError::Invalid(e)) = parse::<Outer>(br#"{"inner": {"x": "a"}}"#) else {
+            panic!("not invalid")
+        };
+        assert!(e[0].detail.contains("expected a number"), "{}", e[0].detail);
     }
 
     #[test]

@@ -68,7 +68,8 @@ pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
                         .latency_unit(tower_http::LatencyUnit::Micros),
                 ),
         )
-        .layer(SetRequestIdLayer::new(REQUEST_ID, CountedRequestId::new()));
+        .layer(SetRequestIdLayer::new(REQUEST_ID, CountedRequestId::new()))
+        .layer(axum::middleware::map_request(drop_unusable_request_id));
     let origins = config.cors_origins();
     if !origins.is_empty() {
         let allow = if origins.contains(&"*") {
@@ -156,6 +157,33 @@ fn static_status(s: axum::http::StatusCode) -> &'static str {
         // Any other code (rare) is allocated by the caller.
         _ => "other",
     }
+}
+
+/// The longest request id taken from a client.
+pub const MAX_REQUEST_ID_LEN: usize = 128;
+
+/// A caller's `x-request-id` is taken as it is only when it is a short token (at most
+/// [`MAX_REQUEST_ID_LEN`] bytes of letters, digits and `-._:/+=`) and the only one given:
+/// anything else goes into no log and no answer, and the request gets a generated id.
+async fn drop_unusable_request_id(mut req: Request) -> Request {
+    let usable = |v: &HeaderValue| {
+        let b = v.as_bytes();
+        !b.is_empty()
+            && b.len() <= MAX_REQUEST_ID_LEN
+            && b.iter()
+                .all(|c| c.is_ascii_alphanumeric() || b"-._:/+=".contains(c))
+    };
+    let headers = req.headers_mut();
+    let mut values = headers.get_all(&REQUEST_ID).iter();
+    let keep = match (values.next(), values.next()) {
+        (Some(v), None) => usable(v),
+        (None, _) => true,
+        _ => false,
+    };
+    if !keep {
+        headers.remove(&REQUEST_ID);
+    }
+    req
 }
 
 /// Request ids without a system call per request: a random 64-bit prefix drawn once per

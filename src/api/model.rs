@@ -525,6 +525,8 @@ impl From<&OtherRoot> for OtherRootOut {
 pub struct StepSi {
     /// Hip speed at the measured mid-stance, m/s.
     pub measured_speed_mps: f64,
+    /// Hip speed the step aims at, at the next mid-stance, m/s.
+    pub target_speed_mps: f64,
     /// Hip speed at the next mid-stance, m/s.
     pub next_speed_mps: f64,
     /// D, m.
@@ -535,6 +537,8 @@ pub struct StepSi {
     pub step_time_s: f64,
     /// Mid-stance to heel-strike, s.
     pub first_half_time_s: f64,
+    /// Heel-strike to the next mid-stance, s.
+    pub second_half_time_s: f64,
     /// V, m/s.
     pub speed_mps: f64,
     /// Wₚ, J.
@@ -543,6 +547,9 @@ pub struct StepSi {
     pub collision_loss_j: f64,
     /// The margins as leg forces.
     pub ground_force_n: GroundForceSi,
+    /// A simulated step: the push at its mid-stance, m/s.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delta_speed_mps: Option<f64>,
 }
 
 /// One step: its controls, where it lands, its length, time, speed, energy and margins.
@@ -606,15 +613,18 @@ impl StepOut {
             other_roots: Vec::new(),
             si: units.map(|u| StepSi {
                 measured_speed_mps: u.speed_mps(step.measured_speed),
+                target_speed_mps: u.speed_mps(target),
                 next_speed_mps: u.speed_mps(step.next_speed),
                 step_length_m: u.length_m(step.step_length),
                 push_off_ns: u.impulse_ns(step.push_off),
                 step_time_s: u.time_s(step.step_time),
                 first_half_time_s: u.time_s(step.first_half_time),
+                second_half_time_s: u.time_s(step.second_half_time),
                 speed_mps: u.speed_mps(step.speed),
                 push_off_work_j: u.energy_j(step.energy.push_off_work),
                 collision_loss_j: u.energy_j(step.energy.collision_loss),
                 ground_force_n: GroundForceSi::new(&step.ground_force, u),
+                delta_speed_mps: None,
             }),
         }
     }
@@ -635,8 +645,14 @@ pub struct CaptureSi {
     pub measured_speed_mps: f64,
     /// D, m.
     pub step_length_m: f64,
+    /// P = 0, N·s.
+    pub push_off_ns: f64,
+    /// wᵢ₊₁ = 0, m/s.
+    pub next_speed_mps: f64,
     /// Mid-stance to heel-strike, s.
     pub first_half_time_s: f64,
+    /// Wₚ = 0, J.
+    pub push_off_work_j: f64,
     /// C, J: all the kinetic energy the step removes.
     pub collision_loss_j: f64,
     /// The margins as leg forces.
@@ -687,7 +703,10 @@ impl CaptureOut {
             si: units.map(|u| CaptureSi {
                 measured_speed_mps: u.speed_mps(c.measured_speed),
                 step_length_m: u.length_m(c.step_length),
+                push_off_ns: 0.0,
+                next_speed_mps: 0.0,
                 first_half_time_s: u.time_s(c.first_half_time),
+                push_off_work_j: 0.0,
                 collision_loss_j: u.energy_j(c.energy.collision_loss),
                 ground_force_n: GroundForceSi::new(&c.ground_force, u),
             }),

@@ -35,7 +35,7 @@ where
 pub fn parse<T: DeserializeOwned>(query: &str) -> Result<T, ApiError> {
     let de = serde_urlencoded::Deserializer::new(form_urlencoded::parse(query.as_bytes()));
     serde_path_to_error::deserialize(de).map_err(|e| {
-        let message = e.inner().to_string();
+        let message = super::json::plain_words(&e.inner().to_string());
         let mut pointer: String = e
             .path()
             .iter()

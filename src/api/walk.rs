@@ -34,12 +34,31 @@ pub struct TotalsOut {
     /// Σ Wₚ / Σ D.
     pub cost_of_transport: f64,
     /// Energy the disturbances added, Σ ½((wᵢ + Δw)² − wᵢ²) (simulations; 0 for plans). The books
-    /// balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work.
+    /// balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work, with
+    /// w_end the last step's next speed, or the speed it fell from (the push there included).
     pub disturbance_work: f64,
+    /// SI values, when `units` were given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<TotalsSi>,
 }
 
-impl From<Totals> for TotalsOut {
-    fn from(t: Totals) -> Self {
+/// The sums in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
+pub struct TotalsSi {
+    /// Σ T, s.
+    pub time_s: f64,
+    /// Σ D, m.
+    pub distance_m: f64,
+    /// Σ Wₚ, J.
+    pub push_off_work_j: f64,
+    /// Σ C, J.
+    pub collision_loss_j: f64,
+    /// The disturbances' work, J.
+    pub disturbance_work_j: f64,
+}
+
+impl TotalsOut {
+    fn new(t: &Totals, units: Option<&Units>) -> Self {
         TotalsOut {
             step_count: t.step_count,
             time: t.time,
@@ -48,8 +67,24 @@ impl From<Totals> for TotalsOut {
             collision_loss: t.collision_loss,
             cost_of_transport: t.cost_of_transport(),
             disturbance_work: t.disturbance_work,
+            si: units.map(|u| TotalsSi {
+                time_s: u.time_s(t.time),
+                distance_m: u.length_m(t.distance),
+                push_off_work_j: u.energy_j(t.push_off_work),
+                collision_loss_j: u.energy_j(t.collision_loss),
+                disturbance_work_j: u.energy_j(t.disturbance_work),
+            }),
         }
     }
+}
+
+/// A target and the speed reached, in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
+pub struct PlanSi {
+    /// The target hip speed at mid-stance, m/s.
+    pub target_speed_mps: f64,
+    /// The hip speed at mid-stance after the last step, m/s.
+    pub final_speed_mps: f64,
 }
 
 /// The nominal gait, target, limits and units shared by plans, tables and simulations.
@@ -125,6 +160,9 @@ pub struct PlanOut {
     /// Why, in words.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub detail: Option<String>,
+    /// SI values, when `units` were given (the steps and totals carry their own).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<PlanSi>,
 }
 
 /// The fewest feasible steps (up to `max_steps`) that bring the walker to the target within the
@@ -176,11 +214,12 @@ pub async fn post_plan(ApiJson(req): ApiJson<PlanRequest>) -> Result<Json<PlanOu
         )?)
     })
     .await?;
+    let final_speed = p.final_speed(start);
     Ok(Json(PlanOut {
         reached: p.reached,
         target_speed: target,
-        final_speed: p.final_speed(start),
-        totals: Totals::of(p.steps.iter()).into(),
+        final_speed,
+        totals: TotalsOut::new(&Totals::of(p.steps.iter()), units.as_ref()),
         steps: p
             .steps
             .iter()
@@ -192,6 +231,10 @@ pub async fn post_plan(ApiJson(req): ApiJson<PlanRequest>) -> Result<Json<PlanOu
             .and_then(GaitError::reason)
             .map(Into::into),
         detail: p.shortfall.as_ref().map(ToString::to_string),
+        si: units.map(|u| PlanSi {
+            target_speed_mps: u.speed_mps(target),
+            final_speed_mps: u.speed_mps(final_speed),
+        }),
     }))
 }
 
@@ -259,6 +302,33 @@ pub struct TableRow {
     pub strategy_used: Option<model::StrategyUsed>,
     /// Why there is no step, when there is none.
     pub reason: Option<ReasonCode>,
+    /// SI values, when `units` were given (null where there is no step).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<TableRowSi>,
+}
+
+/// A table row in SI units. In CSV these are the extra columns, in this order, when `units`
+/// were given.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
+pub struct TableRowSi {
+    /// Hip speed at the measured mid-stance, m/s.
+    pub measured_speed_mps: f64,
+    /// P, N·s.
+    pub push_off_ns: Option<f64>,
+    /// Hip speed at the next mid-stance, m/s.
+    pub next_speed_mps: Option<f64>,
+    /// D, m.
+    pub step_length_m: Option<f64>,
+    /// T, s.
+    pub step_time_s: Option<f64>,
+    /// Mid-stance to heel-strike, s.
+    pub first_half_time_s: Option<f64>,
+    /// Wₚ, J.
+    pub push_off_work_j: Option<f64>,
+    /// C, J.
+    pub collision_loss_j: Option<f64>,
+    /// The least margin as a leg force, N.
+    pub min_ground_force_n: Option<f64>,
 }
 
 /// A control table.
@@ -268,12 +338,40 @@ pub struct TableOut {
     pub target_speed: f64,
     /// The rows, by increasing measured speed.
     pub rows: Vec<TableRow>,
+    /// SI values, when `units` were given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<TableSi>,
 }
+
+/// A table's target in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
+pub struct TableSi {
+    /// The target hip speed at mid-stance, m/s.
+    pub target_speed_mps: f64,
+}
+
+const TABLE_SI_COLUMNS: &str = ",measured_speed_mps,push_off_ns,next_speed_mps,step_length_m,step_time_s,first_half_time_s,push_off_work_j,collision_loss_j,min_ground_force_n";
 
 const TABLE_COLUMNS: &str = "measured_speed,ok,half_angle,interleg_angle,push_off,next_speed,step_length,step_time,first_half_time,push_off_work,collision_loss,min_ground_force,strategy_used,reason";
 
 impl TableRow {
-    fn new(w: f64, r: &Result<Control, GaitError>) -> Self {
+    fn new(w: f64, r: &Result<Control, GaitError>, units: Option<&Units>) -> Self {
+        let mut row = TableRow::plain(w, r);
+        row.si = units.map(|u| TableRowSi {
+            measured_speed_mps: u.speed_mps(w),
+            push_off_ns: row.push_off.map(|x| u.impulse_ns(x)),
+            next_speed_mps: row.next_speed.map(|x| u.speed_mps(x)),
+            step_length_m: row.step_length.map(|x| u.length_m(x)),
+            step_time_s: row.step_time.map(|x| u.time_s(x)),
+            first_half_time_s: row.first_half_time.map(|x| u.time_s(x)),
+            push_off_work_j: row.push_off_work.map(|x| u.energy_j(x)),
+            collision_loss_j: row.collision_loss.map(|x| u.energy_j(x)),
+            min_ground_force_n: row.min_ground_force.map(|x| u.force_n(x)),
+        });
+        row
+    }
+
+    fn plain(w: f64, r: &Result<Control, GaitError>) -> Self {
         match r {
             Ok(c) => {
                 let s = &c.step;
@@ -292,6 +390,7 @@ impl TableRow {
                     min_ground_force: Some(s.ground_force.min()),
                     strategy_used: Some(c.strategy_used.into()),
                     reason: None,
+                    si: None,
                 }
             }
             Err(e) => TableRow {
@@ -309,6 +408,7 @@ impl TableRow {
                 min_ground_force: None,
                 strategy_used: None,
                 reason: Some(e.reason().map_or(ReasonCode::NoSolution, Into::into)),
+                si: None,
             },
         }
     }
@@ -318,7 +418,7 @@ impl TableRow {
         let cell = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
         let code = |v: Option<String>| v.unwrap_or_default();
         let enum_code = |v: serde_json::Value| v.as_str().map(str::to_owned);
-        let _ = writeln!(
+        let _ = write!(
             out,
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             self.measured_speed,
@@ -342,6 +442,22 @@ impl TableRow {
                     .and_then(|r| enum_code(serde_json::to_value(r).unwrap_or_default()))
             ),
         );
+        if let Some(si) = &self.si {
+            let _ = write!(
+                out,
+                ",{},{},{},{},{},{},{},{},{}",
+                si.measured_speed_mps,
+                cell(si.push_off_ns),
+                cell(si.next_speed_mps),
+                cell(si.step_length_m),
+                cell(si.step_time_s),
+                cell(si.first_half_time_s),
+                cell(si.push_off_work_j),
+                cell(si.collision_loss_j),
+                cell(si.min_ground_force_n),
+            );
+        }
+        out.push('\n');
     }
 }
 
@@ -397,13 +513,18 @@ pub async fn post_table(
     };
     let nominal = solve_nominal(&c.nominal)?;
     let target = target.unwrap_or(nominal.midstance_speed);
-    let (strategy, objective, limits) = (req.strategy.into(), req.objective.into(), c.limits);
+    let (strategy, objective, limits, units) = (
+        req.strategy.into(),
+        req.objective.into(),
+        c.limits,
+        c.units,
+    );
     let rows = super::blocking(move || {
         let results = control_table(&nominal, &grid, target, strategy, objective, &limits);
         Ok(grid
             .iter()
             .zip(&results)
-            .map(|(&w, r)| TableRow::new(w, r))
+            .map(|(&w, r)| TableRow::new(w, r, units.as_ref()))
             .collect::<Vec<_>>())
     })
     .await?;
@@ -411,11 +532,17 @@ pub async fn post_table(
         Format::Json => Json(TableOut {
             target_speed: target,
             rows,
+            si: units.map(|u| TableSi {
+                target_speed_mps: u.speed_mps(target),
+            }),
         })
         .into_response(),
         Format::Csv => {
-            let mut out = String::with_capacity(64 + rows.len() * 200);
+            let mut out = String::with_capacity(64 + rows.len() * 300);
             out.push_str(TABLE_COLUMNS);
+            if units.is_some() {
+                out.push_str(TABLE_SI_COLUMNS);
+            }
             out.push('\n');
             rows.iter().for_each(|r| r.csv_line(&mut out));
             csv_response(out)
@@ -490,10 +617,10 @@ pub struct SimulateRequest {
     pub objective: ObjectiveIn,
     /// Limits on every step.
     pub limits: Option<LimitsIn>,
-    /// Pushes at mid-stance.
+    /// Pushes at mid-stance, at most one a step.
     #[schema(max_items = 10000)]
     pub disturbances: Option<Vec<DisturbanceIn>>,
-    /// Target changes (gait switches).
+    /// Target changes (gait switches), at most one a step.
     #[schema(max_items = 10000)]
     pub target_changes: Option<Vec<TargetChangeIn>>,
     /// What to do when the controller has no one-step answer (default `none`).
@@ -524,6 +651,10 @@ pub struct SimStepOut {
 pub struct FallOut {
     /// The step at whose mid-stance no feasible step existed.
     pub step: usize,
+    /// The disturbance applied at that mid-stance (0 when none).
+    pub delta_speed: f64,
+    /// The mid-stance speed the controller faced there, the disturbance included.
+    pub measured_speed: f64,
     /// Why.
     pub reason: ReasonCode,
     /// Why, in words.
@@ -534,6 +665,18 @@ pub struct FallOut {
     /// The margins that were too small.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub failed_margins: Option<Vec<MarginName>>,
+    /// SI values, when `units` were given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<FallSi>,
+}
+
+/// Where it fell, in SI units.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
+pub struct FallSi {
+    /// The disturbance, m/s.
+    pub delta_speed_mps: f64,
+    /// The hip speed at that mid-stance, m/s.
+    pub measured_speed_mps: f64,
 }
 
 /// The hip's path, sampled in time across the steps.
@@ -551,6 +694,24 @@ pub struct TrajectoryOut {
     pub step: Vec<usize>,
     /// Where each stance foot stood, and the foot after the last heel-strike.
     pub feet: Vec<f64>,
+    /// The path in SI units, when `units` were given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub si: Option<TrajectorySi>,
+}
+
+/// The hip's path in SI units: the same samples, scaled.
+#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+pub struct TrajectorySi {
+    /// The sampling interval, s.
+    pub dt_s: f64,
+    /// Time, s.
+    pub t_s: Vec<f64>,
+    /// Hip position forward, m.
+    pub x_m: Vec<f64>,
+    /// Hip height, m.
+    pub y_m: Vec<f64>,
+    /// The feet, m.
+    pub feet_m: Vec<f64>,
 }
 
 /// A simulated walk.
@@ -632,12 +793,22 @@ pub async fn post_simulate(
         ),
     ];
     for (list, steps) in steps {
+        let mut seen = std::collections::HashMap::with_capacity(steps.len());
         for (i, step) in steps.into_iter().enumerate() {
             if step as usize >= step_count {
                 errors.push(
                     format!("/{list}/{i}/step"),
                     format!("must be a step of the simulation: below step_count ({step_count})"),
                 );
+            }
+            // Two entries for one step are a mistake to report, not to sum or to pick from.
+            if let Some(first) = seen.get(&step) {
+                errors.push(
+                    format!("/{list}/{i}/step"),
+                    format!("step {step} is already given in /{list}/{first}: one entry a step"),
+                );
+            } else {
+                seen.insert(step, i);
             }
         }
     }
@@ -700,35 +871,58 @@ pub async fn post_simulate(
             ),
             None => None,
         };
+        let units = units.as_ref();
         Ok(SimulateOut {
-            totals: walk.totals().into(),
+            totals: TotalsOut::new(&walk.totals(), units),
             steps: walk
                 .steps
                 .iter()
-                .map(|s| SimStepOut {
-                    step: s.index,
-                    delta_speed: s.delta_speed,
-                    planned: s.planned,
-                    answer: StepOut::from_control(&s.control, units.as_ref()),
+                .map(|s| {
+                    let mut answer = StepOut::from_control(&s.control, units);
+                    if let (Some(si), Some(u)) = (answer.si.as_mut(), units) {
+                        si.delta_speed_mps = Some(u.speed_mps(s.delta_speed));
+                    }
+                    SimStepOut {
+                        step: s.index,
+                        delta_speed: s.delta_speed,
+                        planned: s.planned,
+                        answer,
+                    }
                 })
                 .collect(),
             fell: walk.fell.map(|f| {
                 let problem = super::error::Problem::from_gait(&f.error, "");
                 FallOut {
                     step: f.step,
+                    delta_speed: f.delta_speed,
+                    measured_speed: f.measured_speed,
                     reason: problem.reason.unwrap_or(ReasonCode::NoSolution),
                     detail: problem.detail,
                     ground_force: problem.ground_force,
                     failed_margins: problem.failed_margins,
+                    si: units.map(|u| FallSi {
+                        delta_speed_mps: u.speed_mps(f.delta_speed),
+                        measured_speed_mps: u.speed_mps(f.measured_speed),
+                    }),
                 }
             }),
-            trajectory: trajectory.zip(dt).map(|(t, dt)| TrajectoryOut {
-                dt,
-                t: t.t,
-                x: t.x,
-                y: t.y,
-                step: t.step,
-                feet: t.feet,
+            trajectory: trajectory.zip(dt).map(|(t, dt)| {
+                let si = units.map(|u| TrajectorySi {
+                    dt_s: u.time_s(dt),
+                    t_s: t.t.iter().map(|&v| u.time_s(v)).collect(),
+                    x_m: t.x.iter().map(|&v| u.length_m(v)).collect(),
+                    y_m: t.y.iter().map(|&v| u.length_m(v)).collect(),
+                    feet_m: t.feet.iter().map(|&v| u.length_m(v)).collect(),
+                });
+                TrajectoryOut {
+                    dt,
+                    t: t.t,
+                    x: t.x,
+                    y: t.y,
+                    step: t.step,
+                    feet: t.feet,
+                    si,
+                }
             }),
         })
     })

@@ -61,6 +61,10 @@ pub struct SimStep {
 pub struct Fall {
     /// The step at whose mid-stance no feasible step was found.
     pub step: usize,
+    /// The disturbance applied at that mid-stance (0 when none).
+    pub delta_speed: f64,
+    /// The mid-stance speed the controller faced there, the disturbance included.
+    pub measured_speed: f64,
     /// Why.
     pub error: GaitError,
 }
@@ -75,20 +79,27 @@ pub struct Walk {
 }
 
 impl Walk {
-    /// The sums over the walk; its disturbances' work is Σ ½((wᵢ + Δw)² − wᵢ²), so that
-    /// ½(w_end² − w_start²) = push-off work − collision loss + disturbance work.
+    /// The sums over the walk; its disturbances' work is Σ ½((wᵢ + Δw)² − wᵢ²), the push at
+    /// the mid-stance where it fell included, so that ½(w_end² − w_start²) = push-off work −
+    /// collision loss + disturbance work, with w_end the last step's next speed, or the speed
+    /// it fell from.
     #[must_use]
     pub fn totals(&self) -> Totals {
         let mut totals = Totals::of(self.steps.iter().map(|s| &s.control));
-        totals.disturbance_work = self
+        let work = |after: f64, delta: f64| {
+            let before = after - delta;
+            0.5 * (after - before) * (after + before)
+        };
+        let steps = self
             .steps
             .iter()
-            .map(|s| {
-                let after = s.control.step.measured_speed;
-                let before = after - s.delta_speed;
-                0.5 * (after - before) * (after + before)
-            })
-            .sum();
+            .map(|s| work(s.control.step.measured_speed, s.delta_speed));
+        let fall = self
+            .fell
+            .iter()
+            .map(|f| work(f.measured_speed, f.delta_speed));
+        // `+ 0.0`: an empty sum of f64 is −0.0; no push is 0.
+        totals.disturbance_work = steps.chain(fall).sum::<f64>() + 0.0;
         totals
     }
 }
@@ -175,7 +186,8 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
             .iter()
             .filter(|(s, _)| *s == k)
             .map(|(_, d)| d)
-            .sum();
+            .sum::<f64>()
+            + 0.0; // an empty sum is −0.0; no push is 0
         if let Some(&(_, t)) = sim.target_changes.iter().rev().find(|(s, _)| *s == k) {
             target = t;
         }
@@ -190,7 +202,12 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
             );
             return Ok(Walk {
                 steps,
-                fell: Some(Fall { step: k, error }),
+                fell: Some(Fall {
+                    step: k,
+                    delta_speed: delta,
+                    measured_speed: disturbed,
+                    error,
+                }),
             });
         }
         if !(disturbed > 0.0) {
@@ -207,7 +224,12 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
             );
             return Ok(Walk {
                 steps,
-                fell: Some(Fall { step: k, error }),
+                fell: Some(Fall {
+                    step: k,
+                    delta_speed: delta,
+                    measured_speed: disturbed,
+                    error,
+                }),
             });
         }
         let one_step = control(
@@ -249,7 +271,12 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
             Err(error) => {
                 return Ok(Walk {
                     steps,
-                    fell: Some(Fall { step: k, error }),
+                    fell: Some(Fall {
+                        step: k,
+                        delta_speed: delta,
+                        measured_speed: disturbed,
+                        error,
+                    }),
                 });
             }
         }

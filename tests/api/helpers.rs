@@ -55,6 +55,14 @@ impl Answer {
                 self.text
             );
         }
+        // A physical failure always names its margins (an empty list when none was at fault).
+        if self.json.get("reason").is_some() {
+            assert!(
+                self.json["failed_margins"].is_array(),
+                "a physical failure without failed_margins: {}",
+                self.text
+            );
+        }
         &self.json
     }
 

@@ -88,6 +88,44 @@ async fn every_answer_carries_a_request_id_and_echoes_the_callers() {
 }
 
 #[tokio::test]
+async fn an_unusable_request_id_is_replaced_not_echoed() {
+    let s = Server::start().await;
+    let long = "a".repeat(129);
+    let at_most = "b".repeat(128);
+    for (given, echoed) in [
+        (long.as_str(), false),
+        (at_most.as_str(), true),
+        ("has space", false),
+        ("quote\"d", false),
+        ("{\"json\":1}", false),
+        ("trace-7f3a.b:c/d+e=", true),
+    ] {
+        let r = s
+            .client
+            .get(format!("{}/healthz", s.base))
+            .header("x-request-id", given)
+            .send()
+            .await
+            .unwrap();
+        let id = r.headers()["x-request-id"].to_str().unwrap().to_owned();
+        assert_eq!(id == given, echoed, "{given:?} → {id:?}");
+        assert!(id.len() <= 128 && !id.is_empty());
+    }
+    // Two ids: neither is taken.
+    let r = s
+        .client
+        .get(format!("{}/healthz", s.base))
+        .header("x-request-id", "one")
+        .header("x-request-id", "two")
+        .send()
+        .await
+        .unwrap();
+    let ids: Vec<_> = r.headers().get_all("x-request-id").iter().collect();
+    assert_eq!(ids.len(), 1);
+    assert!(ids[0] != "one" && ids[0] != "two");
+}
+
+#[tokio::test]
 async fn a_stopped_server_refuses_new_connections() {
     let s = Server::start().await;
     let addr = s.base.trim_start_matches("http://").to_owned();
