@@ -1895,7 +1895,10 @@ components:
       required:
       - measured_speed_mps
       - step_length_m
+      - push_off_ns
+      - next_speed_mps
       - first_half_time_s
+      - push_off_work_j
       - collision_loss_j
       - ground_force_n
       properties:
@@ -1914,6 +1917,18 @@ components:
           type: number
           format: double
           description: Hip speed at mid-stance, m/s.
+        next_speed_mps:
+          type: number
+          format: double
+          description: wᵢ₊₁ = 0, m/s.
+        push_off_ns:
+          type: number
+          format: double
+          description: P = 0, N·s.
+        push_off_work_j:
+          type: number
+          format: double
+          description: Wₚ = 0, J.
         step_length_m:
           type: number
           format: double
@@ -2153,9 +2168,15 @@ components:
       description: Where and why a simulated walker fell.
       required:
       - step
+      - delta_speed
+      - measured_speed
       - reason
       - detail
       properties:
+        delta_speed:
+          type: number
+          format: double
+          description: The disturbance applied at that mid-stance (0 when none).
         detail:
           type: string
           description: Why, in words.
@@ -2171,13 +2192,37 @@ components:
           - $ref: '#/components/schemas/GroundForceOut'
             description: The margins of the step tried, when one was.
           - type: 'null'
+        measured_speed:
+          type: number
+          format: double
+          description: The mid-stance speed the controller faced there, the disturbance included.
         reason:
           $ref: '#/components/schemas/ReasonCode'
           description: Why.
+        si:
+          oneOf:
+          - $ref: '#/components/schemas/FallSi'
+            description: SI values, when `units` were given.
+          - type: 'null'
         step:
           type: integer
           description: The step at whose mid-stance no feasible step existed.
           minimum: 0
+    FallSi:
+      type: object
+      description: Where it fell, in SI units.
+      required:
+      - delta_speed_mps
+      - measured_speed_mps
+      properties:
+        delta_speed_mps:
+          type: number
+          format: double
+          description: The disturbance, m/s.
+        measured_speed_mps:
+          type: number
+          format: double
+          description: The hip speed at that mid-stance, m/s.
     FeasibleRegionOut:
       type: object
       description: |-
@@ -3019,6 +3064,26 @@ components:
           type: number
           format: double
           description: Least push-off over the interval.
+        si:
+          oneOf:
+          - $ref: '#/components/schemas/IntervalSi'
+            description: The push-off range in N·s, when `units` were given.
+          - type: 'null'
+    IntervalSi:
+      type: object
+      description: An interval's push-off range in SI units.
+      required:
+      - min_push_off_ns
+      - max_push_off_ns
+      properties:
+        max_push_off_ns:
+          type: number
+          format: double
+          description: Largest push-off, N·s.
+        min_push_off_ns:
+          type: number
+          format: double
+          description: Least push-off, N·s.
     LimitsIn:
       type: object
       description: Actuator and safety limits; each optional. They apply to every controller.
@@ -3123,6 +3188,11 @@ components:
           - $ref: '#/components/schemas/ReasonCode'
             description: Why the target is not reached, when it is not.
           - type: 'null'
+        si:
+          oneOf:
+          - $ref: '#/components/schemas/PlanSi'
+            description: SI values, when `units` were given (the steps and totals carry their own).
+          - type: 'null'
         steps:
           type: array
           items:
@@ -3183,6 +3253,21 @@ components:
             description: Units for the nominal `human_speed_mps` and the `si` objects.
           - type: 'null'
       additionalProperties: false
+    PlanSi:
+      type: object
+      description: A target and the speed reached, in SI units.
+      required:
+      - target_speed_mps
+      - final_speed_mps
+      properties:
+        final_speed_mps:
+          type: number
+          format: double
+          description: The hip speed at mid-stance after the last step, m/s.
+        target_speed_mps:
+          type: number
+          format: double
+          description: The target hip speed at mid-stance, m/s.
     Problem:
       type: object
       description: An RFC 9457 problem-details body.
@@ -3211,7 +3296,9 @@ components:
           - 'null'
           items:
             $ref: '#/components/schemas/MarginName'
-          description: 'A physical failure: the margins that were too small.'
+          description: |-
+            A physical failure: the margins that were too small; empty when the failure is not
+            about a margin (no step could be tried: an unreachable speed, a walker at rest).
         ground_force:
           oneOf:
           - $ref: '#/components/schemas/GroundForceOut'
@@ -3269,6 +3356,11 @@ components:
           - $ref: '#/components/schemas/ReasonCode'
             description: Why not, when unreachable.
           - type: 'null'
+        si:
+          oneOf:
+          - $ref: '#/components/schemas/ReachabilitySi'
+            description: SI values, when `units` were given (the intervals and the choice carry their own).
+          - type: 'null'
         to_speed:
           type: number
           format: double
@@ -3302,9 +3394,24 @@ components:
         units:
           oneOf:
           - $ref: '#/components/schemas/UnitsIn'
-            description: Units for the `si` object of the recommended step.
+            description: Units for the `si` objects of the answer, its intervals and its recommended step.
           - type: 'null'
       additionalProperties: false
+    ReachabilitySi:
+      type: object
+      description: The two speeds of a reachability question in SI units.
+      required:
+      - from_speed_mps
+      - to_speed_mps
+      properties:
+        from_speed_mps:
+          type: number
+          format: double
+          description: Hip speed at mid-stance now, m/s.
+        to_speed_mps:
+          type: number
+          format: double
+          description: Hip speed wanted at the next mid-stance, m/s.
     ReasonCode:
       type: string
       description: Why a well-formed request has no physical answer.
@@ -3383,7 +3490,7 @@ components:
           - 'null'
           items:
             $ref: '#/components/schemas/DisturbanceIn'
-          description: Pushes at mid-stance.
+          description: Pushes at mid-stance, at most one a step.
           maxItems: 10000
         initial_speed:
           type: number
@@ -3422,7 +3529,7 @@ components:
           - 'null'
           items:
             $ref: '#/components/schemas/TargetChangeIn'
-          description: Target changes (gait switches).
+          description: Target changes (gait switches), at most one a step.
           maxItems: 10000
         trajectory:
           oneOf:
@@ -3552,11 +3659,13 @@ components:
       description: A step in SI units.
       required:
       - measured_speed_mps
+      - target_speed_mps
       - next_speed_mps
       - step_length_m
       - push_off_ns
       - step_time_s
       - first_half_time_s
+      - second_half_time_s
       - speed_mps
       - push_off_work_j
       - collision_loss_j
@@ -3566,6 +3675,12 @@ components:
           type: number
           format: double
           description: C, J.
+        delta_speed_mps:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'A simulated step: the push at its mid-stance, m/s.'
         first_half_time_s:
           type: number
           format: double
@@ -3589,6 +3704,10 @@ components:
           type: number
           format: double
           description: Wₚ, J.
+        second_half_time_s:
+          type: number
+          format: double
+          description: Heel-strike to the next mid-stance, s.
         speed_mps:
           type: number
           format: double
@@ -3601,6 +3720,10 @@ components:
           type: number
           format: double
           description: T, s.
+        target_speed_mps:
+          type: number
+          format: double
+          description: Hip speed the step aims at, at the next mid-stance, m/s.
     StrategyIn:
       type: string
       description: Which controller to use.
@@ -3628,6 +3751,11 @@ components:
           items:
             $ref: '#/components/schemas/TableRow'
           description: The rows, by increasing measured speed.
+        si:
+          oneOf:
+          - $ref: '#/components/schemas/TableSi'
+            description: SI values, when `units` were given.
+          - type: 'null'
         target_speed:
           type: number
           format: double
@@ -3757,6 +3885,11 @@ components:
           - $ref: '#/components/schemas/ReasonCode'
             description: Why there is no step, when there is none.
           - type: 'null'
+        si:
+          oneOf:
+          - $ref: '#/components/schemas/TableRowSi'
+            description: SI values, when `units` were given (null where there is no step).
+          - type: 'null'
         step_length:
           type:
           - number
@@ -3774,6 +3907,76 @@ components:
           - $ref: '#/components/schemas/StrategyUsed'
             description: The controller that chose the step.
           - type: 'null'
+    TableRowSi:
+      type: object
+      description: |-
+        A table row in SI units. In CSV these are the extra columns, in this order, when `units`
+        were given.
+      required:
+      - measured_speed_mps
+      properties:
+        collision_loss_j:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: C, J.
+        first_half_time_s:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Mid-stance to heel-strike, s.
+        measured_speed_mps:
+          type: number
+          format: double
+          description: Hip speed at the measured mid-stance, m/s.
+        min_ground_force_n:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The least margin as a leg force, N.
+        next_speed_mps:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Hip speed at the next mid-stance, m/s.
+        push_off_ns:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: P, N·s.
+        push_off_work_j:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Wₚ, J.
+        step_length_m:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: D, m.
+        step_time_s:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: T, s.
+    TableSi:
+      type: object
+      description: A table's target in SI units.
+      required:
+      - target_speed_mps
+      properties:
+        target_speed_mps:
+          type: number
+          format: double
+          description: The target hip speed at mid-stance, m/s.
     TargetChangeIn:
       type: object
       description: A new target speed from a step on (a gait switch, §5.4).
@@ -3824,11 +4027,17 @@ components:
           format: double
           description: |-
             Energy the disturbances added, Σ ½((wᵢ + Δw)² − wᵢ²) (simulations; 0 for plans). The books
-            balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work.
+            balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work, with
+            w_end the last step's next speed, or the speed it fell from (the push there included).
         push_off_work:
           type: number
           format: double
           description: Σ Wₚ, the push-off work.
+        si:
+          oneOf:
+          - $ref: '#/components/schemas/TotalsSi'
+            description: SI values, when `units` were given.
+          - type: 'null'
         step_count:
           type: integer
           description: Number of steps.
@@ -3837,6 +4046,36 @@ components:
           type: number
           format: double
           description: Total time, Σ T.
+    TotalsSi:
+      type: object
+      description: The sums in SI units.
+      required:
+      - time_s
+      - distance_m
+      - push_off_work_j
+      - collision_loss_j
+      - disturbance_work_j
+      properties:
+        collision_loss_j:
+          type: number
+          format: double
+          description: Σ C, J.
+        distance_m:
+          type: number
+          format: double
+          description: Σ D, m.
+        disturbance_work_j:
+          type: number
+          format: double
+          description: The disturbances' work, J.
+        push_off_work_j:
+          type: number
+          format: double
+          description: Σ Wₚ, J.
+        time_s:
+          type: number
+          format: double
+          description: Σ T, s.
     TrajectoryIn:
       type: object
       description: Whether to sample the hip's path, and how finely.
@@ -3871,6 +4110,11 @@ components:
             type: number
             format: double
           description: Where each stance foot stood, and the foot after the last heel-strike.
+        si:
+          oneOf:
+          - $ref: '#/components/schemas/TrajectorySi'
+            description: The path in SI units, when `units` were given.
+          - type: 'null'
         step:
           type: array
           items:
@@ -3895,6 +4139,44 @@ components:
             type: number
             format: double
           description: Hip height (on a unit circle about the stance foot).
+    TrajectorySi:
+      type: object
+      description: 'The hip''s path in SI units: the same samples, scaled.'
+      required:
+      - dt_s
+      - t_s
+      - x_m
+      - y_m
+      - feet_m
+      properties:
+        dt_s:
+          type: number
+          format: double
+          description: The sampling interval, s.
+        feet_m:
+          type: array
+          items:
+            type: number
+            format: double
+          description: The feet, m.
+        t_s:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Time, s.
+        x_m:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Hip position forward, m.
+        y_m:
+          type: array
+          items:
+            type: number
+            format: double
+          description: Hip height, m.
     UnitsIn:
       type: object
       description: |-

@@ -513,12 +513,8 @@ pub async fn post_table(
     };
     let nominal = solve_nominal(&c.nominal)?;
     let target = target.unwrap_or(nominal.midstance_speed);
-    let (strategy, objective, limits, units) = (
-        req.strategy.into(),
-        req.objective.into(),
-        c.limits,
-        c.units,
-    );
+    let (strategy, objective, limits, units) =
+        (req.strategy.into(), req.objective.into(), c.limits, c.units);
     let rows = super::blocking(move || {
         let results = control_table(&nominal, &grid, target, strategy, objective, &limits);
         Ok(grid

@@ -17,4 +17,5 @@ mod readme;
 mod reference;
 mod resilience;
 mod service;
+mod units_http;
 mod walk_http;

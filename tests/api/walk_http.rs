@@ -322,6 +322,16 @@ async fn a_push_too_hard_for_the_controller_is_a_fall_unless_it_plans() {
     assert_eq!(r["fell"]["step"], 3);
     assert_eq!(r["fell"]["reason"], "takeoff_before_heel_strike");
     assert_eq!(r["steps"].as_array().unwrap().len(), 3);
+    // The fall records the push it fell from, and the books count it.
+    assert_eq!(num(&r["fell"], "delta_speed"), 0.55);
+    let w_end = num(&r["fell"], "measured_speed");
+    let before = num(&r["steps"][2], "next_speed");
+    assert!((w_end - (before + 0.55)).abs() < 1e-15);
+    let t = &r["totals"];
+    let lhs = 0.5 * (w_end * w_end - w * w);
+    let rhs = num(t, "push_off_work") - num(t, "collision_loss") + num(t, "disturbance_work");
+    assert!((lhs - rhs).abs() < 1e-12, "{lhs} vs {rhs}");
+    assert!(num(t, "disturbance_work") > 0.0);
 
     let planned = s.post("/simulate", &body("plan")).await;
     let r = planned.ok();
@@ -466,6 +476,14 @@ async fn simulation_bounds_are_422() {
         (
             json!({"nominal": human(), "initial_speed": w, "step_count": 10, "target_changes": [{"step": 1, "target_speed": 0.0}]}),
             "/target_changes/0/target_speed",
+        ),
+        (
+            json!({"nominal": human(), "initial_speed": w, "step_count": 10, "disturbances": [{"step": 1, "delta_speed": 0.1}, {"step": 2, "delta_speed": 0.1}, {"step": 1, "delta_speed": -0.1}]}),
+            "/disturbances/2/step",
+        ),
+        (
+            json!({"nominal": human(), "initial_speed": w, "step_count": 10, "target_changes": [{"step": 3, "target_speed": 0.3}, {"step": 3, "target_speed": 0.4}]}),
+            "/target_changes/1/step",
         ),
     ] {
         let a = s.post("/simulate", &body).await;

@@ -1,0 +1,259 @@
+//! `units` in any request: every answer that carries a dimensional quantity carries it in SI
+//! too, and each SI value is the non-dimensional one times its scale.
+
+use serde_json::{Map, Value, json};
+
+use crate::helpers::Server;
+
+/// ℓ, g, M of every request here (none of them 1, so a missing scale shows).
+const L: f64 = 0.9;
+const G: f64 = 9.81;
+const M: f64 = 70.0;
+
+fn units() -> Value {
+    json!({"leg_length_m": L, "gravity_mps2": G, "mass_kg": M})
+}
+
+/// The keys that have a dimension, and so an SI twin wherever they appear.
+const DIMENSIONAL: [&str; 27] = [
+    "measured_speed",
+    "target_speed",
+    "next_speed",
+    "midstance_speed",
+    "speed",
+    "from_speed",
+    "to_speed",
+    "final_speed",
+    "delta_speed",
+    "step_length",
+    "distance",
+    "push_off",
+    "min_push_off",
+    "max_push_off",
+    "step_time",
+    "first_half_time",
+    "second_half_time",
+    "time",
+    "dt",
+    "push_off_work",
+    "collision_loss",
+    "disturbance_work",
+    "min_ground_force",
+    "t",
+    "x",
+    "y",
+    "feet",
+];
+
+/// The scale of an SI suffix, and the base key it belongs to.
+fn scale_of(key: &str) -> Option<(&str, f64)> {
+    let v = (G * L).sqrt();
+    [
+        ("_mps", v),
+        ("_ns", M * v),
+        ("_j", M * G * L),
+        ("_n", M * G),
+        ("_m", L),
+        ("_s", (L / G).sqrt()),
+    ]
+    .into_iter()
+    .find_map(|(suffix, scale)| key.strip_suffix(suffix).map(|base| (base, scale)))
+}
+
+fn close(si: f64, base: f64, scale: f64, at: &str) {
+    let want = base * scale;
+    assert!(
+        (si - want).abs() <= 1e-12 * want.abs().max(1e-300),
+        "{at}: SI {si} but {base} × {scale} = {want}"
+    );
+}
+
+/// Checks one SI value against the base value it scales.
+fn check_pair(si: &Value, base: &Value, scale: f64, at: &str) {
+    match (si, base) {
+        (Value::Number(a), Value::Number(b)) => {
+            close(a.as_f64().unwrap(), b.as_f64().unwrap(), scale, at);
+        }
+        (Value::Null, Value::Null) => {}
+        (Value::Array(a), Value::Array(b)) => {
+            assert_eq!(a.len(), b.len(), "{at}");
+            for (i, (x, y)) in a.iter().zip(b).enumerate() {
+                check_pair(x, y, scale, &format!("{at}/{i}"));
+            }
+        }
+        (Value::Object(a), Value::Object(b)) => {
+            // ground_force_n: each margin as a force.
+            for (k, x) in a {
+                let base_key = k.strip_suffix("_n").unwrap_or(k);
+                check_pair(x, &b[base_key], scale, &format!("{at}/{k}"));
+            }
+        }
+        _ => panic!("{at}: SI {si} against {base}"),
+    }
+}
+
+/// Where a base key lives: in the object, or in its `energy`.
+fn base_value<'a>(obj: &'a Map<String, Value>, key: &str) -> Option<&'a Value> {
+    obj.get(key)
+        .or_else(|| obj.get("energy").and_then(|e| e.get(key)))
+}
+
+/// Walks the whole answer: every object with a dimensional key has an `si` whose values are
+/// its values scaled, and a twin for each dimensional key. Returns how many `si` were checked.
+fn check_si(v: &Value, at: &str) -> usize {
+    let mut checked = 0;
+    match v {
+        Value::Object(obj) => {
+            let dimensional: Vec<&String> = obj
+                .keys()
+                .filter(|k| DIMENSIONAL.contains(&k.as_str()))
+                .collect();
+            if let Some(Value::Object(si)) = obj.get("si") {
+                for (k, x) in si {
+                    if ["leg_length_m", "gravity_mps2", "mass_kg"].contains(&k.as_str()) {
+                        continue;
+                    }
+                    let (base_key, scale) =
+                        scale_of(k).unwrap_or_else(|| panic!("{at}/si/{k}: no unit suffix"));
+                    let base_key = if base_key == "ground_force" {
+                        "ground_force"
+                    } else {
+                        base_key
+                    };
+                    let base = base_value(obj, base_key)
+                        .unwrap_or_else(|| panic!("{at}/si/{k}: no {base_key} beside it"));
+                    check_pair(x, base, scale, &format!("{at}/si/{k}"));
+                }
+                for k in &dimensional {
+                    assert!(
+                        si.keys()
+                            .any(|s| scale_of(s).is_some_and(|(b, _)| b == k.as_str())),
+                        "{at}: {k} has no SI twin in {}",
+                        Value::Object(si.clone())
+                    );
+                }
+                checked += 1;
+            } else {
+                assert!(
+                    dimensional.is_empty(),
+                    "{at}: {dimensional:?} but no si in {v}"
+                );
+            }
+            for (k, x) in obj {
+                // A problem's `attempt` (the controls tried) is a diagnosis, not an answer.
+                if !["si", "energy", "ground_force", "attempt"].contains(&k.as_str()) {
+                    checked += check_si(x, &format!("{at}/{k}"));
+                }
+            }
+        }
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                checked += check_si(x, &format!("{at}/{i}"));
+            }
+        }
+        _ => {}
+    }
+    checked
+}
+
+#[tokio::test]
+async fn every_answer_with_units_carries_every_quantity_in_si() {
+    let s = Server::start().await;
+    let nominal = json!({"human_speed_mps": 1.3});
+    let u = units();
+    let cases = [
+        (
+            "/gait",
+            json!({"step_length": 0.73, "speed": 0.41, "units": u}),
+        ),
+        (
+            "/control",
+            json!({"nominal": nominal, "measured_speed": 0.45, "units": u}),
+        ),
+        (
+            "/control",
+            json!({"nominal": nominal, "measured_speeds": [0.2, 0.45, 0.95], "strategy": "optimal", "units": u}),
+        ),
+        (
+            "/control/plan",
+            json!({"nominal": nominal, "measured_speed": 0.9, "units": u}),
+        ),
+        (
+            "/control/plan",
+            json!({"nominal": nominal, "measured_speed": 0.05, "max_steps": 2, "limits": {"max_push_off": 0.05}, "units": u}),
+        ),
+        (
+            "/control/table",
+            json!({"nominal": nominal, "from_speed": 0.1, "to_speed": 0.95, "count": 12, "units": u}),
+        ),
+        (
+            "/reachability",
+            json!({"from_speed": 0.3, "to_speed": 0.5, "units": u}),
+        ),
+        (
+            "/reachability",
+            json!({"from_speed": 0.95, "to_speed": 0.1, "units": u}),
+        ),
+        ("/capture", json!({"speed": 0.5, "units": u})),
+        (
+            "/simulate",
+            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 4,
+                   "disturbances": [{"step": 1, "delta_speed": 0.1}], "trajectory": {"dt": 0.2}, "units": u}),
+        ),
+        (
+            "/simulate",
+            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 4,
+                   "disturbances": [{"step": 2, "delta_speed": 0.6}], "units": u}),
+        ),
+    ];
+    for (path, body) in cases {
+        let a = s.post(path, &body).await;
+        let v = a.ok();
+        let n = check_si(v, path);
+        assert!(n > 0, "{path}: no si at all in {}", a.text);
+        // Without units, no si anywhere.
+        let mut plain = body.clone();
+        plain.as_object_mut().unwrap().remove("units");
+        let b = s.post(path, &plain).await;
+        assert!(!b.text.contains("\"si\""), "{path}: {}", b.text);
+    }
+}
+
+#[tokio::test]
+async fn a_csv_table_with_units_has_si_columns_that_scale_its_own() {
+    let s = Server::start().await;
+    let body = json!({"nominal": {"human_speed_mps": 1.3}, "from_speed": 0.1, "to_speed": 0.95,
+                      "count": 12, "units": units()});
+    let r = s
+        .client
+        .post(format!("{}/control/table", s.base))
+        .header("accept", "text/csv")
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    let text = r.text().await.unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let mut failures = 0;
+    for line in lines {
+        let cells: Vec<&str> = line.split(',').collect();
+        assert_eq!(cells.len(), header.len(), "{line}");
+        for (i, h) in header.iter().enumerate() {
+            let Some((base, scale)) = scale_of(h) else {
+                continue;
+            };
+            let (si, plain) = (cells[i], cells[col(base)]);
+            if plain.is_empty() {
+                assert!(si.is_empty(), "{h}: {line}");
+                failures += 1;
+                continue;
+            }
+            close(si.parse().unwrap(), plain.parse().unwrap(), scale, h);
+        }
+    }
+    // The table crosses the switching controller's high-speed gap: some rows have no step.
+    assert!(failures > 0, "{text}");
+}
