@@ -49,6 +49,8 @@ paths:
                 $ref: '#/components/schemas/CaptureOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -105,6 +107,8 @@ paths:
                 $ref: '#/components/schemas/ControlOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -148,6 +152,8 @@ paths:
                 $ref: '#/components/schemas/PlanOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -1428,6 +1434,8 @@ paths:
                 $ref: '#/components/schemas/GaitOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -1509,6 +1517,8 @@ paths:
                 $ref: '#/components/schemas/ReachabilityOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -1590,6 +1600,8 @@ paths:
                 $ref: '#/components/schemas/SimulateOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '406':
+          $ref: '#/components/responses/NotAcceptable'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -1975,8 +1987,12 @@ components:
             $ref: '#/components/schemas/GaitIn'
             description: The nominal gait the controller works around (its w₀ is the default target).
           objective:
-            $ref: '#/components/schemas/ObjectiveIn'
-            description: 'For `optimal`: what to minimise (default `nearest_nominal`).'
+            oneOf:
+            - $ref: '#/components/schemas/ObjectiveIn'
+              description: |-
+                For `optimal` only: what to minimise (default `nearest_nominal`); with another
+                strategy it is refused (422), as nothing would use it.
+            - type: 'null'
           strategy:
             $ref: '#/components/schemas/StrategyIn'
             description: The controller (default `switching`).
@@ -3508,8 +3524,12 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait; its w₀ is the target until a target change.
         objective:
-          $ref: '#/components/schemas/ObjectiveIn'
-          description: For `optimal` and for recovery plans (default `nearest_nominal`).
+          oneOf:
+          - $ref: '#/components/schemas/ObjectiveIn'
+            description: |-
+              For `optimal` and for recovery plans (default `nearest_nominal`); refused when
+              neither is used.
+          - type: 'null'
         recovery:
           $ref: '#/components/schemas/RecoveryIn'
           description: What to do when the controller has no one-step answer (default `none`).
@@ -3792,8 +3812,10 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait (its w₀ is the default target).
         objective:
-          $ref: '#/components/schemas/ObjectiveIn'
-          description: For `optimal` (default `nearest_nominal`).
+          oneOf:
+          - $ref: '#/components/schemas/ObjectiveIn'
+            description: For `optimal` only (default `nearest_nominal`); refused with another strategy.
+          - type: 'null'
         strategy:
           $ref: '#/components/schemas/StrategyIn'
           description: The controller (default `switching`).
@@ -3815,7 +3837,7 @@ components:
         units:
           oneOf:
           - $ref: '#/components/schemas/UnitsIn'
-            description: Units for the nominal `human_speed_mps`.
+            description: Units for the nominal `human_speed_mps` and the `si` objects.
           - type: 'null'
       additionalProperties: false
     TableRow:

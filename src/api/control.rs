@@ -9,6 +9,7 @@ use super::AppState;
 use super::error::{ApiError, Problem};
 use super::json::ApiJson;
 use super::model::{self, Errors, GaitIn, LimitsIn, StepOut, UnitsIn};
+use super::negotiate::JsonOnly;
 use crate::gait::{self, GaitSpec, Limits, Objective, Strategy, Units};
 
 /// Which controller to use.
@@ -48,6 +49,17 @@ pub enum ObjectiveIn {
     LeastWork,
 }
 
+/// The objective of a request, refused (422 at `/objective`) when given where nothing uses it.
+pub(crate) fn objective(given: Option<ObjectiveIn>, used: bool, errors: &mut Errors) -> Objective {
+    if given.is_some() && !used {
+        errors.push(
+            "/objective",
+            "only the optimal strategy (and a simulation's recovery plans) use an objective: choose strategy optimal, or leave it out",
+        );
+    }
+    given.unwrap_or_default().into()
+}
+
 impl From<ObjectiveIn> for Objective {
     fn from(o: ObjectiveIn) -> Self {
         match o {
@@ -75,9 +87,9 @@ pub struct ControlRequest {
     /// The controller (default `switching`).
     #[serde(default)]
     pub strategy: StrategyIn,
-    /// For `optimal`: what to minimise (default `nearest_nominal`).
-    #[serde(default)]
-    pub objective: ObjectiveIn,
+    /// For `optimal` only: what to minimise (default `nearest_nominal`); with another
+    /// strategy it is refused (422), as nothing would use it.
+    pub objective: Option<ObjectiveIn>,
     /// Actuator and safety limits, for every strategy.
     pub limits: Option<LimitsIn>,
     /// Units for the nominal `human_speed_mps` and the `si` objects.
@@ -168,13 +180,18 @@ impl ControlInput {
                 None
             }
         };
+        let objective = objective(
+            req.objective,
+            req.strategy == StrategyIn::Optimal,
+            &mut errors,
+        );
         errors.finish(|| ())?;
         Ok(ControlInput {
             nominal: nominal.ok_or(ApiError::Internal)?,
             measured: measured.ok_or(ApiError::Internal)?,
             target,
             strategy: req.strategy.into(),
-            objective: req.objective.into(),
+            objective,
             limits,
             units: given.then_some(units),
         })
@@ -195,12 +212,14 @@ impl ControlInput {
     responses(
         (status = 200, description = "The step (or, for a batch, one entry per speed)", body = ControlOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 406, response = super::docs::NotAcceptable),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
     )
 )]
 pub async fn post_control(
+    _accept: JsonOnly,
     State(state): State<AppState>,
     ApiJson(req): ApiJson<ControlRequest>,
 ) -> Result<Json<ControlOut>, ApiError> {

@@ -7,6 +7,7 @@ use utoipa::ToSchema;
 use super::error::{ApiError, ReasonCode};
 use super::json::ApiJson;
 use super::model::{self, CaptureOut, Errors, GaitOut, GaitRequest, LimitsIn, StepOut, UnitsIn};
+use super::negotiate::JsonOnly;
 use crate::gait::{self, GaitSpec, Limits, Strategy, Units};
 
 /// A validated `POST /gait` request.
@@ -43,12 +44,16 @@ impl TryFrom<GaitRequest> for GaitInput {
     responses(
         (status = 200, description = "The gait", body = GaitOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 406, response = super::docs::NotAcceptable),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
     )
 )]
-pub async fn post_gait(ApiJson(req): ApiJson<GaitRequest>) -> Result<Json<GaitOut>, ApiError> {
+pub async fn post_gait(
+    _accept: JsonOnly,
+    ApiJson(req): ApiJson<GaitRequest>,
+) -> Result<Json<GaitOut>, ApiError> {
     let input = GaitInput::try_from(req)?;
     let gait = input.spec.solve()?;
     Ok(Json(GaitOut::new(&gait, input.units.as_ref())))
@@ -176,12 +181,14 @@ fn speed_input(
     responses(
         (status = 200, description = "Reachable or not, and how", body = ReachabilityOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 406, response = super::docs::NotAcceptable),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
     )
 )]
 pub async fn post_reachability(
+    _accept: JsonOnly,
     ApiJson(req): ApiJson<ReachabilityRequest>,
 ) -> Result<Json<ReachabilityOut>, ApiError> {
     let input = speed_input(
@@ -254,12 +261,14 @@ pub struct CaptureRequest {
     responses(
         (status = 200, description = "The capture step", body = CaptureOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 406, response = super::docs::NotAcceptable),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
     )
 )]
 pub async fn post_capture(
+    _accept: JsonOnly,
     ApiJson(req): ApiJson<CaptureRequest>,
 ) -> Result<Json<CaptureOut>, ApiError> {
     let input = speed_input(

@@ -33,6 +33,14 @@ where
         if !is_json(req.headers()) {
             return Err(ApiError::UnsupportedMediaType);
         }
+        // The input is the body; a query string would be ignored, so it is refused.
+        if let Some(query) = req.uri().query().filter(|q| !q.is_empty()) {
+            let name = query.split(['&', '=']).next().unwrap_or("");
+            return Err(ApiError::Invalid(vec![FieldError::new(
+                format!("/{}", escape(name)),
+                "unknown query parameter: this endpoint takes its input in the JSON body only",
+            )]));
+        }
         let limit = req.extensions().get::<BodyLimit>().map_or(0, |l| l.0);
         let bytes = Bytes::from_request(req, state).await.map_err(|rejection| {
             if rejection.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {

@@ -24,40 +24,67 @@ impl Format {
     /// `None` when it accepts neither.
     #[must_use]
     pub fn from_accept(accept: Option<&str>) -> Option<Format> {
-        let Some(accept) = accept.filter(|a| !a.trim().is_empty()) else {
-            return Some(Format::Json);
-        };
-        let (mut json, mut csv) = (0.0_f64, 0.0_f64);
-        for range in accept.split(',') {
-            let mut parts = range.split(';');
-            let media = parts.next().unwrap_or("").trim().to_ascii_lowercase();
-            let q = parts
-                .filter_map(|p| {
-                    p.trim()
-                        .strip_prefix("q=")
-                        .and_then(|v| v.trim().parse::<f64>().ok())
-                })
-                .next()
-                .unwrap_or(1.0)
-                .clamp(0.0, 1.0);
-            match media.as_str() {
-                "application/json" => json = json.max(q),
-                "text/csv" => csv = csv.max(q),
-                "*/*" => {
-                    json = json.max(q);
-                    csv = csv.max(q);
-                }
-                "application/*" => json = json.max(q),
-                "text/*" => csv = csv.max(q),
-                _ => {}
-            }
-        }
+        let (json, csv) = qualities(accept);
         if json <= 0.0 && csv <= 0.0 {
             None
         } else if csv > json {
             Some(Format::Csv)
         } else {
             Some(Format::Json)
+        }
+    }
+}
+
+/// The q-values an `Accept` header gives JSON and CSV (1 and 1 when it says nothing).
+fn qualities(accept: Option<&str>) -> (f64, f64) {
+    let Some(accept) = accept.filter(|a| !a.trim().is_empty()) else {
+        return (1.0, 1.0);
+    };
+    let (mut json, mut csv) = (0.0_f64, 0.0_f64);
+    for range in accept.split(',') {
+        let mut parts = range.split(';');
+        let media = parts.next().unwrap_or("").trim().to_ascii_lowercase();
+        let q = parts
+            .filter_map(|p| {
+                p.trim()
+                    .strip_prefix("q=")
+                    .and_then(|v| v.trim().parse::<f64>().ok())
+            })
+            .next()
+            .unwrap_or(1.0)
+            .clamp(0.0, 1.0);
+        match media.as_str() {
+            "application/json" | "application/problem+json" => json = json.max(q),
+            "text/csv" => csv = csv.max(q),
+            "*/*" => {
+                json = json.max(q);
+                csv = csv.max(q);
+            }
+            "application/*" => json = json.max(q),
+            "text/*" => csv = csv.max(q),
+            _ => {}
+        }
+    }
+    (json, csv)
+}
+
+/// For the endpoints that answer only in JSON: the request's `Accept` allows JSON (or says
+/// nothing), else 406.
+#[derive(Debug, Clone, Copy)]
+pub struct JsonOnly;
+
+impl<S: Send + Sync> FromRequestParts<S> for JsonOnly {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, _state: &S) -> Result<Self, Self::Rejection> {
+        let Some(accept) = parts.headers.get(header::ACCEPT) else {
+            return Ok(JsonOnly);
+        };
+        let accept = accept.to_str().ok();
+        if qualities(accept).0 > 0.0 {
+            Ok(JsonOnly)
+        } else {
+            Err(ApiError::NotAcceptable("application/json"))
         }
     }
 }
@@ -103,5 +130,28 @@ mod tests {
         );
         assert_eq!(Format::from_accept(Some("image/png")), None);
         assert_eq!(Format::from_accept(Some("text/csv;q=0")), None);
+    }
+
+    #[test]
+    fn json_only_routes_take_any_accept_that_allows_json() {
+        let json = |a: Option<&str>| qualities(a).0 > 0.0;
+        for ok in [
+            None,
+            Some(""),
+            Some("*/*"),
+            Some("application/json"),
+            Some("application/*"),
+            Some("application/problem+json"),
+            Some("text/csv, application/json;q=0.1"),
+        ] {
+            assert!(json(ok), "{ok:?}");
+        }
+        for no in [
+            Some("text/csv"),
+            Some("image/png"),
+            Some("application/json;q=0"),
+        ] {
+            assert!(!json(no), "{no:?}");
+        }
     }
 }

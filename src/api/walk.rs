@@ -11,7 +11,7 @@ use super::control::{ObjectiveIn, StrategyIn};
 use super::error::{ApiError, MarginName, ReasonCode};
 use super::json::ApiJson;
 use super::model::{self, Errors, GaitIn, GroundForceOut, LimitsIn, StepOut, UnitsIn};
-use super::negotiate::{Format, csv_response};
+use super::negotiate::{Format, JsonOnly, csv_response};
 use crate::gait::control::Control;
 use crate::gait::plan::{MAX_PLAN_STEPS, plan};
 use crate::gait::simulate::{Recovery, Simulation, Totals, simulate, trajectory};
@@ -178,13 +178,17 @@ pub struct PlanOut {
     responses(
         (status = 200, description = "The plan (reached or not)", body = PlanOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 406, response = super::docs::NotAcceptable),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
         (status = 503, response = super::docs::Overloaded),
     )
 )]
-pub async fn post_plan(ApiJson(req): ApiJson<PlanRequest>) -> Result<Json<PlanOut>, ApiError> {
+pub async fn post_plan(
+    _accept: JsonOnly,
+    ApiJson(req): ApiJson<PlanRequest>,
+) -> Result<Json<PlanOut>, ApiError> {
     let mut errors = Errors::default();
     let c = common(
         &req.nominal,
@@ -262,12 +266,11 @@ pub struct TableRequest {
     /// The controller (default `switching`).
     #[serde(default)]
     pub strategy: StrategyIn,
-    /// For `optimal` (default `nearest_nominal`).
-    #[serde(default)]
-    pub objective: ObjectiveIn,
+    /// For `optimal` only (default `nearest_nominal`); refused with another strategy.
+    pub objective: Option<ObjectiveIn>,
     /// Limits on every step.
     pub limits: Option<LimitsIn>,
-    /// Units for the nominal `human_speed_mps`.
+    /// Units for the nominal `human_speed_mps` and the `si` objects.
     pub units: Option<UnitsIn>,
 }
 
@@ -507,14 +510,18 @@ pub async fn post_table(
         "",
         speed_grid(req.from_speed, req.to_speed, req.count as usize),
     );
+    let objective = super::control::objective(
+        req.objective,
+        req.strategy == StrategyIn::Optimal,
+        &mut errors,
+    );
     errors.finish(|| ())?;
     let (Some(c), Some(grid)) = (c, grid) else {
         return Err(ApiError::Internal);
     };
     let nominal = solve_nominal(&c.nominal)?;
     let target = target.unwrap_or(nominal.midstance_speed);
-    let (strategy, objective, limits, units) =
-        (req.strategy.into(), req.objective.into(), c.limits, c.units);
+    let (strategy, limits, units) = (req.strategy.into(), c.limits, c.units);
     let rows = super::blocking(move || {
         let results = control_table(&nominal, &grid, target, strategy, objective, &limits);
         Ok(grid
@@ -608,9 +615,9 @@ pub struct SimulateRequest {
     /// The controller (default `switching`).
     #[serde(default)]
     pub strategy: StrategyIn,
-    /// For `optimal` and for recovery plans (default `nearest_nominal`).
-    #[serde(default)]
-    pub objective: ObjectiveIn,
+    /// For `optimal` and for recovery plans (default `nearest_nominal`); refused when
+    /// neither is used.
+    pub objective: Option<ObjectiveIn>,
     /// Limits on every step.
     pub limits: Option<LimitsIn>,
     /// Pushes at mid-stance, at most one a step.
@@ -738,6 +745,7 @@ pub struct SimulateOut {
     responses(
         (status = 200, description = "The walk", body = SimulateOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 406, response = super::docs::NotAcceptable),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
@@ -745,6 +753,7 @@ pub struct SimulateOut {
     )
 )]
 pub async fn post_simulate(
+    _accept: JsonOnly,
     State(state): State<AppState>,
     ApiJson(req): ApiJson<SimulateRequest>,
 ) -> Result<Json<SimulateOut>, ApiError> {
@@ -828,6 +837,11 @@ pub async fn post_simulate(
     {
         errors.push("/trajectory/dt", "must be a number greater than 0");
     }
+    let objective = super::control::objective(
+        req.objective,
+        req.strategy == StrategyIn::Optimal || req.recovery == RecoveryIn::Plan,
+        &mut errors,
+    );
     errors.finish(|| ())?;
     let (Some(c), Some(start)) = (c, start) else {
         return Err(ApiError::Internal);
@@ -838,7 +852,7 @@ pub async fn post_simulate(
         initial_speed: start,
         step_count,
         strategy: req.strategy.into(),
-        objective: req.objective.into(),
+        objective,
         limits: c.limits,
         disturbances: disturbances
             .iter()

@@ -218,3 +218,124 @@ async fn deeply_nested_json_is_rejected_not_a_stack_overflow() {
     let a = s.post_raw("/gait", "application/json", deep).await;
     assert!(a.status.is_client_error(), "{}", a.status);
 }
+
+/// A valid body for each JSON-only POST endpoint.
+fn valid_bodies() -> [(&'static str, Value); 6] {
+    let nominal = json!({"human_speed_mps": 1.3});
+    [
+        ("/gait", json!({"step_length": 0.73, "speed": 0.41})),
+        (
+            "/control",
+            json!({"nominal": nominal, "measured_speed": 0.45}),
+        ),
+        ("/reachability", json!({"from_speed": 0.3, "to_speed": 0.5})),
+        ("/capture", json!({"speed": 0.5})),
+        (
+            "/control/plan",
+            json!({"nominal": nominal, "measured_speed": 0.9}),
+        ),
+        (
+            "/simulate",
+            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 2}),
+        ),
+    ]
+}
+
+#[tokio::test]
+async fn a_json_only_endpoint_refuses_an_accept_without_json_with_406() {
+    let s = Server::start().await;
+    for (path, body) in valid_bodies() {
+        for (accept, status) in [
+            ("text/csv", 406),
+            ("image/png", 406),
+            ("application/json;q=0", 406),
+            ("*/*", 200),
+            ("application/json", 200),
+            ("application/problem+json, application/json", 200),
+            ("text/html, application/*;q=0.1", 200),
+        ] {
+            let r = s
+                .client
+                .post(format!("{}{path}", s.base))
+                .header("accept", accept)
+                .json(&body)
+                .send()
+                .await
+                .unwrap();
+            assert_eq!(r.status(), status, "{path} with Accept: {accept}");
+            if status == 406 {
+                assert_eq!(
+                    r.headers()["content-type"],
+                    "application/problem+json",
+                    "{path}"
+                );
+            }
+        }
+    }
+}
+
+#[tokio::test]
+async fn a_query_string_on_a_json_endpoint_is_422_not_ignored() {
+    let s = Server::start().await;
+    for (path, body) in valid_bodies() {
+        let r = s
+            .client
+            .post(format!("{}{path}?speed=0.9&x=1", s.base))
+            .json(&body)
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status(), 422, "{path}");
+        let p: Value = r.json().await.unwrap();
+        assert_eq!(p["errors"][0]["pointer"], "/speed", "{path}: {p}");
+    }
+}
+
+#[tokio::test]
+async fn an_objective_that_nothing_would_use_is_422() {
+    let s = Server::start().await;
+    let nominal = json!({"human_speed_mps": 1.3});
+    for (path, body, status) in [
+        (
+            "/control",
+            json!({"nominal": nominal, "measured_speed": 0.45, "strategy": "push_off", "objective": "least_work"}),
+            422,
+        ),
+        (
+            "/control",
+            json!({"nominal": nominal, "measured_speed": 0.45, "objective": "least_work"}),
+            422,
+        ),
+        (
+            "/control",
+            json!({"nominal": nominal, "measured_speed": 0.45, "strategy": "optimal", "objective": "least_work"}),
+            200,
+        ),
+        (
+            "/control/table",
+            json!({"nominal": nominal, "from_speed": 0.2, "to_speed": 0.5, "count": 3, "strategy": "step_length", "objective": "nearest_nominal"}),
+            422,
+        ),
+        (
+            "/simulate",
+            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 2, "objective": "least_work"}),
+            422,
+        ),
+        (
+            "/simulate",
+            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 2, "recovery": "plan", "objective": "least_work"}),
+            200,
+        ),
+    ] {
+        let a = s.post(path, &body).await;
+        if status == 422 {
+            assert_eq!(
+                a.problem(422)["errors"][0]["pointer"],
+                "/objective",
+                "{path}"
+            );
+        } else {
+            a.ok();
+        }
+    }
+}
