@@ -3126,7 +3126,10 @@ components:
           - number
           - 'null'
           format: double
-          description: 'The least ground-force margin (per M g) every step must keep: a reserve against take-off.'
+          description: |-
+            The least ground-force margin (per M g) every step must keep: a reserve against take-off.
+            Without it the optimal controller's step may keep a margin of only 1e-9 (the model's
+            floor), where its optimum lies.
           example: 0.05
           minimum: 0
           exclusiveMaximum: 1

@@ -51,6 +51,8 @@ pub struct LimitsIn {
     )]
     pub max_half_angle: Option<f64>,
     /// The least ground-force margin (per M g) every step must keep: a reserve against take-off.
+    /// Without it the optimal controller's step may keep a margin of only 1e-9 (the model's
+    /// floor), where its optimum lies.
     #[schema(minimum = 0.0, exclusive_maximum = 1.0, example = 0.05)]
     pub min_ground_force: Option<f64>,
 }
