@@ -49,6 +49,8 @@ paths:
                 $ref: '#/components/schemas/CaptureOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -105,6 +107,8 @@ paths:
                 $ref: '#/components/schemas/ControlOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -148,6 +152,8 @@ paths:
                 $ref: '#/components/schemas/PlanOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -194,6 +200,8 @@ paths:
           $ref: '#/components/responses/BadRequest'
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -1428,6 +1436,8 @@ paths:
                 $ref: '#/components/schemas/GaitOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -1509,6 +1519,8 @@ paths:
                 $ref: '#/components/schemas/ReachabilityOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -1590,6 +1602,8 @@ paths:
                 $ref: '#/components/schemas/SimulateOut'
         '400':
           $ref: '#/components/responses/BadRequest'
+        '408':
+          $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
         '415':
@@ -3957,6 +3971,14 @@ components:
             $ref: '#/components/schemas/Problem'
     PayloadTooLarge:
       description: The body is larger than the configured limit.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    RequestTimeout:
+      description: |-
+        The client did not send the whole body within the request time limit; the server closes
+        the connection (`Connection: close`).
       content:
         application/problem+json:
           schema:

@@ -83,7 +83,8 @@ pub struct Config {
     /// Largest request body, bytes (larger ones get 413).
     #[arg(long, env = "COMPASS_GAIT_BODY_LIMIT_BYTES", default_value_t = 256 * 1024)]
     pub body_limit_bytes: usize,
-    /// Time limit of one request, milliseconds (slower ones get 503).
+    /// Time limit of one request, milliseconds: a slower handler gets 503, a client that has
+    /// not sent its whole body by then 408.
     #[arg(
         long,
         env = "COMPASS_GAIT_REQUEST_TIMEOUT_MS",
@@ -128,6 +129,25 @@ pub struct Config {
     /// On SIGTERM or Ctrl-C, how long in-flight requests may take to finish, milliseconds.
     #[arg(long, env = "COMPASS_GAIT_SHUTDOWN_GRACE_MS", default_value_t = 10_000)]
     pub shutdown_grace_ms: u64,
+    /// How long a client may take to send a request's head (request line and headers), and
+    /// how long a kept-alive connection may wait idle for its next request, milliseconds; the
+    /// connection is closed after that.
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_HEADER_READ_TIMEOUT_MS",
+        default_value_t = 5000,
+        value_parser = clap::value_parser!(u64).range(1..)
+    )]
+    pub header_read_timeout_ms: u64,
+    /// Most client connections open at once (at least 1); at the cap the server accepts no
+    /// more until one closes.
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_MAX_CONNECTIONS",
+        default_value_t = 10_000,
+        value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..)
+    )]
+    pub max_connections: usize,
 }
 
 impl Config {
@@ -156,6 +176,12 @@ impl Config {
     #[must_use]
     pub fn shutdown_grace(&self) -> Duration {
         Duration::from_millis(self.shutdown_grace_ms)
+    }
+
+    /// The longest wait for a request's head, and for the next request on an idle connection.
+    #[must_use]
+    pub fn header_read_timeout(&self) -> Duration {
+        Duration::from_millis(self.header_read_timeout_ms)
     }
 
     /// Heavy requests allowed at once (0 resolved to the CPU count).

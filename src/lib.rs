@@ -7,6 +7,8 @@
 //!   middleware; thin handlers that convert, call [`gait`], convert back.
 //! - [`plot`]: the paper's figures drawn as SVG (plotters), from [`gait::figures`].
 //! - [`config`]: the command line and environment (`COMPASS_GAIT_*`).
+//! - [`server`]: the accept loop: hyper HTTP/1.1 connections with a header-read timeout, an
+//!   idle timeout and a connection cap, and graceful shutdown.
 //! - [`telemetry`]: logs and the metrics registry.
 //! - This file: [`app`] builds the service, [`run`] serves it on a listener until a shutdown
 //!   signal, [`serve`], [`healthcheck`] and [`write_figures`] are what the binary's
@@ -16,6 +18,7 @@ pub mod api;
 pub mod config;
 pub mod gait;
 pub mod plot;
+pub mod server;
 pub mod telemetry;
 
 use std::future::Future;
@@ -47,38 +50,26 @@ pub fn app(config: Config) -> Router {
 }
 
 /// Serves on `listener` until `shutdown` completes, then stops accepting, lets in-flight
-/// requests finish for up to the configured grace period, and returns.
+/// requests finish for up to the configured grace period, and returns. Connections are
+/// bounded as [`server`] describes (header-read timeout, idle timeout, connection cap).
 ///
 /// # Errors
-/// An I/O error of the listener.
+/// None at present: accept errors (such as `EMFILE`) are logged and retried, not returned.
 pub async fn run(
     listener: TcpListener,
     config: Config,
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> io::Result<()> {
-    let grace = config.shutdown_grace();
+    let limits = server::Limits::from_config(&config);
     let state = state(config);
     let draining = state.draining.clone();
-    let (started_tx, started_rx) = tokio::sync::watch::channel(false);
     let signal = async move {
         shutdown.await;
         draining.store(true, Ordering::Relaxed);
         tracing::info!("shutting down: no new connections, finishing requests in flight");
-        let _ = started_tx.send(true);
     };
-    let server = axum::serve(listener, api::router(state)).with_graceful_shutdown(signal);
-    let deadline = async move {
-        let mut rx = started_rx;
-        let _ = rx.wait_for(|started| *started).await;
-        tokio::time::sleep(grace).await;
-    };
-    tokio::select! {
-        result = server => result,
-        () = deadline => {
-            tracing::warn!(grace_ms = grace.as_millis(), "grace period over: exiting with requests still in flight");
-            Ok(())
-        }
-    }
+    server::serve(listener, api::router(state), limits, signal).await;
+    Ok(())
 }
 
 /// Completes on SIGTERM or Ctrl-C.

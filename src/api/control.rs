@@ -195,6 +195,7 @@ impl ControlInput {
     responses(
         (status = 200, description = "The step (or, for a batch, one entry per speed)", body = ControlOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 408, response = super::docs::RequestTimeout),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),

@@ -17,6 +17,12 @@ pub const OPENAPI_YAML: &str = include_str!("../../openapi.yaml");
 #[response(content_type = "application/problem+json")]
 pub struct BadRequest(pub Problem);
 
+/// The client did not send the whole body within the request time limit; the server closes
+/// the connection (`Connection: close`).
+#[derive(ToResponse)]
+#[response(content_type = "application/problem+json")]
+pub struct RequestTimeout(pub Problem);
+
 /// The body is larger than the configured limit.
 #[derive(ToResponse)]
 #[response(content_type = "application/problem+json")]
@@ -76,7 +82,7 @@ pub struct Overloaded(pub Problem);
         super::page::index,
     ),
     modifiers(&CrossFieldRules),
-    components(responses(BadRequest, PayloadTooLarge, UnsupportedMediaType, Unprocessable, NotAcceptable, Overloaded)),
+    components(responses(BadRequest, RequestTimeout, PayloadTooLarge, UnsupportedMediaType, Unprocessable, NotAcceptable, Overloaded)),
     tags(
         (name = "gaits", description = "Steady (periodic) gaits"),
         (name = "control", description = "One-step control, reachability and capture"),

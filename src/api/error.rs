@@ -210,8 +210,11 @@ pub enum ApiError {
     NotAcceptable(&'static str),
     /// 503: too many heavy requests in flight; retry after the given seconds.
     Overloaded(u64),
-    /// 503: the request took longer than the configured timeout.
+    /// 503: the handler took longer than the configured timeout.
     Timeout,
+    /// 408: the client had not sent its whole body when the request's time ran out (the
+    /// fault is the client's; the answer closes the connection).
+    RequestTimeout,
     /// 500: a bug. The body says nothing more; the log has the details.
     Internal,
 }
@@ -307,6 +310,12 @@ impl ApiError {
                 "Request timed out",
                 "the request took longer than the server's time limit",
             ),
+            ApiError::RequestTimeout => Problem::plain(
+                S::REQUEST_TIMEOUT,
+                "request-timeout",
+                "Request timeout",
+                "the request body did not arrive within the server's time limit",
+            ),
             ApiError::Internal => Problem::plain(
                 S::INTERNAL_SERVER_ERROR,
                 "internal",
@@ -333,6 +342,13 @@ impl IntoResponse for ApiError {
             response
                 .headers_mut()
                 .insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
+        }
+        if matches!(self, ApiError::RequestTimeout) {
+            // RFC 9110 §15.5.9: the server closes the connection; hyper does so once it has
+            // sent an answer that says `close`.
+            response
+                .headers_mut()
+                .insert(header::CONNECTION, HeaderValue::from_static("close"));
         }
         response
     }

@@ -43,6 +43,7 @@ impl TryFrom<GaitRequest> for GaitInput {
     responses(
         (status = 200, description = "The gait", body = GaitOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 408, response = super::docs::RequestTimeout),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
@@ -152,6 +153,7 @@ fn speed_input(
     responses(
         (status = 200, description = "Reachable or not, and how", body = ReachabilityOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 408, response = super::docs::RequestTimeout),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
@@ -221,6 +223,7 @@ pub struct CaptureRequest {
     responses(
         (status = 200, description = "The capture step", body = CaptureOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 408, response = super::docs::RequestTimeout),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),

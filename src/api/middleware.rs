@@ -6,15 +6,19 @@
 //! is `wrap(light.merge(shed_load(heavy)))`.
 
 use std::any::Any;
+use std::pin::Pin;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::task::{Context, Poll};
 use std::time::{Duration, Instant};
 
-use std::sync::Arc;
-
 use axum::Router;
+use axum::body::{Body, Bytes, HttpBody};
 use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::{HeaderName, HeaderValue, Method, Uri, header};
 use axum::middleware::{Next, from_fn, from_fn_with_state};
 use axum::response::{IntoResponse, Response};
+use http_body::{Frame, SizeHint};
 use tokio::sync::{OwnedSemaphorePermit, Semaphore};
 use tower_http::catch_panic::CatchPanicLayer;
 use tower_http::cors::{AllowOrigin, CorsLayer};
@@ -34,8 +38,9 @@ pub const REQUEST_ID: HeaderName = HeaderName::from_static("x-request-id");
 
 /// Wraps `routes` in every layer of the service: request id (taken from `x-request-id` or
 /// generated, and echoed), a `tracing` span per request, per-route metrics, catch-panic (500
-/// problem+json, details only in the log), the body limit, the request timeout (503), CORS
-/// when configured, and problem+json answers for unknown paths and methods.
+/// problem+json, details only in the log), the body limit, the request timeout (503, or 408
+/// when it is the client that is slow in sending its body), CORS when configured, and
+/// problem+json answers for unknown paths and methods.
 pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
     let config = &state.config;
     let limit = config.body_limit_bytes;
@@ -185,7 +190,7 @@ impl CountedRequestId {
 
 impl MakeRequestId for CountedRequestId {
     fn make_request_id<B>(&mut self, _request: &axum::http::Request<B>) -> Option<RequestId> {
-        let n = self.next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let n = self.next.fetch_add(1, Ordering::Relaxed);
         let p = self.prefix;
         let id = format!(
             "{:08x}-{:04x}-{:04x}-{:04x}-{:012x}",
@@ -207,11 +212,60 @@ async fn method_not_allowed() -> ApiError {
     ApiError::MethodNotAllowed
 }
 
-/// Answers 503 problem+json when the request takes longer than the limit.
+/// Answers problem+json when the request takes longer than the limit: 408 (and the connection
+/// closes) when at that moment the handler was waiting for the client to send more of its body,
+/// the client's fault; 503 with `Retry-After` when the server itself was too slow.
 async fn timeout(State(limit): State<Duration>, req: Request, next: Next) -> Response {
+    // A request without a body (most GETs) cannot stall on it: no wrapper, no allocation.
+    let (req, waiting) = if req.body().is_end_stream() {
+        (req, None)
+    } else {
+        let waiting = Arc::new(AtomicBool::new(false));
+        let watched = waiting.clone();
+        let req = req.map(|inner| {
+            Body::new(WatchedBody {
+                inner,
+                waiting: watched,
+            })
+        });
+        (req, Some(waiting))
+    };
     match tokio::time::timeout(limit, next.run(req)).await {
         Ok(response) => response,
+        Err(_) if waiting.is_some_and(|w| w.load(Ordering::Relaxed)) => {
+            ApiError::RequestTimeout.into_response()
+        }
         Err(_) => ApiError::Timeout.into_response(),
+    }
+}
+
+/// A request body that records whether its reader is waiting on the client: whether its last
+/// poll found no data yet. (The flag outlives the body: the timeout drops the request, body
+/// and all, before it reads the flag.)
+struct WatchedBody {
+    inner: Body,
+    waiting: Arc<AtomicBool>,
+}
+
+impl HttpBody for WatchedBody {
+    type Data = Bytes;
+    type Error = axum::Error;
+
+    fn poll_frame(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+    ) -> Poll<Option<Result<Frame<Bytes>, axum::Error>>> {
+        let poll = Pin::new(&mut self.inner).poll_frame(cx);
+        self.waiting.store(poll.is_pending(), Ordering::Relaxed);
+        poll
+    }
+
+    fn is_end_stream(&self) -> bool {
+        self.inner.is_end_stream()
+    }
+
+    fn size_hint(&self) -> SizeHint {
+        self.inner.size_hint()
     }
 }
 

@@ -140,6 +140,7 @@ pub struct PlanOut {
     responses(
         (status = 200, description = "The plan (reached or not)", body = PlanOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 408, response = super::docs::RequestTimeout),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
@@ -362,6 +363,7 @@ impl TableRow {
         )),
         (status = 400, response = super::docs::BadRequest),
         (status = 406, response = super::docs::NotAcceptable),
+        (status = 408, response = super::docs::RequestTimeout),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),
@@ -581,6 +583,7 @@ pub struct SimulateOut {
     responses(
         (status = 200, description = "The walk", body = SimulateOut),
         (status = 400, response = super::docs::BadRequest),
+        (status = 408, response = super::docs::RequestTimeout),
         (status = 413, response = super::docs::PayloadTooLarge),
         (status = 415, response = super::docs::UnsupportedMediaType),
         (status = 422, response = super::docs::Unprocessable),

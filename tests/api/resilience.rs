@@ -1,6 +1,7 @@
 //! The limits, proven through the service's own middleware (`api::middleware::wrap` and
 //! `shed_load`) around routes made slow or broken on purpose: load shedding on the heavy group
-//! while `/healthz` stays fast, the request timeout, and catch-panic.
+//! while `/healthz` stays fast, the request timeout (503 when the handler is the slow one),
+//! and catch-panic.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -10,8 +11,10 @@ use axum::Router;
 use axum::extract::State;
 use axum::routing::get;
 use compass_gait::api::error::ApiError;
+use compass_gait::api::json::ApiJson;
 use compass_gait::api::{AppState, blocking, health, middleware};
 use compass_gait::config::Config;
+use compass_gait::server;
 use serde_json::{Value, json};
 use tokio::net::TcpListener;
 use tokio::sync::oneshot;
@@ -31,6 +34,7 @@ fn test_router(args: &[&str], gauge: Arc<Gauge>) -> Router {
     let light = Router::new()
         .route("/healthz", get(health::healthz))
         .route("/hang", get(hang))
+        .route("/hang-after-body", axum::routing::post(hang_after_body))
         .route("/boom", get(boom))
         .route("/boom-blocking", get(boom_blocking));
     let heavy = middleware::shed_load(heavy, &state.config);
@@ -56,6 +60,12 @@ async fn hang() -> &'static str {
     "late"
 }
 
+/// Reads its whole body, then never answers by itself: the server is the slow one.
+async fn hang_after_body(ApiJson(_body): ApiJson<Value>) -> &'static str {
+    tokio::time::sleep(Duration::from_secs(60)).await;
+    "late"
+}
+
 /// Panics with a message that must never reach the client.
 async fn boom() -> &'static str {
     panic!("secret internal detail 4711 at /src/solver.rs:12");
@@ -66,18 +76,16 @@ async fn boom_blocking() -> Result<&'static str, ApiError> {
     blocking(|| panic!("secret internal detail 4711 in a blocking task")).await
 }
 
-/// Serves `router` on 127.0.0.1:<ephemeral> until the returned sender is dropped.
+/// Serves `router` on 127.0.0.1:<ephemeral> with the service's own accept loop (and its
+/// default connection limits) until the returned sender is dropped.
 async fn serve(router: Router) -> (String, oneshot::Sender<()>) {
     let listener = TcpListener::bind("127.0.0.1:0").await.expect("bind");
     let addr = listener.local_addr().expect("addr");
     let (tx, rx) = oneshot::channel::<()>();
-    tokio::spawn(async move {
-        let _ = axum::serve(listener, router)
-            .with_graceful_shutdown(async {
-                let _ = rx.await;
-            })
-            .await;
-    });
+    let limits = server::Limits::from_config(&Config::from_args::<&str>(&[]).expect("config"));
+    tokio::spawn(server::serve(listener, router, limits, async {
+        let _ = rx.await;
+    }));
     (format!("http://{addr}"), tx)
 }
 
@@ -184,6 +192,22 @@ async fn a_request_over_the_time_limit_is_503_problem_json_in_time() {
     assert_eq!(content_type, "application/problem+json");
     assert_eq!(body["type"], "/problems/timeout", "{body}");
     assert!(retry_after.is_some());
+}
+
+#[tokio::test]
+async fn a_handler_too_slow_after_reading_the_whole_body_is_503_not_408() {
+    let router = test_router(&["--request-timeout-ms", "200"], Arc::default());
+    let (base, _stop) = serve(router).await;
+    let r = client()
+        .post(format!("{base}/hang-after-body"))
+        .json(&json!({"any": "thing"}))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.status(), 503);
+    assert!(r.headers().get("retry-after").is_some());
+    let body: Value = r.json().await.expect("json");
+    assert_eq!(body["type"], "/problems/timeout", "{body}");
 }
 
 #[tokio::test]
