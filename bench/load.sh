@@ -5,6 +5,7 @@
 #
 #   bench/load.sh            # 20 s per endpoint, the service's default logging
 #   DURATION=5 LOG=warn bench/load.sh
+#   BIN=/tmp/old/compass-gait bench/load.sh   # another build, same run
 #
 # On a machine with at least 2 CPUs the server is pinned to CPU 0 and wrk to CPU 1 (taskset),
 # so that the load generator does not steal the server's time; PIN=0 turns that off.
@@ -25,9 +26,13 @@ if ! command -v wrk >/dev/null; then
     echo "installing wrk" >&2
     (apt-get update -qq && apt-get install -y -qq wrk) >/dev/null
 fi
-cargo build --release --quiet --bin compass-gait
+# BIN=path/to/compass-gait measures another build (say, of an older commit) the same way.
+if [ -z "${BIN:-}" ]; then
+    cargo build --release --quiet --bin compass-gait
+    BIN=target/release/compass-gait
+fi
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-"${server_cpu[@]}" target/release/compass-gait --addr "127.0.0.1:$port" --log "$LOG" >/dev/null 2>&1 &
+"${server_cpu[@]}" "$BIN" --addr "127.0.0.1:$port" --log "$LOG" >/dev/null 2>&1 &
 server=$!
 trap 'kill $server 2>/dev/null; wait $server 2>/dev/null || true' EXIT
 for _ in $(seq 100); do

@@ -74,7 +74,8 @@ pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
                 ),
         )
         .layer(SetRequestIdLayer::new(REQUEST_ID, CountedRequestId::new()))
-        .layer(axum::middleware::map_request(drop_unusable_request_id));
+        // A plain closure wrapper (no boxing, unlike `axum::middleware::map_request`).
+        .layer(tower::util::MapRequestLayer::new(drop_unusable_request_id));
     let origins = config.cors_origins();
     if !origins.is_empty() {
         let allow = if origins.contains(&"*") {
@@ -170,7 +171,7 @@ pub const MAX_REQUEST_ID_LEN: usize = 128;
 /// A caller's `x-request-id` is taken as it is only when it is a short token (at most
 /// [`MAX_REQUEST_ID_LEN`] bytes of letters, digits and `-._:/+=`) and the only one given:
 /// anything else goes into no log and no answer, and the request gets a generated id.
-async fn drop_unusable_request_id(mut req: Request) -> Request {
+fn drop_unusable_request_id(mut req: Request) -> Request {
     let usable = |v: &HeaderValue| {
         let b = v.as_bytes();
         !b.is_empty()
