@@ -148,6 +148,16 @@ pub struct Config {
         value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..)
     )]
     pub max_connections: usize,
+    /// How long a write of an answer may wait for a client that does not read it,
+    /// milliseconds; the connection is closed after that. (A client that reads, however
+    /// slowly, resets it with every byte it takes.)
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_WRITE_TIMEOUT_MS",
+        default_value_t = 10_000,
+        value_parser = clap::value_parser!(u64).range(1..)
+    )]
+    pub write_timeout_ms: u64,
 }
 
 impl Config {
@@ -182,6 +192,12 @@ impl Config {
     #[must_use]
     pub fn header_read_timeout(&self) -> Duration {
         Duration::from_millis(self.header_read_timeout_ms)
+    }
+
+    /// The longest a write may wait on a client that does not read.
+    #[must_use]
+    pub fn write_timeout(&self) -> Duration {
+        Duration::from_millis(self.write_timeout_ms)
     }
 
     /// Heavy requests allowed at once (0 resolved to the CPU count).

@@ -1,7 +1,8 @@
 //! Slow and idle clients against the real accept loop (`compass_gait::run`), over raw TCP: a
 //! client that stalls in its head or sits idle on a kept-alive connection is disconnected after
-//! the header-read timeout, one that stalls in its body gets 408, and the connection cap holds
-//! new clients back until a connection closes. Every wait here is bounded.
+//! the header-read timeout, one that stalls in its body gets 408, one that stops reading its
+//! answer is disconnected after the write timeout, and the connection cap holds new clients
+//! back until a connection closes. Every wait here is bounded.
 
 use std::time::{Duration, Instant};
 
@@ -257,4 +258,98 @@ fn the_connection_limits_must_be_positive() {
         (d.max_connections, d.header_read_timeout_ms),
         (10_000, 5000)
     );
+}
+
+/// Sends a request for the 1000 × 1000 basin grid as CSV (about 44 MB) on `tcp`.
+async fn ask_for_a_large_answer(tcp: &mut TcpStream) {
+    tcp.write_all(
+        b"GET /figures/basin?grid=true&resolution=1000 HTTP/1.1\r\nHost: x\r\nAccept: text/csv\r\n\r\n",
+    )
+    .await
+    .expect("write");
+}
+
+#[tokio::test]
+async fn a_client_that_stops_reading_its_answer_is_disconnected_after_the_write_timeout() {
+    let s = Server::with_args(&[
+        "--max-connections",
+        "1",
+        "--write-timeout-ms",
+        "300",
+        "--header-read-timeout-ms",
+        "20000",
+    ])
+    .await;
+    // A client with a small receive window asks for far more than the socket buffers hold,
+    // and reads nothing: the server's write stalls.
+    let socket = tokio::net::TcpSocket::new_v4().expect("socket");
+    socket.set_recv_buffer_size(4096).expect("SO_RCVBUF");
+    let mut stuck = tokio::time::timeout(SLACK, socket.connect(host(&s).parse().expect("addr")))
+        .await
+        .expect("connect timed out")
+        .expect("connect");
+    ask_for_a_large_answer(&mut stuck).await;
+
+    // It holds the only connection: the next client is served once the server gives up on it,
+    // well before the default write timeout (10 s) would have.
+    let started = Instant::now();
+    let mut next = connect(&s).await;
+    next.write_all(b"GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n")
+        .await
+        .expect("write");
+    let (head, _) = read_response(&mut next, Duration::from_secs(8)).await;
+    assert!(head.starts_with("HTTP/1.1 200"), "{head}");
+    let waited = started.elapsed();
+    assert!(
+        waited >= Duration::from_millis(250),
+        "served at once: {waited:?}"
+    );
+
+    // The stuck connection was closed: what was buffered, then the end.
+    let got = read_until_closed(&mut stuck, Duration::from_secs(10))
+        .await
+        .expect("the stuck connection is still open");
+    assert!(got.starts_with(b"HTTP/1.1 200"));
+    assert!(
+        got.len() < 44_000_000,
+        "it got the whole answer: {}",
+        got.len()
+    );
+}
+
+#[tokio::test]
+async fn a_client_that_reads_slowly_still_gets_its_whole_answer() {
+    let s = Server::with_args(&["--write-timeout-ms", "300"]).await;
+    let mut slow = connect(&s).await;
+    slow.write_all(
+        b"GET /figures/basin?grid=true&resolution=100 HTTP/1.1\r\nHost: x\r\nAccept: text/csv\r\nConnection: close\r\n\r\n",
+    )
+    .await
+    .expect("write");
+    // Pauses of 150 ms between reads, each under the write timeout: the server keeps waiting.
+    let mut data = Vec::new();
+    let mut buf = vec![0u8; 64 * 1024];
+    let read = async {
+        loop {
+            match slow.read(&mut buf).await {
+                Ok(0) | Err(_) => break,
+                Ok(n) => data.extend_from_slice(&buf[..n]),
+            }
+            tokio::time::sleep(Duration::from_millis(150)).await;
+        }
+    };
+    tokio::time::timeout(Duration::from_secs(60), read)
+        .await
+        .expect("the slow read did not finish");
+    let text = String::from_utf8(data).expect("utf-8");
+    let (head, body) = text.split_once("\r\n\r\n").expect("a head");
+    let length: usize = head
+        .lines()
+        .find_map(|l| {
+            let (name, value) = l.split_once(':')?;
+            name.eq_ignore_ascii_case("content-length")
+                .then(|| value.trim().parse().ok())?
+        })
+        .expect("content-length");
+    assert_eq!(body.len(), length, "the answer was cut short");
 }
