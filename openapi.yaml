@@ -2001,12 +2001,10 @@ components:
             $ref: '#/components/schemas/GaitIn'
             description: The nominal gait the controller works around (its w₀ is the default target).
           objective:
-            oneOf:
-            - $ref: '#/components/schemas/ObjectiveIn'
-              description: |-
-                For `optimal` only: what to minimise (default `nearest_nominal`); with another
-                strategy it is refused (422), as nothing would use it.
-            - type: 'null'
+            $ref: '#/components/schemas/ObjectiveIn'
+            description: |-
+              For `optimal`: what to minimise (default `nearest_nominal`); the other strategies have
+              nothing to choose and take no notice of it.
           strategy:
             $ref: '#/components/schemas/StrategyIn'
             description: The controller (default `switching`).
@@ -2249,6 +2247,11 @@ components:
           type: number
           format: double
           description: The disturbance, m/s.
+        ground_force_n:
+          oneOf:
+          - $ref: '#/components/schemas/GroundForceSi'
+            description: The margins of the step tried as leg forces, when one was.
+          - type: 'null'
         measured_speed_mps:
           type: number
           format: double
@@ -3541,12 +3544,8 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait; its w₀ is the target until a target change.
         objective:
-          oneOf:
-          - $ref: '#/components/schemas/ObjectiveIn'
-            description: |-
-              For `optimal` and for recovery plans (default `nearest_nominal`); refused when
-              neither is used.
-          - type: 'null'
+          $ref: '#/components/schemas/ObjectiveIn'
+          description: For `optimal` and for recovery plans (default `nearest_nominal`); otherwise unused.
         recovery:
           $ref: '#/components/schemas/RecoveryIn'
           description: What to do when the controller has no one-step answer (default `none`).
@@ -3829,10 +3828,8 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait (its w₀ is the default target).
         objective:
-          oneOf:
-          - $ref: '#/components/schemas/ObjectiveIn'
-            description: For `optimal` only (default `nearest_nominal`); refused with another strategy.
-          - type: 'null'
+          $ref: '#/components/schemas/ObjectiveIn'
+          description: For `optimal` (default `nearest_nominal`); the other strategies take no notice of it.
         strategy:
           $ref: '#/components/schemas/StrategyIn'
           description: The controller (default `switching`).
@@ -3927,7 +3924,7 @@ components:
         si:
           oneOf:
           - $ref: '#/components/schemas/TableRowSi'
-            description: SI values, when `units` were given (null where there is no step).
+            description: SI values, when `units` were given (each null where the row has no step).
           - type: 'null'
         step_length:
           type:

@@ -5,9 +5,19 @@ use std::process::ExitCode;
 use clap::Parser;
 use compass_gait::config::{Cli, Command};
 
-#[tokio::main]
-async fn main() -> ExitCode {
-    let cli = Cli::parse();
+fn main() -> ExitCode {
+    let Ok(runtime) = tokio::runtime::Runtime::new() else {
+        eprintln!("compass-gait: cannot start the async runtime");
+        return ExitCode::FAILURE;
+    };
+    let code = runtime.block_on(run(Cli::parse()));
+    // Exit now: work abandoned at the end of the shutdown grace period (a heavy computation
+    // on a blocking thread) must not hold the process past it.
+    runtime.shutdown_background();
+    code
+}
+
+async fn run(cli: Cli) -> ExitCode {
     match cli.command.unwrap_or(Command::Serve(cli.config)) {
         Command::Serve(config) => match compass_gait::serve(config).await {
             Ok(()) => ExitCode::SUCCESS,

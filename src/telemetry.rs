@@ -26,8 +26,11 @@ pub fn init_logs(
         .with_env_filter(filter)
         .with_target(false)
         // Colour only for a person at a terminal: a container's log collector, a file or a pipe
-        // gets plain text, and `NO_COLOR` turns colour off everywhere.
-        .with_ansi(std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none());
+        // gets plain text, and a non-empty `NO_COLOR` turns colour off everywhere.
+        .with_ansi(
+            std::io::stdout().is_terminal()
+                && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()),
+        );
     // An error here only means a subscriber is already installed (tests, a second call).
     let _ = match format {
         LogFormat::Text => builder.try_init(),

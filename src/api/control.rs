@@ -49,17 +49,6 @@ pub enum ObjectiveIn {
     LeastWork,
 }
 
-/// The objective of a request, refused (422 at `/objective`) when given where nothing uses it.
-pub(crate) fn objective(given: Option<ObjectiveIn>, used: bool, errors: &mut Errors) -> Objective {
-    if given.is_some() && !used {
-        errors.push(
-            "/objective",
-            "only the optimal strategy (and a simulation's recovery plans) use an objective: choose strategy optimal, or leave it out",
-        );
-    }
-    given.unwrap_or_default().into()
-}
-
 impl From<ObjectiveIn> for Objective {
     fn from(o: ObjectiveIn) -> Self {
         match o {
@@ -87,9 +76,10 @@ pub struct ControlRequest {
     /// The controller (default `switching`).
     #[serde(default)]
     pub strategy: StrategyIn,
-    /// For `optimal` only: what to minimise (default `nearest_nominal`); with another
-    /// strategy it is refused (422), as nothing would use it.
-    pub objective: Option<ObjectiveIn>,
+    /// For `optimal`: what to minimise (default `nearest_nominal`); the other strategies have
+    /// nothing to choose and take no notice of it.
+    #[serde(default)]
+    pub objective: ObjectiveIn,
     /// Actuator and safety limits, for every strategy.
     pub limits: Option<LimitsIn>,
     /// Units for the nominal `human_speed_mps` and the `si` objects.
@@ -180,18 +170,13 @@ impl ControlInput {
                 None
             }
         };
-        let objective = objective(
-            req.objective,
-            req.strategy == StrategyIn::Optimal,
-            &mut errors,
-        );
         errors.finish(|| ())?;
         Ok(ControlInput {
             nominal: nominal.ok_or(ApiError::Internal)?,
             measured: measured.ok_or(ApiError::Internal)?,
             target,
             strategy: req.strategy.into(),
-            objective,
+            objective: req.objective.into(),
             limits,
             units: given.then_some(units),
         })

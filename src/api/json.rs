@@ -35,7 +35,11 @@ where
         }
         // The input is the body; a query string would be ignored, so it is refused.
         if let Some(query) = req.uri().query().filter(|q| !q.is_empty()) {
-            let name = query.split(['&', '=']).next().unwrap_or("");
+            let name = query
+                .split('&')
+                .filter_map(|pair| pair.split('=').next())
+                .find(|key| !key.is_empty())
+                .unwrap_or("");
             return Err(ApiError::Invalid(vec![FieldError::new(
                 format!("/{}", escape(name)),
                 "unknown query parameter: this endpoint takes its input in the JSON body only",

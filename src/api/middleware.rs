@@ -124,10 +124,40 @@ tokio::task_local! {
 }
 
 async fn limit_heavy(State(limit): State<HeavyLimit>, req: Request, next: Next) -> Response {
+    // The body is read before a permit is taken: a client slow to send it holds a connection
+    // (until the request times out, 408), never a share of the heavy routes' work.
+    let req = match buffered(req).await {
+        Ok(req) => req,
+        Err(e) => return e.into_response(),
+    };
     let Ok(permit) = limit.semaphore.try_acquire_owned() else {
         return ApiError::Overloaded(limit.retry_after_s).into_response();
     };
     HEAVY_PERMIT.scope(Arc::new(permit), next.run(req)).await
+}
+
+/// The request with its whole body read into memory, within the body limit (413 beyond it;
+/// 400 when the client breaks off). A request without a body passes as it is.
+async fn buffered(req: Request) -> Result<Request, ApiError> {
+    use http_body_util::BodyExt;
+    if req.body().is_end_stream() {
+        return Ok(req);
+    }
+    let limit = req
+        .extensions()
+        .get::<BodyLimit>()
+        .map_or(usize::MAX, |l| l.0);
+    let (parts, body) = req.into_parts();
+    match http_body_util::Limited::new(body, limit).collect().await {
+        Ok(collected) => Ok(Request::from_parts(parts, Body::from(collected.to_bytes()))),
+        Err(e) if e.is::<http_body_util::LengthLimitError>() => {
+            Err(ApiError::PayloadTooLarge(limit))
+        }
+        Err(_) => Err(ApiError::Malformed(super::error::FieldError::new(
+            "",
+            "the body could not be read",
+        ))),
+    }
 }
 
 /// The method as a static label value (no allocation per request).

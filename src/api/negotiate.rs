@@ -54,7 +54,7 @@ fn qualities(accept: Option<&str>) -> (f64, f64) {
             .unwrap_or(1.0)
             .clamp(0.0, 1.0);
         match media.as_str() {
-            "application/json" | "application/problem+json" => json = json.max(q),
+            "application/json" => json = json.max(q),
             "text/csv" => csv = csv.max(q),
             "*/*" => {
                 json = json.max(q);
@@ -141,7 +141,7 @@ mod tests {
             Some("*/*"),
             Some("application/json"),
             Some("application/*"),
-            Some("application/problem+json"),
+            Some("application/problem+json, application/json"),
             Some("text/csv, application/json;q=0.1"),
         ] {
             assert!(json(ok), "{ok:?}");
@@ -150,6 +150,8 @@ mod tests {
             Some("text/csv"),
             Some("image/png"),
             Some("application/json;q=0"),
+            // Only errors acceptable: a success is JSON, which it does not allow.
+            Some("application/problem+json"),
         ] {
             assert!(!json(no), "{no:?}");
         }

@@ -267,8 +267,9 @@ pub struct TableRequest {
     /// The controller (default `switching`).
     #[serde(default)]
     pub strategy: StrategyIn,
-    /// For `optimal` only (default `nearest_nominal`); refused with another strategy.
-    pub objective: Option<ObjectiveIn>,
+    /// For `optimal` (default `nearest_nominal`); the other strategies take no notice of it.
+    #[serde(default)]
+    pub objective: ObjectiveIn,
     /// Limits on every step.
     pub limits: Option<LimitsIn>,
     /// Units for the nominal `human_speed_mps` and the `si` objects.
@@ -306,7 +307,7 @@ pub struct TableRow {
     pub strategy_used: Option<model::StrategyUsed>,
     /// Why there is no step, when there is none.
     pub reason: Option<ReasonCode>,
-    /// SI values, when `units` were given (null where there is no step).
+    /// SI values, when `units` were given (each null where the row has no step).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub si: Option<TableRowSi>,
 }
@@ -512,18 +513,14 @@ pub async fn post_table(
         "",
         speed_grid(req.from_speed, req.to_speed, req.count as usize),
     );
-    let objective = super::control::objective(
-        req.objective,
-        req.strategy == StrategyIn::Optimal,
-        &mut errors,
-    );
     errors.finish(|| ())?;
     let (Some(c), Some(grid)) = (c, grid) else {
         return Err(ApiError::Internal);
     };
     let nominal = solve_nominal(&c.nominal)?;
     let target = target.unwrap_or(nominal.midstance_speed);
-    let (strategy, limits, units) = (req.strategy.into(), c.limits, c.units);
+    let (strategy, objective, limits, units) =
+        (req.strategy.into(), req.objective.into(), c.limits, c.units);
     let rows = super::blocking(move || {
         let results = control_table(&nominal, &grid, target, strategy, objective, &limits);
         Ok(grid
@@ -617,9 +614,9 @@ pub struct SimulateRequest {
     /// The controller (default `switching`).
     #[serde(default)]
     pub strategy: StrategyIn,
-    /// For `optimal` and for recovery plans (default `nearest_nominal`); refused when
-    /// neither is used.
-    pub objective: Option<ObjectiveIn>,
+    /// For `optimal` and for recovery plans (default `nearest_nominal`); otherwise unused.
+    #[serde(default)]
+    pub objective: ObjectiveIn,
     /// Limits on every step.
     pub limits: Option<LimitsIn>,
     /// Pushes at mid-stance, at most one a step.
@@ -682,6 +679,9 @@ pub struct FallSi {
     pub delta_speed_mps: f64,
     /// The hip speed at that mid-stance, m/s.
     pub measured_speed_mps: f64,
+    /// The margins of the step tried as leg forces, when one was.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ground_force_n: Option<model::GroundForceSi>,
 }
 
 /// The hip's path, sampled in time across the steps.
@@ -840,11 +840,6 @@ pub async fn post_simulate(
     {
         errors.push("/trajectory/dt", "must be a number greater than 0");
     }
-    let objective = super::control::objective(
-        req.objective,
-        req.strategy == StrategyIn::Optimal || req.recovery == RecoveryIn::Plan,
-        &mut errors,
-    );
     errors.finish(|| ())?;
     let (Some(c), Some(start)) = (c, start) else {
         return Err(ApiError::Internal);
@@ -855,7 +850,7 @@ pub async fn post_simulate(
         initial_speed: start,
         step_count,
         strategy: req.strategy.into(),
-        objective,
+        objective: req.objective.into(),
         limits: c.limits,
         disturbances: disturbances
             .iter()
@@ -916,6 +911,13 @@ pub async fn post_simulate(
                     si: units.map(|u| FallSi {
                         delta_speed_mps: u.speed_mps(f.delta_speed),
                         measured_speed_mps: u.speed_mps(f.measured_speed),
+                        ground_force_n: problem.ground_force.as_ref().map(|g| {
+                            model::GroundForceSi {
+                                midstance_n: u.force_n(g.midstance),
+                                before_heel_strike_n: u.force_n(g.before_heel_strike),
+                                after_heel_strike_n: u.force_n(g.after_heel_strike),
+                            }
+                        }),
                     }),
                 }
             }),

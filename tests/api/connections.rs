@@ -353,3 +353,38 @@ async fn a_client_that_reads_slowly_still_gets_its_whole_answer() {
         .expect("content-length");
     assert_eq!(body.len(), length, "the answer was cut short");
 }
+
+#[tokio::test]
+async fn clients_stalling_in_their_bodies_hold_no_share_of_the_heavy_routes() {
+    let s = Server::with_args(&["--heavy-concurrency", "1", "--request-timeout-ms", "5000"]).await;
+    let body = r#"{"nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37, "step_count": 3}"#;
+    // Two clients start heavy requests and stall half-way through their bodies ...
+    let mut stalled = Vec::new();
+    for path in ["/simulate", "/control/table"] {
+        let mut tcp = connect(&s).await;
+        let head = format!(
+            "POST {path} HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n",
+            body.len()
+        );
+        tcp.write_all(head.as_bytes()).await.expect("write head");
+        tcp.write_all(&body.as_bytes()[..10]).await.expect("write");
+        stalled.push(tcp);
+    }
+    tokio::time::sleep(Duration::from_millis(200)).await;
+    // ... and the one heavy slot is still free for a client that sends its request whole.
+    for _ in 0..3 {
+        let a = s
+            .post("/simulate", &serde_json::from_str::<Value>(body).unwrap())
+            .await;
+        a.ok();
+    }
+    // A body over the limit on a heavy route is still 413.
+    let big = Server::with_args(&["--body-limit-bytes", "1024"]).await;
+    let mut huge = serde_json::from_str::<Value>(body).unwrap();
+    huge["disturbances"] = serde_json::json!(vec![
+        serde_json::json!({"step": 0, "delta_speed": 0.0});
+        100
+    ]);
+    big.post("/simulate", &huge).await.problem(413);
+    drop(stalled);
+}

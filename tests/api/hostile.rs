@@ -292,50 +292,24 @@ async fn a_query_string_on_a_json_endpoint_is_422_not_ignored() {
 }
 
 #[tokio::test]
-async fn an_objective_that_nothing_would_use_is_422() {
+async fn an_objective_is_taken_by_every_strategy_and_changes_only_the_optimal_one() {
+    // PRODUCT.md lets any /control request carry an objective; only `optimal` (and a
+    // simulation's recovery plans) have a choice for it to make.
     let s = Server::start().await;
     let nominal = json!({"human_speed_mps": 1.3});
-    for (path, body, status) in [
-        (
-            "/control",
-            json!({"nominal": nominal, "measured_speed": 0.45, "strategy": "push_off", "objective": "least_work"}),
-            422,
-        ),
-        (
-            "/control",
-            json!({"nominal": nominal, "measured_speed": 0.45, "objective": "least_work"}),
-            422,
-        ),
-        (
-            "/control",
-            json!({"nominal": nominal, "measured_speed": 0.45, "strategy": "optimal", "objective": "least_work"}),
-            200,
-        ),
-        (
-            "/control/table",
-            json!({"nominal": nominal, "from_speed": 0.2, "to_speed": 0.5, "count": 3, "strategy": "step_length", "objective": "nearest_nominal"}),
-            422,
-        ),
-        (
-            "/simulate",
-            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 2, "objective": "least_work"}),
-            422,
-        ),
-        (
-            "/simulate",
-            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 2, "recovery": "plan", "objective": "least_work"}),
-            200,
-        ),
-    ] {
-        let a = s.post(path, &body).await;
-        if status == 422 {
-            assert_eq!(
-                a.problem(422)["errors"][0]["pointer"],
-                "/objective",
-                "{path}"
-            );
-        } else {
-            a.ok();
-        }
+    for strategy in ["switching", "push_off", "step_length"] {
+        let plain = json!({"nominal": nominal, "measured_speed": 0.45, "strategy": strategy});
+        let mut with = plain.clone();
+        with["objective"] = json!("least_work");
+        let (a, b) = (
+            s.post("/control", &plain).await,
+            s.post("/control", &with).await,
+        );
+        assert_eq!(a.status, b.status, "{strategy}");
+        assert_eq!(a.json, b.json, "{strategy}");
     }
+    let optimal = |objective: &str| json!({"nominal": nominal, "measured_speed": 0.45, "strategy": "optimal", "objective": objective});
+    let least = s.post("/control", &optimal("least_work")).await;
+    let nearest = s.post("/control", &optimal("nearest_nominal")).await;
+    assert_ne!(least.ok()["half_angle"], nearest.ok()["half_angle"]);
 }

@@ -124,6 +124,12 @@ fn check_si(v: &Value, at: &str) -> usize {
                         .unwrap_or_else(|| panic!("{at}/si/{k}: no {base_key} beside it"));
                     check_pair(x, base, scale, &format!("{at}/si/{k}"));
                 }
+                if obj.get("ground_force").is_some_and(Value::is_object) {
+                    assert!(
+                        si.contains_key("ground_force_n"),
+                        "{at}: ground_force has no SI twin"
+                    );
+                }
                 for k in &dimensional {
                     assert!(
                         si.keys()
