@@ -2,11 +2,14 @@
 # The test command of the README: everything a fresh machine needs, then every test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# The home page is tested in a real browser: Debian's Chromium (we run as root).
+# The home page is tested in a real browser: Debian's Chromium, installed when missing (as
+# root, or through sudo); or point CHROMIUM at a Chromium of your own.
 if [ -z "${CHROMIUM:-}" ] && [ ! -x /usr/bin/chromium ]; then
+    sudo=()
+    [ "$(id -u)" = 0 ] || sudo=(sudo)
     export DEBIAN_FRONTEND=noninteractive
-    apt-get update
-    apt-get install -y chromium
+    "${sudo[@]}" apt-get update
+    "${sudo[@]}" apt-get install -y chromium
 fi
 cargo test --locked --all-targets
 cargo test --locked --doc

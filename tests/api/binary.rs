@@ -285,17 +285,25 @@ fn every_setting_of_the_binary_is_in_the_readme_with_its_variable_and_default() 
         .expect("README.md");
     let cli = compass_gait::config::Cli::command();
     let mut checked = 0;
-    for sub in ["serve", "healthcheck"] {
+    // Each subcommand's settings are looked up in its own table: the serve table comes
+    // first, the healthcheck's after its heading.
+    let healthcheck_at = readme
+        .find("The healthcheck's own settings")
+        .expect("README's healthcheck settings");
+    for (sub, table) in [
+        ("serve", &readme[..healthcheck_at]),
+        ("healthcheck", &readme[healthcheck_at..]),
+    ] {
         let command = cli.find_subcommand(sub).expect("subcommand");
         for arg in command.get_arguments() {
             let (Some(long), Some(env)) = (arg.get_long(), arg.get_env()) else {
                 continue;
             };
             let row = format!("| `--{long}` | `{}` |", env.to_string_lossy());
-            let line = readme
+            let line = table
                 .lines()
                 .find(|l| l.starts_with(&row))
-                .unwrap_or_else(|| panic!("README's configuration tables lack {row}"));
+                .unwrap_or_else(|| panic!("README's {sub} table lacks {row}"));
             let default: Vec<String> = arg
                 .get_default_values()
                 .iter()

@@ -184,7 +184,20 @@ async fn the_capture_curve_ends_where_post_capture_starts_answering_422() {
     let c = a.ok();
     let edge = &c["edge"];
     let w = num(edge, "measured_speed");
-    assert!((0.78..0.80).contains(&w), "edge {w}");
+    // Closed form (MODEL.md, written out here): at the edge the capture step's margin before
+    // heel-strike is zero, v⁻² = cos θ, so w² = 3c − 2 with c = cos θ; with v⁻ cos 2θ =
+    // 2 sin(θ/2) squared, 4c⁵ − 4c³ + 3c − 2 = 0.
+    let c_edge = model::bisect(
+        |c| 4.0 * c.powi(5) - 4.0 * c.powi(3) + 3.0 * c - 2.0,
+        2.0 / 3.0,
+        1.0,
+    );
+    let w_edge = (3.0 * c_edge - 2.0).sqrt();
+    assert!((w - w_edge).abs() < 1e-9, "edge {w}, closed form {w_edge}");
+    assert!(
+        (num(edge, "half_angle") - c_edge.acos()).abs() < 1e-9,
+        "{edge}"
+    );
     let below = s.post("/capture", &json!({"speed": w - 1e-6})).await;
     let below = below.ok();
     assert!((num(below, "step_length") - num(edge, "step_length")).abs() < 1e-3);
@@ -291,8 +304,25 @@ async fn each_controller_edge_is_where_post_control_changes_its_answer() {
     let none = c["switching"]["no_answer"].as_array().unwrap();
     assert_eq!(none.len(), 1);
     assert!((num(&none[0], "min_speed") - 0.7699).abs() < 1e-4);
-    // Push-off control fails at P = 0: closed form (MODEL.md) at the nominal half-angle.
+    // That edge independently: step-length control (P = P₀, landing on w₀) loses its answer
+    // where the step's margin before heel-strike reaches zero, w² = 3 cos θ − 2 (Eqn 3); on
+    // that curve, the θ whose step lands on w₀.
     let g = &c["nominal"];
+    let (w0, p0) = (num(g, "midstance_speed"), num(g, "push_off"));
+    let on_edge = |theta: f64| (3.0 * theta.cos() - 2.0).sqrt();
+    // Past about θ = 0.57 such a step no longer reaches mid-stance: count it as short of w₀.
+    let theta = model::bisect(
+        |t| model::next_speed(on_edge(t), t, p0).map_or(-1.0, |w| w - w0),
+        num(g, "half_angle"),
+        0.8,
+    );
+    let takeoff_edge = on_edge(theta);
+    assert!(
+        (num(&none[0], "min_speed") - takeoff_edge).abs() < 1e-9,
+        "{} vs {takeoff_edge}",
+        none[0]
+    );
+    // Push-off control fails at P = 0: closed form (MODEL.md) at the nominal half-angle.
     let (w0, th0) = (num(g, "midstance_speed"), num(g, "half_angle"));
     let push_edge = model::bisect(|w| model::push_off_for(w, w0, th0), w0, 0.99);
     let first = &c["push_off_control"]["edges"][0];

@@ -129,6 +129,8 @@ async fn a_plan_that_cannot_make_it_says_how_close_it_came_and_why() {
         .await;
     let p = a.ok();
     assert_eq!(p["reached"], false);
+    // It still takes the steps it can, all within the limit.
+    assert!(!p["steps"].as_array().unwrap().is_empty(), "{}", a.text);
     check_chain(p["steps"].as_array().unwrap(), 0.05);
     for st in p["steps"].as_array().unwrap() {
         assert!(num(st, "push_off") <= 0.1 + 1e-15);
