@@ -2013,9 +2013,9 @@ components:
             - number
             - 'null'
             format: double
-            description: 'w*, the speed to reach at the next mid-stance (default: the nominal w₀).'
+            description: 'w*, the speed to reach at the next mid-stance (default: the nominal w₀); at least 1e-6.'
             maximum: 1000000
-            exclusiveMinimum: 0
+            minimum: 1e-6
           units:
             oneOf:
             - $ref: '#/components/schemas/UnitsIn'
@@ -2141,6 +2141,8 @@ components:
           format: double
           description: The change of the mid-stance speed.
           example: 0.15
+          maximum: 1000000
+          minimum: -1000000
         step:
           type: integer
           format: int32
@@ -3280,9 +3282,9 @@ components:
           - number
           - 'null'
           format: double
-          description: 'The speed to reach (default: the nominal w₀).'
+          description: 'The speed to reach (default: the nominal w₀); at least 1e-6.'
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 1e-6
         units:
           oneOf:
           - $ref: '#/components/schemas/UnitsIn'
@@ -3423,10 +3425,10 @@ components:
         to_speed:
           type: number
           format: double
-          description: wᵢ₊₁, the mid-stance speed wanted at the next step.
+          description: wᵢ₊₁, the mid-stance speed wanted at the next step (at least 1e-6).
           example: 0.5
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 1e-6
         units:
           oneOf:
           - $ref: '#/components/schemas/UnitsIn'
@@ -3838,9 +3840,9 @@ components:
           - number
           - 'null'
           format: double
-          description: 'The speed each row''s step aims at (default: the nominal w₀).'
+          description: 'The speed each row''s step aims at (default: the nominal w₀); at least 1e-6.'
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 1e-6
         to_speed:
           type: number
           format: double
@@ -4029,10 +4031,10 @@ components:
         target_speed:
           type: number
           format: double
-          description: The new target speed.
+          description: The new target speed (at least 1e-6).
           example: 0.5
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 1e-6
       additionalProperties: false
     TotalsOut:
       type: object
@@ -4123,6 +4125,7 @@ components:
           format: double
           description: The sampling interval (non-dimensional time).
           example: 0.05
+          maximum: 1000000
           exclusiveMinimum: 0
       additionalProperties: false
     TrajectoryOut:

@@ -70,8 +70,8 @@ pub struct ControlRequest {
     /// A batch of measured speeds: one answer or one problem each, in order.
     #[schema(min_items = 1, max_items = 1024)]
     pub measured_speeds: Option<Vec<f64>>,
-    /// w*, the speed to reach at the next mid-stance (default: the nominal w₀).
-    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    /// w*, the speed to reach at the next mid-stance (default: the nominal w₀); at least 1e-6.
+    #[schema(minimum = 1e-6, maximum = 1e6)]
     pub target_speed: Option<f64>,
     /// The controller (default `switching`).
     #[serde(default)]

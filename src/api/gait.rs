@@ -67,8 +67,8 @@ pub struct ReachabilityRequest {
     /// wᵢ, the mid-stance speed now.
     #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.3)]
     pub from_speed: f64,
-    /// wᵢ₊₁, the mid-stance speed wanted at the next step.
-    #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.5)]
+    /// wᵢ₊₁, the mid-stance speed wanted at the next step (at least 1e-6).
+    #[schema(minimum = 1e-6, maximum = 1e6, example = 0.5)]
     pub to_speed: f64,
     /// Actuator and safety limits.
     pub limits: Option<LimitsIn>,

@@ -126,8 +126,8 @@ pub struct PlanRequest {
     /// wᵢ, the mid-stance speed now.
     #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.9)]
     pub measured_speed: f64,
-    /// The speed to reach (default: the nominal w₀).
-    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    /// The speed to reach (default: the nominal w₀); at least 1e-6.
+    #[schema(minimum = 1e-6, maximum = 1e6)]
     pub target_speed: Option<f64>,
     /// The most steps the plan may take (default 10).
     #[schema(minimum = 1, maximum = 1000, example = 10)]
@@ -261,8 +261,8 @@ pub struct TableRequest {
     /// Rows, evenly spaced from `from_speed` to `to_speed` (at most 10000 by default).
     #[schema(minimum = 1, maximum = 10000, example = 81)]
     pub count: u32,
-    /// The speed each row's step aims at (default: the nominal w₀).
-    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    /// The speed each row's step aims at (default: the nominal w₀); at least 1e-6.
+    #[schema(minimum = 1e-6, maximum = 1e6)]
     pub target_speed: Option<f64>,
     /// The controller (default `switching`).
     #[serde(default)]
@@ -509,10 +509,15 @@ pub async fn post_table(
     if req.count as usize > max_rows {
         errors.push("/count", format!("at most {max_rows} rows"));
     }
-    let grid = errors.solver(
-        "",
-        speed_grid(req.from_speed, req.to_speed, req.count as usize),
-    );
+    // The grid only within the bound: a count of 4e9 must not be allocated to be refused.
+    let grid = if req.count as usize > max_rows {
+        None
+    } else {
+        errors.solver(
+            "",
+            speed_grid(req.from_speed, req.to_speed, req.count as usize),
+        )
+    };
     errors.finish(|| ())?;
     let (Some(c), Some(grid)) = (c, grid) else {
         return Err(ApiError::Internal);
@@ -563,7 +568,7 @@ pub struct DisturbanceIn {
     #[schema(maximum = 9999)]
     pub step: u32,
     /// The change of the mid-stance speed.
-    #[schema(example = 0.15)]
+    #[schema(minimum = -1e6, maximum = 1e6, example = 0.15)]
     pub delta_speed: f64,
 }
 
@@ -574,8 +579,8 @@ pub struct TargetChangeIn {
     /// The first step that aims at the new target (below `step_count`).
     #[schema(maximum = 9999)]
     pub step: u32,
-    /// The new target speed.
-    #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.5)]
+    /// The new target speed (at least 1e-6).
+    #[schema(minimum = 1e-6, maximum = 1e6, example = 0.5)]
     pub target_speed: f64,
 }
 
@@ -584,7 +589,7 @@ pub struct TargetChangeIn {
 #[serde(deny_unknown_fields)]
 pub struct TrajectoryIn {
     /// The sampling interval (non-dimensional time).
-    #[schema(exclusive_minimum = 0.0, example = 0.05)]
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 0.05)]
     pub dt: f64,
 }
 
@@ -835,10 +840,8 @@ pub async fn post_simulate(
             &mut errors,
         );
     }
-    if let Some(t) = req.trajectory
-        && !(t.dt > 0.0 && t.dt.is_finite())
-    {
-        errors.push("/trajectory/dt", "must be a number greater than 0");
+    if let Some(t) = req.trajectory {
+        errors.at("/trajectory/dt", crate::gait::positive("dt", t.dt));
     }
     errors.finish(|| ())?;
     let (Some(c), Some(start)) = (c, start) else {

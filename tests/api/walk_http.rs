@@ -259,6 +259,16 @@ async fn a_table_is_bounded() {
         )
         .await;
     assert_eq!(a.problem(422)["errors"][0]["pointer"], "/count");
+    // The largest count the type holds is refused, not built first (a grid of 4e9 speeds
+    // would be 34 GB).
+    let a = s
+        .post(
+            "/control/table",
+            &json!({"nominal": human(), "from_speed": 0.1, "to_speed": 0.9, "count": u32::MAX}),
+        )
+        .await;
+    assert_eq!(a.problem(422)["errors"][0]["pointer"], "/count");
+    assert_eq!(a.json["errors"].as_array().unwrap().len(), 1, "{}", a.text);
     let a = s
         .post(
             "/control/table",
