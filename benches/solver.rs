@@ -10,11 +10,9 @@ use compass_gait::gait::{
 };
 use criterion::{Criterion, criterion_group, criterion_main};
 
+/// The paper's human gait (1.3 m/s, ℓ = 1 m, g = 10 m/s²).
 fn human() -> compass_gait::gait::SteadyGait {
-    GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap())
-        .unwrap()
-        .solve()
-        .unwrap()
+    compass_gait::gait::figures::paper_nominal().unwrap()
 }
 
 fn kernels(c: &mut Criterion) {

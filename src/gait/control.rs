@@ -88,7 +88,8 @@ pub struct Control {
 /// chosen by `strategy` around the `nominal` gait, within `limits`.
 ///
 /// # Errors
-/// [`GaitError::InvalidInput`] for a speed outside (0, 1e6]; otherwise the reason the
+/// [`GaitError::InvalidInput`] for a measured speed outside (0, 1e6] or a target outside
+/// [1e-6, 1e6]; otherwise the reason the
 /// controller has no feasible step (for push-off control typically
 /// [`Reason::NegativePushOff`], for step-length control [`Reason::TakeoffBeforeHeelStrike`] at
 /// high speed or [`Reason::NoSolution`] at low speed).

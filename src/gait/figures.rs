@@ -827,13 +827,11 @@ pub fn capture_curve(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gait::{GaitSpec, Units, reachability};
+    use crate::gait::reachability;
 
+    /// The paper's human gait (1.3 m/s, ℓ = 1 m, g = 10 m/s²).
     fn human() -> SteadyGait {
-        GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap())
-            .unwrap()
-            .solve()
-            .unwrap()
+        paper_nominal().unwrap()
     }
 
     #[test]

@@ -64,8 +64,8 @@ pub mod tol {
     /// the required one, so that a step on the bound passes its own margin check despite the
     /// rounding of its margins (about 1e-16).
     pub const MARGIN_SLACK: f64 = 1e-13;
-    /// A push-off computed as within this of 0 (or just above `max_push_off`, relative to
-    /// it) is taken as on the bound: it is the rounding of a root there, not a real push-off
+    /// A push-off computed as within this of 0 (or of `max_push_off`, relative to it, on
+    /// either side) is taken as on the bound: it is the rounding of a root there, not a real push-off
     /// or violation. It moves v⁺ by less than 1e-15 (the next speed w by about 1e-15·v⁺/w).
     pub const PUSH_OFF_SNAP: f64 = 1e-15;
     /// The smallest half-angle of a step, rad: a step of 2e-12 leg lengths is no step, and
@@ -318,7 +318,7 @@ pub fn positive(quantity: &'static str, x: f64) -> Result<f64, GaitError> {
 ///
 /// # Errors
 /// [`GaitError::InvalidInput`] naming `quantity`.
-pub fn half_angle(quantity: &'static str, theta: f64) -> Result<f64, GaitError> {
+pub(crate) fn half_angle(quantity: &'static str, theta: f64) -> Result<f64, GaitError> {
     if (tol::MIN_HALF_ANGLE..std::f64::consts::FRAC_PI_2).contains(&theta) {
         Ok(theta)
     } else {

@@ -153,19 +153,23 @@ pub(crate) fn rf_from_roots_unchecked<const N: usize>(roots: [(f64, f64, f64); N
         }
         scale *= 4.0;
     }
-    std::array::from_fn(|i| {
-        let inv = 1.0 / (a[i] * scale);
-        let dx = (a0[i] - x0[i]) * inv;
-        let dy = (a0[i] - y0[i]) * inv;
-        let dz = -dx - dy;
-        let e2 = dx * dy - dz * dz;
-        let e3 = dx * dy * dz;
-        let series = 1.0
-            + e3 * (1.0 / 14.0 + 3.0 * e3 / 104.0)
-            + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 * e3 / 44.0 - 5.0 * e2 * e2 / 208.0
-                + e2 * e3 / 16.0);
-        series / a[i].sqrt()
-    })
+    std::array::from_fn(|i| rf_series(a0[i], x0[i], y0[i], a[i], scale))
+}
+
+/// R_F after the duplications: Carlson's series in the deviations from the mean, computed
+/// from the initial values (A₀, x₀, y₀) to avoid cancellation, over √A_n; `scale` is 4ⁿ.
+#[inline]
+fn rf_series(a0: f64, x0: f64, y0: f64, a: f64, scale: f64) -> f64 {
+    let inv = 1.0 / (a * scale);
+    let dx = (a0 - x0) * inv;
+    let dy = (a0 - y0) * inv;
+    let dz = -dx - dy;
+    let e2 = dx * dy - dz * dz;
+    let e3 = dx * dy * dz;
+    let series = 1.0
+        + e3 * (1.0 / 14.0 + 3.0 * e3 / 104.0)
+        + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 * e3 / 44.0 - 5.0 * e2 * e2 / 208.0 + e2 * e3 / 16.0);
+    series / a.sqrt()
 }
 
 /// One R_F from its roots (see [`carlson_rf_from_roots`]).
@@ -269,18 +273,7 @@ impl Duplication {
 
     #[inline]
     fn value(&self) -> Option<f64> {
-        // Deviations from the mean, computed from the initial values to avoid cancellation.
-        let inv = 1.0 / (self.a * self.scale);
-        let dx = (self.a0 - self.x0) * inv;
-        let dy = (self.a0 - self.y0) * inv;
-        let dz = -dx - dy;
-        let e2 = dx * dy - dz * dz;
-        let e3 = dx * dy * dz;
-        let series = 1.0
-            + e3 * (1.0 / 14.0 + 3.0 * e3 / 104.0)
-            + e2 * (-1.0 / 10.0 + e2 / 24.0 - 3.0 * e3 / 44.0 - 5.0 * e2 * e2 / 208.0
-                + e2 * e3 / 16.0);
-        let value = series / self.a.sqrt();
+        let value = rf_series(self.a0, self.x0, self.y0, self.a, self.scale);
         value.is_finite().then_some(value)
     }
 }

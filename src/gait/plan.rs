@@ -9,7 +9,7 @@
 //! *balanced*: n steps with evenly spaced intermediate speeds, when each of those steps is
 //! feasible, so that no step has to sit on a feasibility boundary as the greedy steps do.
 
-use super::control::{Control, Objective, choose};
+use super::control::{Control, Objective, optimal_control};
 use super::family::Family;
 use super::{GaitError, Limits, Reason, SteadyGait, positive, tol};
 
@@ -73,7 +73,8 @@ fn farthest_toward(w: f64, target: f64, limits: &Limits) -> Option<f64> {
 /// around `nominal`.
 ///
 /// # Errors
-/// [`GaitError::InvalidInput`] for a speed outside (0, 1e6] or `max_steps` outside
+/// [`GaitError::InvalidInput`] for a start outside (0, 1e6], a target outside [1e-6, 1e6] or
+/// `max_steps` outside
 /// 1..=[`MAX_PLAN_STEPS`]. A plan that falls short is not an error: `reached` is false and
 /// `shortfall` says why.
 ///
@@ -107,32 +108,20 @@ pub fn plan(
         });
     }
     let reference = Some((nominal.half_angle, nominal.push_off));
-    let step_to = |from: f64, to: f64| {
-        let family = Family::new(from, to);
-        choose(
-            &family,
-            &family.feasible_intervals(limits),
-            from,
-            to,
-            objective,
-            reference,
-            limits,
-        )
-    };
+    let step_to = |from: f64, to: f64| optimal_control(from, to, objective, reference, limits);
 
     // The greedy plan: as far toward the target as one step goes, until it is reached.
     let mut greedy: Vec<Control> = Vec::new();
     let mut w = start;
     let mut shortfall = None;
     while greedy.len() < max_steps {
-        let Some(next) = farthest_toward(w, target, limits) else {
+        // No step toward the target, or none that gets anywhere: stuck here.
+        let Some(next) = farthest_toward(w, target, limits)
+            .filter(|&next| next == target || (next - w).abs() > tol::FORCE_FLOOR * w.max(1e-300))
+        else {
             shortfall = Some(step_to(w, target).err().unwrap_or_else(|| stuck(w, target)));
             break;
         };
-        if next != target && (next - w).abs() <= tol::FORCE_FLOOR * w.max(1e-300) {
-            shortfall = Some(step_to(w, target).err().unwrap_or_else(|| stuck(w, target)));
-            break;
-        }
         match step_to(w, next) {
             Ok(c) => {
                 w = c.step.next_speed;

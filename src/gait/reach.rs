@@ -32,7 +32,8 @@ impl Reachability {
 /// at most two pieces, so the band `0 ≤ P ≤ P_max` is cut out by one root per end.
 ///
 /// # Errors
-/// [`GaitError::InvalidInput`] for a speed outside (0, 1e6]. An unreachable pair is not an
+/// [`GaitError::InvalidInput`] for `from` outside (0, 1e6] or `to` outside [1e-6, 1e6]. An
+/// unreachable pair is not an
 /// error: it has no intervals and says why.
 ///
 /// # Examples

@@ -148,8 +148,8 @@ impl Totals {
 /// Walks `sim.step_count` steps.
 ///
 /// # Errors
-/// [`GaitError::InvalidInput`] for an initial speed outside (0, 1e6], or a disturbance or
-/// target change that is not finite. Falling is not an error: see [`Walk::fell`].
+/// [`GaitError::InvalidInput`] for an initial speed outside (0, 1e6], a disturbance that is
+/// not finite, or a target change outside [1e-6, 1e6]. Falling is not an error: see [`Walk::fell`].
 ///
 /// # Examples
 /// ```
@@ -192,73 +192,7 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
             target = t;
         }
         let disturbed = w + delta;
-        if disturbed > super::tol::INPUT_CEILING {
-            let error = GaitError::physical(
-                Reason::TakeoffBeforeHeelStrike,
-                format!(
-                    "the disturbance Δw = {delta} at step {k} throws the walker off the ground (mid-stance speed {disturbed:e} ≥ 1)"
-                ),
-                None,
-            );
-            return Ok(Walk {
-                steps,
-                fell: Some(Fall {
-                    step: k,
-                    delta_speed: delta,
-                    measured_speed: disturbed,
-                    error,
-                }),
-            });
-        }
-        if !(disturbed > 0.0) {
-            let error = GaitError::physical(
-                if disturbed == 0.0 {
-                    Reason::AtRest
-                } else {
-                    Reason::FallsBack
-                },
-                format!(
-                    "the disturbance Δw = {delta} at step {k} leaves a mid-stance speed of {disturbed}"
-                ),
-                None,
-            );
-            return Ok(Walk {
-                steps,
-                fell: Some(Fall {
-                    step: k,
-                    delta_speed: delta,
-                    measured_speed: disturbed,
-                    error,
-                }),
-            });
-        }
-        let one_step = control(
-            &sim.nominal,
-            disturbed,
-            target,
-            sim.strategy,
-            sim.objective,
-            &sim.limits,
-        );
-        let outcome = match (one_step, sim.recovery) {
-            (Ok(c), _) => Ok((c, false)),
-            (Err(e), Recovery::None) => Err(e),
-            (Err(e), Recovery::Plan { max_steps }) => {
-                match plan(
-                    &sim.nominal,
-                    disturbed,
-                    target,
-                    max_steps,
-                    sim.objective,
-                    &sim.limits,
-                ) {
-                    Ok(p) if !p.steps.is_empty() => Ok((p.steps[0].clone(), true)),
-                    Ok(p) => Err(p.shortfall.unwrap_or(e)),
-                    Err(pe) => Err(pe),
-                }
-            }
-        };
-        match outcome {
+        match step_at(sim, k, delta, disturbed, target) {
             Ok((control, planned)) => {
                 w = control.step.next_speed;
                 steps.push(SimStep {
@@ -282,6 +216,65 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
         }
     }
     Ok(Walk { steps, fell: None })
+}
+
+/// Step `k` from the mid-stance speed `disturbed` (after the push `delta`) toward `target`:
+/// the controller's step (and whether a recovery plan gave it), or why there is none.
+fn step_at(
+    sim: &Simulation,
+    k: usize,
+    delta: f64,
+    disturbed: f64,
+    target: f64,
+) -> Result<(Control, bool), GaitError> {
+    if disturbed > super::tol::INPUT_CEILING {
+        return Err(GaitError::physical(
+            Reason::TakeoffBeforeHeelStrike,
+            format!(
+                "the disturbance Δw = {delta} at step {k} throws the walker off the ground (mid-stance speed {disturbed:e} ≥ 1)"
+            ),
+            None,
+        ));
+    }
+    if !(disturbed > 0.0) {
+        return Err(GaitError::physical(
+            if disturbed == 0.0 {
+                Reason::AtRest
+            } else {
+                Reason::FallsBack
+            },
+            format!(
+                "the disturbance Δw = {delta} at step {k} leaves a mid-stance speed of {disturbed}"
+            ),
+            None,
+        ));
+    }
+    let one_step = control(
+        &sim.nominal,
+        disturbed,
+        target,
+        sim.strategy,
+        sim.objective,
+        &sim.limits,
+    );
+    match (one_step, sim.recovery) {
+        (Ok(c), _) => Ok((c, false)),
+        (Err(e), Recovery::None) => Err(e),
+        (Err(e), Recovery::Plan { max_steps }) => {
+            let p = plan(
+                &sim.nominal,
+                disturbed,
+                target,
+                max_steps,
+                sim.objective,
+                &sim.limits,
+            )?;
+            match p.steps.into_iter().next() {
+                Some(first) => Ok((first, true)),
+                None => Err(p.shortfall.unwrap_or(e)),
+            }
+        }
+    }
 }
 
 /// The largest number of hip-path samples [`trajectory`] produces.
@@ -392,7 +385,8 @@ fn stance_angle(w: f64, theta: f64, t: f64) -> f64 {
     if t <= 0.0 {
         return 0.0;
     }
-    let lo = (t * w).clamp(f64::MIN_POSITIVE, theta);
+    // max then min, not clamp: no panic for a θ below the smallest positive double.
+    let lo = (t * w).max(f64::MIN_POSITIVE).min(theta);
     let f = |u: f64| super::half_step_time(w, u.exp()).map_or(f64::INFINITY, |h| h - t);
     let (f_lo, f_hi) = (f(lo.ln()), f(theta.ln()));
     if f_hi <= 0.0 {

@@ -14,11 +14,11 @@ use super::{Attempt, Energy, GaitError, GroundForce, Reason, half_angle, positiv
 /// One quantity of a steady gait, as a caller names it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Quantity {
-    /// θ₀, half the inter-leg angle at heel-strike, in (0, π/2).
+    /// θ₀, half the inter-leg angle at heel-strike, in [1e-12, π/2).
     HalfAngle(f64),
-    /// 2θ₀, in (0, π).
+    /// 2θ₀, in [2e-12, π).
     InterlegAngle(f64),
-    /// D₀ = 2 sin θ₀, in (0, 2).
+    /// D₀ = 2 sin θ₀, in [2e-12, 2).
     StepLength(f64),
     /// w₀, the mid-stance speed.
     MidstanceSpeed(f64),
@@ -588,11 +588,9 @@ fn from_speed_and_time(v: f64, t: f64) -> Result<SteadyGait, GaitError> {
 mod tests {
     use super::*;
 
+    /// The paper's human gait (1.3 m/s, ℓ = 1 m, g = 10 m/s²).
     fn human() -> SteadyGait {
-        GaitSpec::human(1.3, &Units::new(1.0, 10.0, 1.0).unwrap())
-            .unwrap()
-            .solve()
-            .unwrap()
+        crate::gait::figures::paper_nominal().unwrap()
     }
 
     #[test]

@@ -120,9 +120,9 @@ impl Step {
 ///
 /// # Formula
 /// `T½(w, θ) = ∫₀^θ dx / √(w² + 4 sin²(x/2)) = 2 sin φ · R_F(w² cos² φ, w² + 4 sin² φ, w²)`
-/// with φ = θ/2 (MODEL.md), Carlson's R_F from [`carlson_rf`].
+/// with φ = θ/2 (MODEL.md), Carlson's R_F from [`carlson_rf`](super::numeric::carlson_rf).
 ///
-/// Defined for w > 0 and θ = 0 or θ in [`f64::MIN_POSITIVE`], π]; `None` elsewhere (NaN,
+/// Defined for w > 0 and θ = 0 or θ in [[`f64::MIN_POSITIVE`], π]; `None` elsewhere (NaN,
 /// infinite, negative, subnormal θ). Accurate down to the smallest positive w.
 ///
 /// # Examples
@@ -283,7 +283,7 @@ pub(crate) fn margin(w: f64, theta: f64) -> f64 {
 /// `T = T½(wᵢ, θ) + T½(wᵢ₊₁, θ)`, `V = D/T`.
 ///
 /// # Errors
-/// [`GaitError::InvalidInput`] for wᵢ outside (0, 1e6], θ outside (0, π/2) or a NaN P; then,
+/// [`GaitError::InvalidInput`] for wᵢ outside (0, 1e6], θ outside [1e-12, π/2) or a NaN P; then,
 /// in the order the walker meets them: [`Reason::TakeoffBeforeHeelStrike`],
 /// [`Reason::NegativePushOff`], [`Reason::FallsBack`] (v⁺ < 2 sin(θ/2): it stops short of
 /// mid-stance, or rolls back at once when v⁺ ≤ 0), [`Reason::TakeoffAfterHeelStrike`],
