@@ -2216,7 +2216,7 @@ components:
           - 'null'
           items:
             $ref: '#/components/schemas/MarginName'
-          description: The margins that were too small.
+          description: The margins that were too small (empty when the fall is not about a margin).
         ground_force:
           oneOf:
           - $ref: '#/components/schemas/GroundForceOut'

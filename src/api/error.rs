@@ -51,6 +51,22 @@ pub enum ReasonCode {
     NoSolution,
 }
 
+impl ReasonCode {
+    /// The name as in JSON (CSV cells use it too).
+    #[must_use]
+    pub fn code(self) -> &'static str {
+        match self {
+            ReasonCode::NegativePushOff => "negative_push_off",
+            ReasonCode::FallsBack => "falls_back",
+            ReasonCode::TakeoffBeforeHeelStrike => "takeoff_before_heel_strike",
+            ReasonCode::TakeoffAfterHeelStrike => "takeoff_after_heel_strike",
+            ReasonCode::AtRest => "at_rest",
+            ReasonCode::OutsideLimits => "outside_limits",
+            ReasonCode::NoSolution => "no_solution",
+        }
+    }
+}
+
 impl From<Reason> for ReasonCode {
     fn from(r: Reason) -> Self {
         match r {
@@ -357,8 +373,9 @@ impl IntoResponse for ApiError {
 }
 
 /// Counts a solver failure in `compass_gait_solver_failures_total{reason}` (invalid input is
-/// not a solver failure and is not counted). Every answer that reports a physical failure
-/// calls this: the error responses, and each failed entry of a batch.
+/// not a solver failure and is not counted). The error responses and each failed entry of a
+/// batch call this; a table's failed rows, a plan's shortfall and a simulation's fall are
+/// answers, not failures of the request, and are not counted.
 pub fn count_failure(error: &GaitError) {
     if let Some(reason) = error.reason() {
         metrics::counter!("compass_gait_solver_failures_total", "reason" => reason.code())

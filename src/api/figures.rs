@@ -17,13 +17,13 @@ use utoipa::{IntoParams, ToSchema};
 use super::blocking;
 use super::error::{ApiError, ReasonCode};
 use super::model::{self, Errors, GaitIn, GaitOut, StrategyUsed};
-use super::negotiate::{Format, csv_response};
+use super::negotiate::{Format, csv_cell, csv_response};
 use super::query::ApiQuery;
 use crate::gait::figures::{
     self, Basin, CaptureCurve, Controllers, Coverage, DEFAULT_RESOLUTION, FeasibleRegion,
     MAX_CURVE_RESOLUTION, MAX_GRID_RESOLUTION, PAPER_GRAVITY_MPS2, PAPER_LEG_LENGTH_M, SpeedRange,
 };
-use crate::gait::{GaitSpec, SteadyGait, Units};
+use crate::gait::{GaitSpec, Units};
 use crate::plot;
 
 /// The media type of the drawn figures.
@@ -235,11 +235,6 @@ impl TryFrom<BasinQuery> for BasinInput {
             _ => Err(ApiError::Internal),
         }
     }
-}
-
-/// The nominal gait solved, or the reason it does not exist.
-fn solve(spec: &GaitSpec) -> Result<SteadyGait, ApiError> {
-    spec.solve().map_err(|e| ApiError::Solver(e, String::new()))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -559,7 +554,7 @@ impl From<&CaptureCurve> for CaptureFigureOut {
             edge: CaptureEdgeOut {
                 measured_speed: c.edge_speed,
                 half_angle: c.edge_half_angle,
-                step_length: 2.0 * c.edge_half_angle.sin(),
+                step_length: c.edge_step_length,
             },
         }
     }
@@ -567,11 +562,6 @@ impl From<&CaptureCurve> for CaptureFigureOut {
 
 // ---------------------------------------------------------------------------------------------
 // CSV
-
-/// An optional number as a CSV cell (empty when absent).
-fn cell(x: Option<f64>) -> String {
-    x.map(|v| v.to_string()).unwrap_or_default()
-}
 
 fn feasible_region_csv(f: &FeasibleRegion) -> String {
     let mut out = String::from("midstance_speed,half_angle\n");
@@ -588,8 +578,8 @@ fn controllers_csv(c: &Controllers) -> String {
             out,
             "{},{},{},{}",
             s.measured_speed,
-            cell(s.push_off),
-            cell(s.half_angle),
+            csv_cell(s.push_off),
+            csv_cell(s.half_angle),
             s.switching.map(|x| x.code()).unwrap_or_default()
         );
     }
@@ -623,8 +613,8 @@ fn capture_csv(c: &CaptureCurve) -> String {
             out,
             "{},{},{}",
             s.measured_speed,
-            cell(s.capture.map(|k| k.half_angle)),
-            cell(s.capture.map(|k| k.step_length))
+            csv_cell(s.capture.map(|k| k.half_angle)),
+            csv_cell(s.capture.map(|k| k.step_length))
         );
     }
     out
@@ -690,7 +680,7 @@ pub async fn get_feasible_region(
 ) -> Result<Response, ApiError> {
     let input = CurveInput::try_from(q)?;
     blocking(move || {
-        let nominal = solve(&input.nominal)?;
+        let nominal = input.nominal.solve()?;
         let f = figures::feasible_region(&nominal, input.speeds, input.resolution)?;
         Ok(answer(format, &FeasibleRegionOut::from(&f), || {
             feasible_region_csv(&f)
@@ -716,7 +706,7 @@ pub async fn get_feasible_region_svg(
 ) -> Result<Response, ApiError> {
     let input = CurveInput::try_from(q)?;
     blocking(move || {
-        let nominal = solve(&input.nominal)?;
+        let nominal = input.nominal.solve()?;
         let f = figures::feasible_region(&nominal, input.speeds, input.resolution)?;
         plot::feasible_region(&f)
             .map(svg_response)
@@ -749,7 +739,7 @@ pub async fn get_controllers(
 ) -> Result<Response, ApiError> {
     let input = CurveInput::try_from(q)?;
     blocking(move || {
-        let nominal = solve(&input.nominal)?;
+        let nominal = input.nominal.solve()?;
         let c = figures::controllers(&nominal, input.speeds, input.resolution)?;
         Ok(answer(format, &ControllersOut::from(&c), || {
             controllers_csv(&c)
@@ -774,7 +764,7 @@ pub async fn get_controllers(
 pub async fn get_controllers_svg(ApiQuery(q): ApiQuery<CurveQuery>) -> Result<Response, ApiError> {
     let input = CurveInput::try_from(q)?;
     blocking(move || {
-        let nominal = solve(&input.nominal)?;
+        let nominal = input.nominal.solve()?;
         let c = figures::controllers(&nominal, input.speeds, input.resolution)?;
         plot::controllers(&c).map(svg_response).map_err(plot_error)
     })
@@ -804,7 +794,7 @@ pub async fn get_basin(
 ) -> Result<Response, ApiError> {
     let input = BasinInput::try_from(q)?;
     blocking(move || {
-        let nominal = solve(&input.nominal)?;
+        let nominal = input.nominal.solve()?;
         let b = figures::basin(&nominal, input.from, input.to, input.resolution, input.grid)?;
         Ok(answer(format, &BasinOut::from(&b), || basin_csv(&b)))
     })
@@ -826,7 +816,7 @@ pub async fn get_basin(
 pub async fn get_basin_svg(ApiQuery(q): ApiQuery<BasinQuery>) -> Result<Response, ApiError> {
     let input = BasinInput::try_from(q)?;
     blocking(move || {
-        let nominal = solve(&input.nominal)?;
+        let nominal = input.nominal.solve()?;
         let b = figures::basin(&nominal, input.from, input.to, input.resolution, false)?;
         plot::basin(&b).map(svg_response).map_err(plot_error)
     })
@@ -856,7 +846,7 @@ pub async fn get_capture(
 ) -> Result<Response, ApiError> {
     let input = CurveInput::try_from(q)?;
     blocking(move || {
-        let nominal = solve(&input.nominal)?;
+        let nominal = input.nominal.solve()?;
         let c = figures::capture_curve(&nominal, input.speeds, input.resolution)?;
         Ok(answer(format, &CaptureFigureOut::from(&c), || {
             capture_csv(&c)
@@ -880,7 +870,7 @@ pub async fn get_capture(
 pub async fn get_capture_svg(ApiQuery(q): ApiQuery<CurveQuery>) -> Result<Response, ApiError> {
     let input = CurveInput::try_from(q)?;
     blocking(move || {
-        let nominal = solve(&input.nominal)?;
+        let nominal = input.nominal.solve()?;
         let c = figures::capture_curve(&nominal, input.speeds, input.resolution)?;
         plot::capture(&c).map(svg_response).map_err(plot_error)
     })

@@ -142,8 +142,12 @@ struct SpeedInput {
     units: Option<Units>,
 }
 
+/// A speed's check: [`model::speed`] for one to start from, [`model::target_speed`] for one to
+/// reach (it must be resolvable by the step map).
+type SpeedCheck = fn(f64, &str, &mut Errors) -> Option<f64>;
+
 fn speed_input(
-    speeds: &[(&str, f64)],
+    speeds: &[(&str, f64, SpeedCheck)],
     limits: Option<&LimitsIn>,
     units: Option<&UnitsIn>,
 ) -> Result<SpeedInput, ApiError> {
@@ -152,15 +156,7 @@ fn speed_input(
     let limits = model::limits(limits, &mut errors);
     let speeds: Vec<f64> = speeds
         .iter()
-        .filter_map(|&(name, x)| {
-            // A speed to reach must be resolvable by the step map; a speed to start from need not.
-            let check = if name == "to_speed" {
-                model::target_speed
-            } else {
-                model::speed
-            };
-            check(x, &format!("/{name}"), &mut errors)
-        })
+        .filter_map(|&(name, x, check)| check(x, &format!("/{name}"), &mut errors))
         .collect();
     errors.finish(|| SpeedInput {
         speeds,
@@ -194,7 +190,10 @@ pub async fn post_reachability(
     ApiJson(req): ApiJson<ReachabilityRequest>,
 ) -> Result<Json<ReachabilityOut>, ApiError> {
     let input = speed_input(
-        &[("from_speed", req.from_speed), ("to_speed", req.to_speed)],
+        &[
+            ("from_speed", req.from_speed, model::speed),
+            ("to_speed", req.to_speed, model::target_speed),
+        ],
         req.limits.as_ref(),
         req.units.as_ref(),
     )?;
@@ -275,7 +274,7 @@ pub async fn post_capture(
     ApiJson(req): ApiJson<CaptureRequest>,
 ) -> Result<Json<CaptureOut>, ApiError> {
     let input = speed_input(
-        &[("speed", req.speed)],
+        &[("speed", req.speed, model::speed)],
         req.limits.as_ref(),
         req.units.as_ref(),
     )?;

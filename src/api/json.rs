@@ -170,7 +170,7 @@ fn pointer_of(path: &serde_path_to_error::Path) -> String {
 }
 
 /// Escapes a key for a JSON pointer.
-fn escape(key: &str) -> String {
+pub(super) fn escape(key: &str) -> String {
     key.replace('~', "~0").replace('/', "~1")
 }
 

@@ -383,6 +383,11 @@ pub struct GroundForceSi {
 
 impl GroundForceSi {
     fn new(g: &GroundForce, u: &Units) -> Self {
+        Self::of(&g.into(), u)
+    }
+
+    /// The margins of an answer as forces.
+    pub(super) fn of(g: &GroundForceOut, u: &Units) -> Self {
         GroundForceSi {
             midstance_n: u.force_n(g.midstance),
             before_heel_strike_n: u.force_n(g.before_heel_strike),
@@ -485,6 +490,18 @@ pub enum StrategyUsed {
     StepLength,
     /// Both free, by the objective.
     Optimal,
+}
+
+impl StrategyUsed {
+    /// The name as in JSON (CSV cells use it too).
+    #[must_use]
+    pub fn code(self) -> &'static str {
+        match self {
+            StrategyUsed::PushOff => "push_off",
+            StrategyUsed::StepLength => "step_length",
+            StrategyUsed::Optimal => "optimal",
+        }
+    }
 }
 
 impl From<Strategy> for StrategyUsed {
@@ -719,6 +736,29 @@ impl CaptureOut {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn codes_are_the_json_names() {
+        for s in [
+            StrategyUsed::PushOff,
+            StrategyUsed::StepLength,
+            StrategyUsed::Optimal,
+        ] {
+            assert_eq!(serde_json::to_value(s).unwrap(), s.code());
+        }
+        use super::super::error::ReasonCode as R;
+        for r in [
+            R::NegativePushOff,
+            R::FallsBack,
+            R::TakeoffBeforeHeelStrike,
+            R::TakeoffAfterHeelStrike,
+            R::AtRest,
+            R::OutsideLimits,
+            R::NoSolution,
+        ] {
+            assert_eq!(serde_json::to_value(r).unwrap(), r.code());
+        }
+    }
 
     #[test]
     fn the_nominal_memo_gives_each_spec_its_own_gait_through_evictions() {

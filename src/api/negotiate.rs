@@ -101,6 +101,11 @@ impl<S: Send + Sync> FromRequestParts<S> for Format {
     }
 }
 
+/// An optional number as a CSV cell (empty when absent).
+pub(crate) fn csv_cell(x: Option<f64>) -> String {
+    x.map(|v| v.to_string()).unwrap_or_default()
+}
+
 /// A CSV body as a response.
 #[must_use]
 pub fn csv_response(body: String) -> Response {

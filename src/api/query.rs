@@ -40,7 +40,7 @@ pub fn parse<T: DeserializeOwned>(query: &str) -> Result<T, ApiError> {
             .path()
             .iter()
             .filter_map(|s| match s {
-                Segment::Map { key } => Some(format!("/{key}")),
+                Segment::Map { key } => Some(format!("/{}", super::json::escape(key))),
                 _ => None,
             })
             .collect();
@@ -49,7 +49,7 @@ pub fn parse<T: DeserializeOwned>(query: &str) -> Result<T, ApiError> {
             if let Some(rest) = message.strip_prefix(prefix)
                 && let Some(end) = rest.find('`')
             {
-                pointer = format!("/{}", &rest[..end]);
+                pointer = format!("/{}", super::json::escape(&rest[..end]));
             }
         }
         let detail = if message.starts_with("unknown field") {

@@ -11,7 +11,7 @@ use super::control::{ObjectiveIn, StrategyIn};
 use super::error::{ApiError, MarginName, ReasonCode};
 use super::json::ApiJson;
 use super::model::{self, Errors, GaitIn, GroundForceOut, LimitsIn, StepOut, UnitsIn};
-use super::negotiate::{Format, JsonOnly, csv_response};
+use super::negotiate::{Format, JsonOnly, csv_cell, csv_response};
 use crate::gait::control::Control;
 use crate::gait::plan::{MAX_PLAN_STEPS, plan};
 use crate::gait::simulate::{Recovery, Simulation, Totals, simulate, trajectory};
@@ -203,7 +203,10 @@ pub async fn post_plan(
         .and_then(|w| model::target_speed(w, "/target_speed", &mut errors));
     let max_steps = req.max_steps.unwrap_or(10) as usize;
     if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
-        errors.push("/max_steps", "must be an integer in [1, 1000]");
+        errors.push(
+            "/max_steps",
+            format!("must be an integer in [1, {MAX_PLAN_STEPS}]"),
+        );
     }
     errors.finish(|| ())?;
     let (Some(c), Some(start)) = (c, start) else {
@@ -277,7 +280,7 @@ pub struct TableRequest {
 }
 
 /// One row of a control table: the controls at one measured speed, or why there are none.
-#[derive(Debug, Clone, PartialEq, Serialize, ToSchema)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, ToSchema)]
 pub struct TableRow {
     /// wᵢ.
     pub measured_speed: f64,
@@ -394,72 +397,50 @@ impl TableRow {
                     collision_loss: Some(s.energy.collision_loss),
                     min_ground_force: Some(s.ground_force.min()),
                     strategy_used: Some(c.strategy_used.into()),
-                    reason: None,
-                    si: None,
+                    ..TableRow::default()
                 }
             }
             Err(e) => TableRow {
                 measured_speed: w,
-                ok: false,
-                half_angle: None,
-                interleg_angle: None,
-                push_off: None,
-                next_speed: None,
-                step_length: None,
-                step_time: None,
-                first_half_time: None,
-                push_off_work: None,
-                collision_loss: None,
-                min_ground_force: None,
-                strategy_used: None,
                 reason: Some(e.reason().map_or(ReasonCode::NoSolution, Into::into)),
-                si: None,
+                ..TableRow::default()
             },
         }
     }
 
     fn csv_line(&self, out: &mut String) {
         use std::fmt::Write;
-        let cell = |v: Option<f64>| v.map(|x| x.to_string()).unwrap_or_default();
-        let code = |v: Option<String>| v.unwrap_or_default();
-        let enum_code = |v: serde_json::Value| v.as_str().map(str::to_owned);
         let _ = write!(
             out,
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             self.measured_speed,
             self.ok,
-            cell(self.half_angle),
-            cell(self.interleg_angle),
-            cell(self.push_off),
-            cell(self.next_speed),
-            cell(self.step_length),
-            cell(self.step_time),
-            cell(self.first_half_time),
-            cell(self.push_off_work),
-            cell(self.collision_loss),
-            cell(self.min_ground_force),
-            code(
-                self.strategy_used
-                    .and_then(|s| enum_code(serde_json::to_value(s).unwrap_or_default()))
-            ),
-            code(
-                self.reason
-                    .and_then(|r| enum_code(serde_json::to_value(r).unwrap_or_default()))
-            ),
+            csv_cell(self.half_angle),
+            csv_cell(self.interleg_angle),
+            csv_cell(self.push_off),
+            csv_cell(self.next_speed),
+            csv_cell(self.step_length),
+            csv_cell(self.step_time),
+            csv_cell(self.first_half_time),
+            csv_cell(self.push_off_work),
+            csv_cell(self.collision_loss),
+            csv_cell(self.min_ground_force),
+            self.strategy_used.map_or("", model::StrategyUsed::code),
+            self.reason.map_or("", ReasonCode::code),
         );
         if let Some(si) = &self.si {
             let _ = write!(
                 out,
                 ",{},{},{},{},{},{},{},{},{}",
                 si.measured_speed_mps,
-                cell(si.push_off_ns),
-                cell(si.next_speed_mps),
-                cell(si.step_length_m),
-                cell(si.step_time_s),
-                cell(si.first_half_time_s),
-                cell(si.push_off_work_j),
-                cell(si.collision_loss_j),
-                cell(si.min_ground_force_n),
+                csv_cell(si.push_off_ns),
+                csv_cell(si.next_speed_mps),
+                csv_cell(si.step_length_m),
+                csv_cell(si.step_time_s),
+                csv_cell(si.first_half_time_s),
+                csv_cell(si.push_off_work_j),
+                csv_cell(si.collision_loss_j),
+                csv_cell(si.min_ground_force_n),
             );
         }
         out.push('\n');
@@ -526,35 +507,35 @@ pub async fn post_table(
     let target = target.unwrap_or(nominal.midstance_speed);
     let (strategy, objective, limits, units) =
         (req.strategy.into(), req.objective.into(), c.limits, c.units);
-    let rows = super::blocking(move || {
+    // The rows and their encoding (10000 rows of CSV take milliseconds) off the async runtime.
+    super::blocking(move || {
         let results = control_table(&nominal, &grid, target, strategy, objective, &limits);
-        Ok(grid
+        let rows = grid
             .iter()
             .zip(&results)
-            .map(|(&w, r)| TableRow::new(w, r, units.as_ref()))
-            .collect::<Vec<_>>())
-    })
-    .await?;
-    Ok(match format {
-        Format::Json => Json(TableOut {
-            target_speed: target,
-            rows,
-            si: units.map(|u| TableSi {
-                target_speed_mps: u.speed_mps(target),
-            }),
-        })
-        .into_response(),
-        Format::Csv => {
-            let mut out = String::with_capacity(64 + rows.len() * 300);
-            out.push_str(TABLE_COLUMNS);
-            if units.is_some() {
-                out.push_str(TABLE_SI_COLUMNS);
+            .map(|(&w, r)| TableRow::new(w, r, units.as_ref()));
+        Ok(match format {
+            Format::Json => Json(TableOut {
+                target_speed: target,
+                rows: rows.collect(),
+                si: units.map(|u| TableSi {
+                    target_speed_mps: u.speed_mps(target),
+                }),
+            })
+            .into_response(),
+            Format::Csv => {
+                let mut out = String::with_capacity(64 + grid.len() * 300);
+                out.push_str(TABLE_COLUMNS);
+                if units.is_some() {
+                    out.push_str(TABLE_SI_COLUMNS);
+                }
+                out.push('\n');
+                rows.for_each(|r| r.csv_line(&mut out));
+                csv_response(out)
             }
-            out.push('\n');
-            rows.iter().for_each(|r| r.csv_line(&mut out));
-            csv_response(out)
-        }
+        })
     })
+    .await
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -669,7 +650,7 @@ pub struct FallOut {
     /// The margins of the step tried, when one was.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ground_force: Option<GroundForceOut>,
-    /// The margins that were too small.
+    /// The margins that were too small (empty when the fall is not about a margin).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub failed_margins: Option<Vec<MarginName>>,
     /// SI values, when `units` were given.
@@ -914,13 +895,10 @@ pub async fn post_simulate(
                     si: units.map(|u| FallSi {
                         delta_speed_mps: u.speed_mps(f.delta_speed),
                         measured_speed_mps: u.speed_mps(f.measured_speed),
-                        ground_force_n: problem.ground_force.as_ref().map(|g| {
-                            model::GroundForceSi {
-                                midstance_n: u.force_n(g.midstance),
-                                before_heel_strike_n: u.force_n(g.before_heel_strike),
-                                after_heel_strike_n: u.force_n(g.after_heel_strike),
-                            }
-                        }),
+                        ground_force_n: problem
+                            .ground_force
+                            .as_ref()
+                            .map(|g| model::GroundForceSi::of(g, u)),
                     }),
                 }
             }),

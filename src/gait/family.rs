@@ -66,7 +66,7 @@ pub(crate) fn push_off_with(wi: f64, wt: f64, angle: Angle) -> f64 {
 /// and the push-off range needed over it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HalfAngleInterval {
-    /// The smallest θ (0 means the interval reaches down to arbitrarily small steps).
+    /// The smallest θ (at least [`tol::MIN_HALF_ANGLE`], the shortest step the model allows).
     pub min_half_angle: f64,
     /// The largest θ.
     pub max_half_angle: f64,

@@ -794,6 +794,8 @@ pub struct CaptureCurve {
     pub edge_speed: f64,
     /// θ of the capture step at the edge, on the take-off bound.
     pub edge_half_angle: f64,
+    /// D = 2 sin θ of that last capture step.
+    pub edge_step_length: f64,
 }
 
 /// Fig 6 over `speeds` with `resolution` samples.
@@ -815,12 +817,14 @@ pub fn capture_curve(
         })
         .collect();
     let edge_speed = capture_edge_speed();
+    let edge_half_angle = feasible_half_angle_bound(edge_speed).min(MAX_FEASIBLE_HALF_ANGLE);
     Ok(CaptureCurve {
         nominal: *nominal,
         speeds,
         samples,
         edge_speed,
-        edge_half_angle: feasible_half_angle_bound(edge_speed).min(MAX_FEASIBLE_HALF_ANGLE),
+        edge_half_angle,
+        edge_step_length: 2.0 * edge_half_angle.sin(),
     })
 }
 
