@@ -97,16 +97,6 @@ impl Family {
         family
     }
 
-    /// The family without its minimum searched for: for callers that only evaluate P and the
-    /// force bound (the closed-form reachability test of the basin grid).
-    pub(crate) fn new_without_minimum(wi: f64, wt: f64) -> Self {
-        Family {
-            wi,
-            wt,
-            minimum: None,
-        }
-    }
-
     /// P(θ); at θ = 0 its limit.
     pub(crate) fn p(&self, theta: f64) -> f64 {
         push_off_at(self.wi, self.wt, theta)
@@ -205,14 +195,7 @@ impl Family {
     /// The largest θ at which both margins (Eqns 3 and 7) are at least `required`, in closed
     /// form: `3 cos θ − 2 − max(wᵢ, wᵢ₊₁)² = required`. `None` when no θ > 0 satisfies it.
     pub(crate) fn force_bound(&self, required: f64) -> Option<f64> {
-        let w = self.wi.max(self.wt);
-        // 1 − 6 sin²(θ/2) − w² = F  ⇔  sin(θ/2) = √((1 − w² − F)/6).
-        let s_sq = (1.0 - w * w - (required + tol::MARGIN_SLACK)) / 6.0;
-        if !(s_sq > 0.0) {
-            return None;
-        }
-        let theta = 2.0 * s_sq.sqrt().min(1.0).asin();
-        (theta >= tol::MIN_HALF_ANGLE).then_some(theta.min(MAX_FEASIBLE_HALF_ANGLE))
+        force_bound(self.wi.max(self.wt), required)
     }
 
     /// The half-angle range [lo, hi] that the limits and the force margins allow, before the
@@ -299,6 +282,18 @@ impl Family {
             None => Vec::new(),
         }
     }
+}
+
+/// The largest θ at which a step whose faster mid-stance speed is `w` keeps both margins at
+/// least `required` (see [`Family::force_bound`]).
+pub(crate) fn force_bound(w: f64, required: f64) -> Option<f64> {
+    // 1 − 6 sin²(θ/2) − w² = F  ⇔  sin(θ/2) = √((1 − w² − F)/6).
+    let s_sq = (1.0 - w * w - (required + tol::MARGIN_SLACK)) / 6.0;
+    if !(s_sq > 0.0) {
+        return None;
+    }
+    let theta = 2.0 * s_sq.sqrt().min(1.0).asin();
+    (theta >= tol::MIN_HALF_ANGLE).then_some(theta.min(MAX_FEASIBLE_HALF_ANGLE))
 }
 
 /// A push-off on a band edge (0 or `top`) up to rounding is put on the edge.

@@ -9,7 +9,7 @@
 
 use rayon::prelude::*;
 
-use super::family::Family;
+use super::family::{self, Family};
 use super::numeric::brent;
 use super::{
     Capture, GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Strategy, capture,
@@ -594,11 +594,11 @@ pub fn reachable(from_speed: f64, to_speed: f64) -> bool {
     if !(wi > 0.0 && wt > 0.0 && wi < 1.0 && wt < 1.0) {
         return false;
     }
-    let family = Family::new_without_minimum(wi, wt);
-    match family.force_bound(tol::FORCE_FLOOR) {
+    // Only P and the force bound: no search for the family's minimum.
+    match family::force_bound(wi.max(wt), tol::FORCE_FLOOR) {
         None => false,
         Some(_) if wt >= wi => true,
-        Some(bound) => family.p(bound) >= 0.0,
+        Some(bound) => super::required_push_off(wi, wt, bound) >= 0.0,
     }
 }
 
