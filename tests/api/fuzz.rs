@@ -8,6 +8,7 @@
 //! endpoint).
 
 use std::sync::OnceLock;
+use std::time::Duration;
 
 use axum::Router;
 use axum::body::Body;
@@ -75,22 +76,17 @@ fn harness() -> &'static (tokio::runtime::Runtime, Router) {
 }
 
 /// Sends `body` to `path` and checks the answer against every promise.
-fn post_and_check(path: &str, content_type: &str, body: Vec<u8>) -> Result<(), TestCaseError> {
+/// Sends `request` through the router (no socket) and returns the status, the content type
+/// and the body; a request unanswered within `limit` fails the test.
+fn call(request: Request<Body>, limit: Duration) -> (StatusCode, String, axum::body::Bytes) {
     let (runtime, app) = harness();
-    let request = Request::post(path)
-        .header(header::CONTENT_TYPE, content_type)
-        .body(Body::from(body.clone()))
-        .expect("request");
-    let (status, response_type, bytes) = runtime.block_on(async {
-        let response = tokio::time::timeout(
-            std::time::Duration::from_secs(10),
-            app.clone().oneshot(request),
-        )
-        .await
-        .expect("no answer within 10 s")
-        .expect("infallible");
+    runtime.block_on(async {
+        let response = tokio::time::timeout(limit, app.clone().oneshot(request))
+            .await
+            .unwrap_or_else(|_| panic!("no answer within {limit:?}"))
+            .expect("infallible");
         let status = response.status();
-        let response_type = response
+        let content_type = response
             .headers()
             .get(header::CONTENT_TYPE)
             .and_then(|v| v.to_str().ok())
@@ -99,8 +95,24 @@ fn post_and_check(path: &str, content_type: &str, body: Vec<u8>) -> Result<(), T
         let bytes = axum::body::to_bytes(response.into_body(), usize::MAX)
             .await
             .expect("body");
-        (status, response_type, bytes)
-    });
+        (status, content_type, bytes)
+    })
+}
+
+/// A JSON `POST path`.
+fn json_post(path: &str, body: &Value) -> Request<Body> {
+    Request::post(path)
+        .header(header::CONTENT_TYPE, "application/json")
+        .body(Body::from(serde_json::to_vec(body).expect("serialize")))
+        .expect("request")
+}
+
+fn post_and_check(path: &str, content_type: &str, body: Vec<u8>) -> Result<(), TestCaseError> {
+    let request = Request::post(path)
+        .header(header::CONTENT_TYPE, content_type)
+        .body(Body::from(body.clone()))
+        .expect("request");
+    let (status, response_type, bytes) = call(request, Duration::from_secs(10));
     let shown = || {
         format!(
             "{path} {} -> {status} {}",
@@ -618,28 +630,8 @@ proptest! {
 
 /// `GET path`: never a 5xx; a problem+json when not 200; SVG that is SVG and has no NaN.
 fn get_and_check(path: &str) -> Result<(), TestCaseError> {
-    let (runtime, app) = harness();
     let request = Request::get(path).body(Body::empty()).expect("request");
-    let (status, content_type, bytes) = runtime.block_on(async {
-        let response = tokio::time::timeout(
-            std::time::Duration::from_secs(30),
-            app.clone().oneshot(request),
-        )
-        .await
-        .expect("no answer within 30 s")
-        .expect("infallible");
-        let status = response.status();
-        let content_type = response
-            .headers()
-            .get(header::CONTENT_TYPE)
-            .and_then(|v| v.to_str().ok())
-            .unwrap_or("")
-            .to_owned();
-        let bytes = axum::body::to_bytes(response.into_body(), usize::MAX)
-            .await
-            .expect("body");
-        (status, content_type, bytes)
-    });
+    let (status, content_type, bytes) = call(request, Duration::from_secs(30));
     let text = String::from_utf8_lossy(&bytes);
     let shown = || {
         format!(
@@ -689,24 +681,13 @@ fn the_fuzzer_itself_flags_a_nan_written_as_null() {
 fn near_valid_requests_often_get_past_validation_to_the_solver() {
     use proptest::strategy::ValueTree;
     use proptest::test_runner::TestRunner;
-    let (runtime, app) = harness();
     let mut runner = TestRunner::deterministic();
     for path in ENDPOINTS.into_iter().chain(WALK_ENDPOINTS) {
         let strategy = near_valid(path);
         let (mut solved, mut physical) = (0, 0);
         for _ in 0..300 {
             let body = strategy.new_tree(&mut runner).expect("tree").current();
-            let request = Request::post(path)
-                .header(header::CONTENT_TYPE, "application/json")
-                .body(Body::from(serde_json::to_vec(&body).expect("serialize")))
-                .expect("request");
-            let response = runtime
-                .block_on(app.clone().oneshot(request))
-                .expect("infallible");
-            let status = response.status();
-            let bytes = runtime
-                .block_on(axum::body::to_bytes(response.into_body(), usize::MAX))
-                .expect("body");
+            let (status, _, bytes) = call(json_post(path, &body), Duration::from_secs(10));
             let answer: Value = serde_json::from_slice(&bytes).unwrap_or(Value::Null);
             if status == StatusCode::OK {
                 solved += 1;
@@ -789,23 +770,13 @@ fn numbers_are_read_as_the_nearest_double_so_bounds_hold_exactly() {
 /// the simulation.
 #[test]
 fn a_push_or_target_change_at_a_step_the_walk_never_takes_is_422_with_its_pointer() {
-    let (runtime, app) = harness();
     let body = json!({
         "nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37, "step_count": 10,
         "disturbances": [{"step": 2, "delta_speed": 0.1}, {"step": 10, "delta_speed": 0.1}],
         "target_changes": [{"step": 2147483648u64, "target_speed": 0.5}],
     });
-    let request = Request::post("/simulate")
-        .header(header::CONTENT_TYPE, "application/json")
-        .body(Body::from(serde_json::to_vec(&body).expect("serialize")))
-        .expect("request");
-    let response = runtime
-        .block_on(app.clone().oneshot(request))
-        .expect("infallible");
-    assert_eq!(response.status(), StatusCode::UNPROCESSABLE_ENTITY);
-    let bytes = runtime
-        .block_on(axum::body::to_bytes(response.into_body(), usize::MAX))
-        .expect("body");
+    let (status, _, bytes) = call(json_post("/simulate", &body), Duration::from_secs(10));
+    assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY);
     let problem: Value = serde_json::from_slice(&bytes).expect("json");
     let pointers: Vec<&str> = problem["errors"]
         .as_array()
