@@ -1716,15 +1716,6 @@ fn half_step_time_of_a_subnormal_angle_is_none() {
     );
 }
 
-/// Found on the solver of commit 35acf61 (carlson_rf(0, 1e290, f64::MAX) = 0); fixed in
-/// d1e362e by scaling: R_F(0, y, z) = ln(16 z/y)/(2√z) = 1.6708780764710119e-153 (mpmath).
-#[test]
-fn carlson_rf_of_huge_arguments_has_its_value() {
-    let v = carlson_rf(0.0, 1e290, f64::MAX).unwrap();
-    let want = 1.670_878_076_471_012e-153;
-    assert!(((v - want) / want).abs() < 1e-14, "{v:e}");
-}
-
 /// Found on the solver of commit 35acf61 (max_half_angle = 1e-8 gave intervals of steps that
 /// need P > 1e6, which take_step refuses); fixed in d1e362e: the band is capped at 1e6.
 #[test]
@@ -1828,34 +1819,8 @@ fn a_lossless_collision_loses_nothing() {
 
 // Still open.
 
-#[test]
-fn half_step_time_of_a_subnormal_speed_is_accurate() {
-    // Reference values by mpmath (elliprf at 50 digits) at the exact doubles; they agree with
-    // ln(8 tan(θ/4)/w) to every digit shown.
-    for (w, theta, want) in [
-        (5e-324, 0.3, 743.931_123_762_451_8),
-        (1e-320, 0.3, 736.318_292_732_044_5),
-        (1e-315, 0.3, 724.805_356_135_713_3),
-        (
-            f64::MIN_POSITIVE,
-            5.410073927233598e-14,
-            678.541_637_168_595_5,
-        ),
-    ] {
-        let t = half_step_time(w, theta);
-        assert!(
-            t.is_some_and(|t| ((t - want) / want).abs() < 1e-13),
-            "T½({w:e}, {theta}) = {t:?}, want {want}"
-        );
-    }
-    let s = take_step(5e-324, 0.3, 0.3, &Limits::NONE).unwrap();
-    let want = 743.931_123_762_451_8;
-    assert!(
-        ((s.first_half_time - want) / want).abs() < 1e-13,
-        "first half of the step from 5e-324: {}",
-        s.first_half_time
-    );
-}
+// T½ of a subnormal speed, the capture step of a very slow walker and R_F at huge arguments
+// are checked against mpmath in reference.rs (tests/reference/extremes.csv).
 
 #[test]
 fn half_step_time_of_a_huge_speed_has_a_value() {
@@ -1882,26 +1847,6 @@ fn carlson_rf_of_arguments_spread_beyond_the_double_range_has_a_value() {
         assert!(
             v.is_some_and(|v| ((v - want) / want).abs() < 1e-13),
             "R_F({x:e}, {y:e}, {z:e}) = {v:?}, want {want:e}"
-        );
-    }
-}
-
-#[test]
-fn capture_of_a_slow_walker_is_accurate() {
-    // The solver's condition √(w² + 4 sin²(θ/2)) cos 2θ − 2 sin(θ/2) is a difference of two
-    // terms ≈ θ that agree to O(θ³); w cos 2θ − 2 sin(θ/2) sin 2θ (the same condition,
-    // squared) has no cancellation. Roots by mpmath findroot at 50 digits.
-    for (w, want) in [
-        (1e-12, 7.071_067_811_863_192e-7),
-        (1e-16, 7.071_067_811_865_475e-9),
-        (1e-20, 7.071_067_811_865_475e-11),
-        (1e-22, 7.071_067_811_865_475e-12),
-    ] {
-        let c = capture(w, &Limits::NONE);
-        assert!(
-            c.as_ref()
-                .is_ok_and(|c| ((c.half_angle - want) / want).abs() < 1e-12),
-            "capture({w:e}): {c:?}, want θ = {want:e}"
         );
     }
 }

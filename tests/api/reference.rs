@@ -7,6 +7,7 @@
 use std::collections::BTreeMap;
 
 use approx::assert_relative_eq;
+use compass_gait::gait::numeric::carlson_rf;
 use compass_gait::gait::{
     GaitError, GaitSpec, Limits, Objective, Quantity, Reason, SteadyGait, Strategy, Units, capture,
     control, half_step_time, required_push_off, take_step,
@@ -18,6 +19,7 @@ const STEADY: &str = include_str!("../reference/steady.csv");
 const CAPTURE: &str = include_str!("../reference/capture.csv");
 const PUSH_OFF_CONTROL: &str = include_str!("../reference/push_off_control.csv");
 const STEP_LENGTH_ROOTS: &str = include_str!("../reference/step_length_roots.csv");
+const EXTREMES: &str = include_str!("../reference/extremes.csv");
 
 /// One CSV row, by column name.
 struct Row<'a> {
@@ -164,36 +166,73 @@ fn half_step_time_matches_quadrature_to_1e_13_relative() {
     }
 }
 
-/// T½ of a walker nearly at rest (w down to 1e-300, θ from the shortest step 1e-12), below the
-/// table's range: mpmath's `elliprf` at 50 digits at these exact doubles (its own R_F, not the
-/// solver's duplication code); each agrees with the asymptote ln(8 tan(θ/4)/w) to the digits
-/// shown, as it must for w ≪ θ.
+/// The ends of the double range (`extremes.csv`, by the same quadrature, split at w, 10w, ...
+/// so that it resolves a walker nearly at rest): T½ for w from 1e-20 down to the smallest
+/// subnormal, with θ from the shortest step 1e-12, and the first half of a step from there.
 #[test]
-fn half_step_time_of_a_walker_nearly_at_rest_matches_mpmath_to_1e_13_relative() {
-    let mut worst = Worst::new("half_step_time");
-    for (w, theta, want) in [
-        (1e-20, 1e-12, 19.11382792451231),
-        (1e-20, 0.3, 45.542753700951465),
-        (1e-20, 0.8, 46.535164683980604),
-        (1e-100, 1e-12, 203.32063536403598),
-        (1e-100, 0.3, 229.74956114047512),
-        (1e-100, 0.8, 230.74197212350427),
-        (1e-200, 1e-12, 433.57914466344056),
-        (1e-200, 0.3, 460.0080704398797),
-        (1e-200, 0.8, 461.0004814229088),
-        (1e-300, 0.3, 690.2665797392842),
-        (1e-300, 0.8, 691.2589907223133),
-    ] {
+fn half_step_time_of_a_walker_nearly_at_rest_matches_quadrature_to_1e_13_relative() {
+    let mut worst = Worst::new("extremes");
+    let table = rows(EXTREMES);
+    let cases: Vec<_> = table
+        .iter()
+        .filter(|r| r.text("kind") == "half_step_time")
+        .collect();
+    assert_eq!(cases.len(), 15);
+    for r in cases {
+        let (w, theta, want) = (r.num("a"), r.num("b"), r.num("value"));
         let got = half_step_time(w, theta).unwrap_or_else(|| panic!("no T½ for w={w}, θ={theta}"));
+        let at = format!("w={w:e}, θ={theta}");
+        worst.check("half_step_time (slow)", got, want, 1e-13, 0.0, &at);
+        if w == 5e-324 {
+            let s = take_step(w, theta, 0.3, &Limits::NONE).expect("a step from 5e-324");
+            worst.check(
+                "first_half_time (slow)",
+                s.first_half_time,
+                want,
+                1e-13,
+                0.0,
+                &at,
+            );
+        }
+    }
+}
+
+/// The capture step of a very slow walker (`extremes.csv`: mpmath findroot at 50 digits).
+#[test]
+fn capture_of_a_very_slow_walker_matches_mpmath_to_1e_12_relative() {
+    let mut worst = Worst::new("extremes");
+    let table = rows(EXTREMES);
+    let cases: Vec<_> = table
+        .iter()
+        .filter(|r| r.text("kind") == "capture")
+        .collect();
+    assert_eq!(cases.len(), 4);
+    for r in cases {
+        let (w, want) = (r.num("a"), r.num("value"));
+        let c = capture(w, &Limits::NONE).unwrap_or_else(|e| panic!("capture({w:e}): {e}"));
         worst.check(
-            "half_step_time (slow)",
-            got,
+            "capture half_angle (slow)",
+            c.half_angle,
             want,
-            1e-13,
+            1e-12,
             0.0,
-            &format!("w={w:e}, θ={theta}"),
+            &format!("w={w:e}"),
         );
     }
+}
+
+/// R_F at huge arguments (`extremes.csv`: mpmath's `elliprf`); found on the solver of commit
+/// 35acf61, which gave 0 for carlson_rf(0, 1e290, f64::MAX).
+#[test]
+fn carlson_rf_of_huge_arguments_matches_mpmath() {
+    let table = rows(EXTREMES);
+    let r = table
+        .iter()
+        .find(|r| r.text("kind") == "carlson_rf")
+        .expect("a carlson_rf row");
+    let want = r.num("value");
+    let got = carlson_rf(r.num("a"), r.num("b"), r.num("c")).expect("a value");
+    assert!(((got - want) / want).abs() < 1e-14, "{got:e} vs {want:e}");
 }
 
 #[test]

@@ -496,6 +496,30 @@ def table_step_length():
     write("step_length_roots.csv", header, rows)
 
 
+def table_extremes():
+    """The ends of the double range: T½ of a walker nearly at rest (w down to the smallest
+    subnormal), the capture step of a very slow walker, and R_F at huge arguments."""
+    rows = []
+    at_rest = [(w, th) for w in (1e-20, 1e-100, 1e-200) for th in (1e-12, 0.3, 0.8)]
+    at_rest += [(1e-300, 0.3), (1e-300, 0.8)]
+    subnormal = [(5e-324, 0.3), (1e-320, 0.3), (1e-315, 0.3), (sys.float_info.min, 5.410073927233598e-14)]
+    for w, th in at_rest + subnormal:
+        rows.append(["half_step_time", repr(w), repr(th), "", f64(half_step_time(w, th))])
+    for w in (1e-12, 1e-16, 1e-20, 1e-22):
+        wm = mpf(w)
+        # The capture condition squared (no cancellation): w cos 2θ = 2 sin(θ/2) sin 2θ,
+        # bracketed around θ ≈ √(w/2); checked on the unsquared step map.
+        g = lambda th: wm * mpmath.cos(2 * th) - 2 * mpmath.sin(th / 2) * mpmath.sin(2 * th)
+        guess = mpmath.sqrt(wm / 2)
+        th = mpmath.findroot(g, (guess / 2, guess * 2), solver="anderson")
+        unsquared = step_map(wm, th, 0)["v_plus"] - 2 * mpmath.sin(th / 2)
+        assert abs(unsquared) < mpf(10) ** (-40) * th, (w, unsquared)
+        rows.append(["capture", repr(w), "", "", f64(th)])
+    x, y, z = mpf(0), mpf(1e290), mpf(sys.float_info.max)
+    rows.append(["carlson_rf", repr(0.0), repr(1e290), repr(sys.float_info.max), f64(mpmath.elliprf(x, y, z))])
+    write("extremes.csv", ["kind", "a", "b", "c", "value"], rows)
+
+
 def main():
     print(f"mpmath {mpmath.__version__}, {mp.dps} significant digits")
     table_half_step_time()
@@ -504,6 +528,7 @@ def main():
     table_capture()
     table_push_off()
     table_step_length()
+    table_extremes()
 
 
 if __name__ == "__main__":
