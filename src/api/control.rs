@@ -134,9 +134,12 @@ struct ControlInput {
 impl ControlInput {
     fn new(req: ControlRequest, max_batch: usize) -> Result<Self, ApiError> {
         let mut errors = Errors::default();
-        let (units, given) = model::units(req.units.as_ref(), &mut errors);
-        let limits = model::limits(req.limits.as_ref(), &mut errors);
-        let nominal = model::gait_spec(&req.nominal, &units, "/nominal", &mut errors);
+        let common = model::common(
+            &req.nominal,
+            req.limits.as_ref(),
+            req.units.as_ref(),
+            &mut errors,
+        );
         let target = req
             .target_speed
             .and_then(|w| model::target_speed(w, "/target_speed", &mut errors));
@@ -171,14 +174,15 @@ impl ControlInput {
             }
         };
         errors.finish(|| ())?;
+        let common = common.ok_or(ApiError::Internal)?;
         Ok(ControlInput {
-            nominal: nominal.ok_or(ApiError::Internal)?,
+            nominal: common.nominal,
             measured: measured.ok_or(ApiError::Internal)?,
             target,
             strategy: req.strategy.into(),
             objective: req.objective.into(),
-            limits,
-            units: given.then_some(units),
+            limits: common.limits,
+            units: common.units,
         })
     }
 }
@@ -210,8 +214,7 @@ pub async fn post_control(
     ApiJson(req): ApiJson<ControlRequest>,
 ) -> Result<Json<ControlOut>, ApiError> {
     let input = ControlInput::new(req, state.config.max_batch)?;
-    let nominal = model::nominal_gait(&input.nominal)
-        .map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))?;
+    let nominal = model::solve_nominal(&input.nominal)?;
     let target = input.target.unwrap_or(nominal.midstance_speed);
     let solve = |w: f64| {
         gait::control(

@@ -733,6 +733,36 @@ impl CaptureOut {
     }
 }
 
+/// The nominal gait, limits and units that every controller endpoint takes.
+pub(super) struct Common {
+    pub(super) nominal: GaitSpec,
+    pub(super) limits: Limits,
+    pub(super) units: Option<Units>,
+}
+
+/// Validates a request's nominal gait, limits and units; `None` (with the errors recorded)
+/// when the nominal gait is invalid.
+pub(super) fn common(
+    nominal: &GaitIn,
+    limits: Option<&LimitsIn>,
+    units: Option<&UnitsIn>,
+    errors: &mut Errors,
+) -> Option<Common> {
+    let (u, given) = self::units(units, errors);
+    let limits = self::limits(limits, errors);
+    let nominal = gait_spec(nominal, &u, "/nominal", errors)?;
+    Some(Common {
+        nominal,
+        limits,
+        units: given.then_some(u),
+    })
+}
+
+/// The nominal gait solved (remembered per worker), its failure located at `/nominal`.
+pub(super) fn solve_nominal(spec: &GaitSpec) -> Result<SteadyGait, ApiError> {
+    nominal_gait(spec).map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -16,7 +16,7 @@ use crate::gait::control::Control;
 use crate::gait::plan::{MAX_PLAN_STEPS, plan};
 use crate::gait::simulate::{Recovery, Simulation, Totals, simulate, trajectory};
 use crate::gait::table::{control_table, speed_grid};
-use crate::gait::{GaitError, GaitSpec, Limits, SteadyGait, Units};
+use crate::gait::{GaitError, Units};
 
 /// Sums over a sequence of steps.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, ToSchema)]
@@ -85,33 +85,6 @@ pub struct PlanSi {
     pub target_speed_mps: f64,
     /// The hip speed at mid-stance after the last step, m/s.
     pub final_speed_mps: f64,
-}
-
-/// The nominal gait, target, limits and units shared by plans, tables and simulations.
-struct Common {
-    nominal: GaitSpec,
-    limits: Limits,
-    units: Option<Units>,
-}
-
-fn common(
-    nominal: &GaitIn,
-    limits: Option<&LimitsIn>,
-    units: Option<&UnitsIn>,
-    errors: &mut Errors,
-) -> Option<Common> {
-    let (u, given) = model::units(units, errors);
-    let limits = model::limits(limits, errors);
-    let nominal = model::gait_spec(nominal, &u, "/nominal", errors)?;
-    Some(Common {
-        nominal,
-        limits,
-        units: given.then_some(u),
-    })
-}
-
-fn solve_nominal(spec: &GaitSpec) -> Result<SteadyGait, ApiError> {
-    model::nominal_gait(spec).map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -191,7 +164,7 @@ pub async fn post_plan(
     ApiJson(req): ApiJson<PlanRequest>,
 ) -> Result<Json<PlanOut>, ApiError> {
     let mut errors = Errors::default();
-    let c = common(
+    let c = model::common(
         &req.nominal,
         req.limits.as_ref(),
         req.units.as_ref(),
@@ -212,7 +185,7 @@ pub async fn post_plan(
     let (Some(c), Some(start)) = (c, start) else {
         return Err(ApiError::Internal);
     };
-    let nominal = solve_nominal(&c.nominal)?;
+    let nominal = model::solve_nominal(&c.nominal)?;
     let target = target.unwrap_or(nominal.midstance_speed);
     // Up to 1000 steps of bisection on reachability: milliseconds, off the async runtime.
     let (objective, limits, units) = (req.objective.into(), c.limits, c.units);
@@ -477,7 +450,7 @@ pub async fn post_table(
     ApiJson(req): ApiJson<TableRequest>,
 ) -> Result<Response, ApiError> {
     let mut errors = Errors::default();
-    let c = common(
+    let c = model::common(
         &req.nominal,
         req.limits.as_ref(),
         req.units.as_ref(),
@@ -503,7 +476,7 @@ pub async fn post_table(
     let (Some(c), Some(grid)) = (c, grid) else {
         return Err(ApiError::Internal);
     };
-    let nominal = solve_nominal(&c.nominal)?;
+    let nominal = model::solve_nominal(&c.nominal)?;
     let target = target.unwrap_or(nominal.midstance_speed);
     let (strategy, objective, limits, units) =
         (req.strategy.into(), req.objective.into(), c.limits, c.units);
@@ -748,7 +721,7 @@ pub async fn post_simulate(
 ) -> Result<Json<SimulateOut>, ApiError> {
     let config = &state.config;
     let mut errors = Errors::default();
-    let c = common(
+    let c = model::common(
         &req.nominal,
         req.limits.as_ref(),
         req.units.as_ref(),
@@ -828,7 +801,7 @@ pub async fn post_simulate(
     let (Some(c), Some(start)) = (c, start) else {
         return Err(ApiError::Internal);
     };
-    let nominal = solve_nominal(&c.nominal)?;
+    let nominal = model::solve_nominal(&c.nominal)?;
     let sim = Simulation {
         nominal,
         initial_speed: start,
