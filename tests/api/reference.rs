@@ -87,7 +87,6 @@ impl Worst {
             (got - want).abs() <= abs || err <= rel,
             "{what}: got {got:e}, want {want:e} (relative error {err:e} > {rel:e}) for {row}"
         );
-        assert_relative_eq!(got, want, epsilon = abs, max_relative = rel);
     }
 }
 
