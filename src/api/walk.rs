@@ -174,7 +174,9 @@ pub async fn post_plan(
     let target = req
         .target_speed
         .and_then(|w| model::target_speed(w, "/target_speed", &mut errors));
-    let max_steps = req.max_steps.unwrap_or(10) as usize;
+    let max_steps = req
+        .max_steps
+        .map_or(crate::gait::plan::DEFAULT_MAX_STEPS, |n| n as usize);
     if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
         errors.push(
             "/max_steps",
@@ -748,52 +750,32 @@ pub async fn post_simulate(
             );
         }
     }
-    // A step the simulation never takes is a mistake, not something to ignore.
-    let steps = [
-        (
-            "disturbances",
-            disturbances.iter().map(|d| d.step).collect::<Vec<_>>(),
+    let entries = |list: &[(u32, f64)]| {
+        list.iter()
+            .map(|&(k, v)| (k as usize, v))
+            .collect::<Vec<_>>()
+    };
+    let schedule = crate::gait::simulate::Schedule::new(
+        step_count,
+        &entries(
+            &disturbances
+                .iter()
+                .map(|d| (d.step, d.delta_speed))
+                .collect::<Vec<_>>(),
         ),
-        (
-            "target_changes",
-            target_changes.iter().map(|t| t.step).collect(),
+        &entries(
+            &target_changes
+                .iter()
+                .map(|t| (t.step, t.target_speed))
+                .collect::<Vec<_>>(),
         ),
-    ];
-    for (list, steps) in steps {
-        let mut seen = std::collections::HashMap::with_capacity(steps.len());
-        for (i, step) in steps.into_iter().enumerate() {
-            if step as usize >= step_count {
-                errors.push(
-                    format!("/{list}/{i}/step"),
-                    format!("must be a step of the simulation: below step_count ({step_count})"),
-                );
-            }
-            // Two entries for one step are a mistake to report, not to sum or to pick from.
-            if let Some(first) = seen.get(&step) {
-                errors.push(
-                    format!("/{list}/{i}/step"),
-                    format!("step {step} is already given in /{list}/{first}: one entry a step"),
-                );
-            } else {
-                seen.insert(step, i);
-            }
+    )
+    .map_err(|list| {
+        for e in list {
+            errors.push(format!("/{}/{}/{}", e.list, e.index, e.field), e.detail);
         }
-    }
-    for (i, d) in disturbances.iter().enumerate() {
-        if !(d.delta_speed.is_finite() && d.delta_speed.abs() <= crate::gait::tol::INPUT_CEILING) {
-            errors.push(
-                format!("/disturbances/{i}/delta_speed"),
-                "must be a number in [-1e6, 1e6]",
-            );
-        }
-    }
-    for (i, t) in target_changes.iter().enumerate() {
-        model::target_speed(
-            t.target_speed,
-            &format!("/target_changes/{i}/target_speed"),
-            &mut errors,
-        );
-    }
+    })
+    .ok();
     if let Some(t) = req.trajectory {
         errors.at("/trajectory/dt", crate::gait::positive("dt", t.dt));
     }
@@ -805,21 +787,15 @@ pub async fn post_simulate(
     let sim = Simulation {
         nominal,
         initial_speed: start,
-        step_count,
         strategy: req.strategy.into(),
         objective: req.objective.into(),
         limits: c.limits,
-        disturbances: disturbances
-            .iter()
-            .map(|d| (d.step as usize, d.delta_speed))
-            .collect(),
-        target_changes: target_changes
-            .iter()
-            .map(|t| (t.step as usize, t.target_speed))
-            .collect(),
+        schedule: schedule.ok_or(ApiError::Internal)?,
         recovery: match req.recovery {
             RecoveryIn::None => Recovery::None,
-            RecoveryIn::Plan => Recovery::Plan { max_steps: 10 },
+            RecoveryIn::Plan => Recovery::Plan {
+                max_steps: crate::gait::plan::DEFAULT_MAX_STEPS,
+            },
         },
     };
     let (units, dt, max_samples) = (

@@ -11,19 +11,29 @@ use super::{
 };
 
 /// Which controller chooses the step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Strategy {
     /// θ = θ₀; P from the closed form (§5.3.1).
     PushOff,
     /// P = P₀; θ the root of the step map nearest θ₀ (§5.3.2).
     StepLength,
-    /// Push-off control below the target, step-length control at or above it (§5.3.3).
+    /// Push-off control below the target, step-length control at or above it (§5.3.3): the
+    /// paper's controller, and the default.
+    #[default]
     Switching,
     /// Both inputs free, chosen by an [`Objective`] within the limits.
     Optimal,
 }
 
 impl Strategy {
+    /// Every strategy.
+    pub const ALL: [Strategy; 4] = [
+        Strategy::PushOff,
+        Strategy::StepLength,
+        Strategy::Switching,
+        Strategy::Optimal,
+    ];
+
     /// The API name.
     #[must_use]
     pub const fn code(self) -> &'static str {
@@ -50,6 +60,9 @@ pub enum Objective {
 }
 
 impl Objective {
+    /// Every objective.
+    pub const ALL: [Objective; 2] = [Objective::LeastWork, Objective::NearestNominal];
+
     /// The API name.
     #[must_use]
     pub const fn code(self) -> &'static str {

@@ -625,6 +625,14 @@ pub enum BasinEdge {
 }
 
 impl BasinEdge {
+    /// Every edge, counter-clockwise from the bottom.
+    pub const ALL: [BasinEdge; 4] = [
+        BasinEdge::Bottom,
+        BasinEdge::Right,
+        BasinEdge::Top,
+        BasinEdge::Left,
+    ];
+
     /// The `snake_case` name.
     #[must_use]
     pub const fn code(self) -> &'static str {

@@ -170,6 +170,13 @@ pub enum Margin {
 }
 
 impl Margin {
+    /// Every margin, in the order of a `ground_force` object.
+    pub const ALL: [Margin; 3] = [
+        Margin::Midstance,
+        Margin::BeforeHeelStrike,
+        Margin::AfterHeelStrike,
+    ];
+
     /// The `snake_case` name, as in a `ground_force` object.
     #[must_use]
     pub const fn code(self) -> &'static str {

@@ -16,6 +16,9 @@ use super::{GaitError, Limits, Reason, SteadyGait, positive, tol};
 /// The largest `max_steps` a plan may ask for.
 pub const MAX_PLAN_STEPS: usize = 1000;
 
+/// The `max_steps` of a plan that does not say (and of a simulation's recovery plans).
+pub const DEFAULT_MAX_STEPS: usize = 10;
+
 /// Bisection steps when searching the farthest reachable speed (each halves the interval;
 /// 64 take any interval in (0, 1) below 1e-19).
 const EXTREME_BISECTIONS: usize = 64;

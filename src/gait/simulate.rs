@@ -5,7 +5,9 @@ use super::control::{Control, Objective, Strategy, control};
 use super::numeric::brent_with;
 use super::plan::plan;
 use super::step::Angle;
-use super::{GaitError, Limits, Reason, SteadyGait, positive};
+use std::collections::BTreeMap;
+
+use super::{GaitError, Limits, Reason, SteadyGait, positive, tol};
 
 /// How the simulated walker recovers when its controller has no one-step answer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -15,9 +17,165 @@ pub enum Recovery {
     None,
     /// It re-plans every step (the fewest-step plan of [`plan`]) and takes the plan's first step.
     Plan {
-        /// The longest plan considered.
+        /// The longest plan considered ([`super::plan::DEFAULT_MAX_STEPS`] unless said).
         max_steps: usize,
     },
+}
+
+impl Recovery {
+    /// Every kind of recovery, as the API names them (a plan of the default length).
+    pub const ALL: [Recovery; 2] = [
+        Recovery::None,
+        Recovery::Plan {
+            max_steps: super::plan::DEFAULT_MAX_STEPS,
+        },
+    ];
+
+    /// The API name.
+    #[must_use]
+    pub const fn code(self) -> &'static str {
+        match self {
+            Recovery::None => "none",
+            Recovery::Plan { .. } => "plan",
+        }
+    }
+}
+
+/// A mistake in one entry of a list of per-step events (a push, a target change).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct EntryError {
+    /// The list, as the API names it: `disturbances` or `target_changes`.
+    pub list: &'static str,
+    /// The entry's index in its list.
+    pub index: usize,
+    /// The entry's field at fault: `step`, `delta_speed` or `target_speed`.
+    pub field: &'static str,
+    /// What is wrong.
+    pub detail: String,
+}
+
+/// What happens at the mid-stances of a walk of `step_count` steps: at most one push and
+/// one target change a step, each at a step the walk takes. [`Schedule::new`] refuses
+/// anything else, so a walk cannot be given two pushes at one step, or a push it never meets.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Schedule {
+    step_count: usize,
+    pushes: BTreeMap<usize, f64>,
+    targets: BTreeMap<usize, f64>,
+}
+
+impl Schedule {
+    /// The walk of `step_count` steps with pushes `(k, Δw)` (at mid-stance of step k the speed
+    /// jumps by Δw, |Δw| ≤ 1e6) and target changes `(k, w*)` (from step k on the target is w*,
+    /// in [1e-6, 1e6]).
+    ///
+    /// # Errors
+    /// Every entry at fault, in list order: a step at or past `step_count`, a step already
+    /// given earlier in the same list, a push that is not a number in [-1e6, 1e6], a target
+    /// outside [1e-6, 1e6].
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::simulate::Schedule;
+    /// let s = Schedule::new(10, &[(2, 0.1)], &[(5, 0.5)]).unwrap();
+    /// assert_eq!((s.push_at(2), s.push_at(3), s.target_change_at(5)), (0.1, 0.0, Some(0.5)));
+    /// let errors = Schedule::new(10, &[(2, 0.1), (2, 0.2), (10, 0.1)], &[]).unwrap_err();
+    /// assert_eq!(errors.iter().map(|e| e.index).collect::<Vec<_>>(), [1, 2]);
+    /// ```
+    pub fn new(
+        step_count: usize,
+        disturbances: &[(usize, f64)],
+        target_changes: &[(usize, f64)],
+    ) -> Result<Self, Vec<EntryError>> {
+        let mut errors = Vec::new();
+        let push = |d: f64| {
+            if d.is_finite() && d.abs() <= tol::INPUT_CEILING {
+                Ok(())
+            } else {
+                Err("must be a number in [-1e6, 1e6]")
+            }
+        };
+        let target = |w: f64| match super::target("target_speed", w) {
+            Err(GaitError::InvalidInput { detail, .. }) => Err(detail),
+            _ => Ok(()),
+        };
+        type Check<'a> = &'a dyn Fn(f64) -> Result<(), &'static str>;
+        let lists: [(&str, &str, &[(usize, f64)], Check); 2] = [
+            ("disturbances", "delta_speed", disturbances, &push),
+            ("target_changes", "target_speed", target_changes, &target),
+        ];
+        let mut maps = [BTreeMap::new(), BTreeMap::new()];
+        for ((list, field, entries, check), map) in lists.into_iter().zip(&mut maps) {
+            let mut first_at: BTreeMap<usize, usize> = BTreeMap::new();
+            for (index, &(step, value)) in entries.iter().enumerate() {
+                let mut fault = |field, detail| {
+                    errors.push(EntryError {
+                        list,
+                        index,
+                        field,
+                        detail,
+                    });
+                };
+                if step >= step_count {
+                    fault(
+                        "step",
+                        format!(
+                            "must be a step of the simulation: below step_count ({step_count})"
+                        ),
+                    );
+                } else if let Some(first) = first_at.get(&step) {
+                    fault(
+                        "step",
+                        format!(
+                            "step {step} is already given in /{list}/{first}: one entry a step"
+                        ),
+                    );
+                } else {
+                    first_at.insert(step, index);
+                }
+                if let Err(detail) = check(value) {
+                    fault(field, detail.to_owned());
+                }
+                map.entry(step).or_insert(value);
+            }
+        }
+        if !errors.is_empty() {
+            return Err(errors);
+        }
+        let [pushes, targets] = maps;
+        Ok(Schedule {
+            step_count,
+            pushes,
+            targets,
+        })
+    }
+
+    /// A walk of `step_count` steps with nothing happening.
+    #[must_use]
+    pub fn steps(step_count: usize) -> Self {
+        Schedule {
+            step_count,
+            ..Schedule::default()
+        }
+    }
+
+    /// How many steps the walk takes.
+    #[must_use]
+    pub fn step_count(&self) -> usize {
+        self.step_count
+    }
+
+    /// The push at mid-stance of step `k` (0 when none).
+    #[must_use]
+    pub fn push_at(&self, k: usize) -> f64 {
+        self.pushes.get(&k).copied().unwrap_or(0.0)
+    }
+
+    /// The new target from step `k` on, when one is given at `k`.
+    #[must_use]
+    pub fn target_change_at(&self, k: usize) -> Option<f64> {
+        self.targets.get(&k).copied()
+    }
 }
 
 /// What to simulate.
@@ -27,18 +185,14 @@ pub struct Simulation {
     pub nominal: SteadyGait,
     /// The mid-stance speed of step 0 (before any disturbance at step 0).
     pub initial_speed: f64,
-    /// How many steps to walk.
-    pub step_count: usize,
     /// The controller.
     pub strategy: Strategy,
     /// Its objective, for [`Strategy::Optimal`] and for plans.
     pub objective: Objective,
     /// Limits on every step.
     pub limits: Limits,
-    /// `(k, Δw)`: at mid-stance of step k the speed jumps by Δw (a push).
-    pub disturbances: Vec<(usize, f64)>,
-    /// `(k, w*)`: from step k on, the target is w*.
-    pub target_changes: Vec<(usize, f64)>,
+    /// How many steps, and the pushes and target changes on the way.
+    pub schedule: Schedule,
     /// What to do when the controller has no answer.
     pub recovery: Recovery,
 }
@@ -148,19 +302,19 @@ impl Totals {
 /// Walks `sim.step_count` steps.
 ///
 /// # Errors
-/// [`GaitError::InvalidInput`] for an initial speed outside (0, 1e6], a disturbance that is
-/// not finite, or a target change outside [1e-6, 1e6]. Falling is not an error: see [`Walk::fell`].
+/// [`GaitError::InvalidInput`] for an initial speed outside (0, 1e6] (the [`Schedule`] is
+/// valid by construction). Falling is not an error: see [`Walk::fell`].
 ///
 /// # Examples
 /// ```
 /// use compass_gait::gait::{GaitSpec, Limits, Objective, Quantity, Strategy};
-/// use compass_gait::gait::simulate::{Recovery, Simulation, simulate};
+/// use compass_gait::gait::simulate::{Recovery, Schedule, Simulation, simulate};
 /// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
 /// let w0 = nominal.midstance_speed;
 /// let sim = Simulation {
-///     nominal, initial_speed: w0, step_count: 5, strategy: Strategy::Switching,
+///     nominal, initial_speed: w0, strategy: Strategy::Switching,
 ///     objective: Objective::default(), limits: Limits::NONE,
-///     disturbances: vec![(2, 0.1)], target_changes: vec![], recovery: Recovery::None,
+///     schedule: Schedule::new(5, &[(2, 0.1)], &[]).unwrap(), recovery: Recovery::None,
 /// };
 /// let walk = simulate(&sim).unwrap();
 /// assert!(walk.fell.is_none());
@@ -169,26 +323,12 @@ impl Totals {
 /// ```
 pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
     let mut w = positive("initial_speed", sim.initial_speed)?;
-    if sim.disturbances.iter().any(|(_, d)| !d.is_finite()) {
-        return Err(GaitError::InvalidInput {
-            quantity: "delta_speed",
-            detail: "must be a finite number",
-        });
-    }
-    for &(_, t) in &sim.target_changes {
-        super::target("target_speed", t)?;
-    }
     let mut target = sim.nominal.midstance_speed;
-    let mut steps = Vec::with_capacity(sim.step_count);
-    for k in 0..sim.step_count {
-        let delta: f64 = sim
-            .disturbances
-            .iter()
-            .filter(|(s, _)| *s == k)
-            .map(|(_, d)| d)
-            .sum::<f64>()
-            + 0.0; // an empty sum is −0.0; no push is 0
-        if let Some(&(_, t)) = sim.target_changes.iter().rev().find(|(s, _)| *s == k) {
+    let step_count = sim.schedule.step_count();
+    let mut steps = Vec::with_capacity(step_count);
+    for k in 0..step_count {
+        let delta = sim.schedule.push_at(k);
+        if let Some(t) = sim.schedule.target_change_at(k) {
             target = t;
         }
         let disturbed = w + delta;
@@ -311,12 +451,12 @@ pub struct Trajectory {
 /// # Examples
 /// ```
 /// use compass_gait::gait::{GaitSpec, Limits, Objective, Quantity, Strategy};
-/// use compass_gait::gait::simulate::{Recovery, Simulation, simulate, trajectory};
+/// use compass_gait::gait::simulate::{Recovery, Schedule, Simulation, simulate, trajectory};
 /// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
 /// let sim = Simulation {
-///     initial_speed: nominal.midstance_speed, nominal, step_count: 2, strategy: Strategy::Switching,
+///     initial_speed: nominal.midstance_speed, nominal, strategy: Strategy::Switching,
 ///     objective: Objective::default(), limits: Limits::NONE,
-///     disturbances: vec![], target_changes: vec![], recovery: Recovery::None,
+///     schedule: Schedule::steps(2), recovery: Recovery::None,
 /// };
 /// let walk = simulate(&sim).unwrap();
 /// let path = trajectory(&walk.steps, 0.05, 10_000).unwrap();

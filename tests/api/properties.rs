@@ -14,7 +14,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use compass_gait::gait::numeric::{carlson_rf, carlson_rf_from_roots, carlson_rf_pair_from_roots};
 use compass_gait::gait::plan::{MAX_PLAN_STEPS, plan};
-use compass_gait::gait::simulate::{Recovery, SimStep, Simulation, simulate, trajectory};
+use compass_gait::gait::simulate::{Recovery, Schedule, SimStep, Simulation, simulate, trajectory};
 use compass_gait::gait::{
     Control, GaitError, GaitSpec, GroundForce, Limits, MAX_FEASIBLE_HALF_ANGLE, Objective,
     Quantity, Reason, SteadyGait, Step, Strategy as Controller, Units, capture, control,
@@ -1049,20 +1049,24 @@ fn recovery() -> impl Strategy<Value = Recovery> {
     ]
 }
 
+/// A simulation whose schedule is valid (an invalid one cannot be built: see
+/// `schedules_refuse_exactly_the_entries_at_fault`).
 fn simulation() -> impl Strategy<Value = Simulation> {
     (
         feasible_nominal(),
         prop_oneof![6 => 0.05..0.95f64, 1 => speed()],
         0..10usize,
         (controller(), objective(), limits()),
-        proptest::collection::vec((0..10usize, disturbance()), 0..3),
-        proptest::collection::vec(
-            (0..10usize, prop_oneof![6 => 0.05..0.95f64, 1 => target()]),
+        proptest::collection::btree_map(0..10usize, disturbance(), 0..3),
+        proptest::collection::btree_map(
+            0..10usize,
+            prop_oneof![6 => 0.05..0.95f64, 1 => target()],
             0..3,
         ),
         recovery(),
     )
-        .prop_map(
+        .prop_filter_map(
+            "a valid schedule",
             |(
                 nominal,
                 initial_speed,
@@ -1072,40 +1076,82 @@ fn simulation() -> impl Strategy<Value = Simulation> {
                 target_changes,
                 recovery,
             )| {
-                Simulation {
+                let within = |m: std::collections::BTreeMap<usize, f64>| -> Vec<(usize, f64)> {
+                    m.into_iter().filter(|&(k, _)| k < step_count).collect()
+                };
+                let schedule =
+                    Schedule::new(step_count, &within(disturbances), &within(target_changes))
+                        .ok()?;
+                Some(Simulation {
                     nominal,
                     initial_speed,
-                    step_count,
                     strategy,
                     objective,
                     limits,
-                    disturbances,
-                    target_changes,
+                    schedule,
                     recovery,
-                }
+                })
             },
         )
 }
 
-/// The target of step `k`: the nominal w₀ until the first change, then the last change at or
-/// before k (of several at one step, the last listed).
-fn target_at(sim: &Simulation, k: usize) -> f64 {
-    let mut target = sim.nominal.midstance_speed;
-    for j in 0..=k {
-        if let Some(&(_, t)) = sim.target_changes.iter().rev().find(|(s, _)| *s == j) {
-            target = t;
+proptest! {
+    #![proptest_config(config(500))]
+
+    /// A schedule holds at most one push and one target change a step, each at a step of the
+    /// walk: every other entry is refused, each by its list, index and field.
+    #[test]
+    fn schedules_refuse_exactly_the_entries_at_fault(
+        step_count in 0..8usize,
+        pushes in proptest::collection::vec((0..10usize, disturbance()), 0..6),
+        targets in proptest::collection::vec((0..10usize, prop_oneof![3 => 0.05..0.95f64, 1 => target()]), 0..6),
+    ) {
+        let mut want = Vec::new();
+        for (list, entries, value_ok) in [
+            ("disturbances", &pushes, &(|d: f64| d.is_finite() && d.abs() <= 1e6) as &dyn Fn(f64) -> bool),
+            ("target_changes", &targets, &|w: f64| valid_target(w)),
+        ] {
+            let mut seen = std::collections::BTreeSet::new();
+            for (i, &(k, v)) in entries.iter().enumerate() {
+                if k >= step_count || !seen.insert(k) {
+                    want.push((list, i, "step"));
+                }
+                if !value_ok(v) {
+                    want.push((list, i, if list == "disturbances" { "delta_speed" } else { "target_speed" }));
+                }
+            }
+        }
+        match Schedule::new(step_count, &pushes, &targets) {
+            Ok(s) => {
+                prop_assert!(want.is_empty(), "accepted, but {:?} are at fault", want);
+                prop_assert_eq!(s.step_count(), step_count);
+                for k in 0..step_count {
+                    let push = pushes.iter().find(|e| e.0 == k).map_or(0.0, |e| e.1);
+                    prop_assert_eq!(s.push_at(k), push);
+                    prop_assert_eq!(s.target_change_at(k), targets.iter().find(|e| e.0 == k).map(|e| e.1));
+                }
+            }
+            Err(errors) => {
+                let got: Vec<_> = errors.iter().map(|e| (e.list, e.index, e.field)).collect();
+                prop_assert_eq!(got, want);
+                prop_assert!(errors.iter().all(|e| !e.detail.is_empty()));
+            }
         }
     }
-    target
 }
 
-/// The disturbance at step `k`, summed as the simulation sums it.
+/// The target of step `k`: the nominal w₀ until the first change, then the last change at or
+/// before k.
+fn target_at(sim: &Simulation, k: usize) -> f64 {
+    (0..=k)
+        .rev()
+        .find_map(|j| sim.schedule.target_change_at(j))
+        .unwrap_or(sim.nominal.midstance_speed)
+}
+
+/// The disturbance at step `k`.
 fn delta_at(sim: &Simulation, k: usize) -> f64 {
-    sim.disturbances
-        .iter()
-        .filter(|(s, _)| *s == k)
-        .map(|(_, d)| d)
-        .sum()
+    sim.schedule.push_at(k)
 }
 
 proptest! {
@@ -1150,14 +1196,12 @@ proptest! {
     #[test]
     fn simulations_chain_their_steps_and_balance_their_energy_books(sim in simulation()) {
         let result = simulate(&sim);
-        let valid = valid_speed(sim.initial_speed)
-            && sim.disturbances.iter().all(|(_, d)| d.is_finite())
-            && sim.target_changes.iter().all(|&(_, t)| valid_target(t));
+        let valid = valid_speed(sim.initial_speed);
         prop_assert_eq!(is_invalid_input(&result), !valid, "{:?}", result);
         let Ok(walk) = result else { return Ok(()) };
-        prop_assert!(walk.steps.len() <= sim.step_count);
+        prop_assert!(walk.steps.len() <= sim.schedule.step_count());
         match &walk.fell {
-            None => prop_assert_eq!(walk.steps.len(), sim.step_count),
+            None => prop_assert_eq!(walk.steps.len(), sim.schedule.step_count()),
             Some(f) => {
                 prop_assert_eq!(f.step, walk.steps.len());
                 check_error(&f.error)?;
@@ -1857,12 +1901,11 @@ fn a_push_past_the_input_ceiling_is_a_fall_for_a_physical_reason() {
     let sim = Simulation {
         nominal,
         initial_speed: nominal.midstance_speed,
-        step_count: 3,
         strategy: Controller::Switching,
         objective: Objective::default(),
         limits: Limits::NONE,
-        disturbances: vec![(1, 2e6)],
-        target_changes: vec![],
+        // The largest push a schedule takes: with any forward speed it passes the ceiling.
+        schedule: Schedule::new(3, &[(1, 1e6)], &[]).unwrap(),
         recovery: Recovery::None,
     };
     let walk = simulate(&sim).unwrap();
@@ -1905,12 +1948,10 @@ fn the_hip_path_of_a_walker_starting_nearly_at_rest_is_continuous() {
         let sim = Simulation {
             nominal,
             initial_speed: w,
-            step_count: 1,
             strategy: Controller::PushOff,
             objective: Objective::default(),
             limits: Limits::NONE,
-            disturbances: vec![],
-            target_changes: vec![],
+            schedule: Schedule::steps(1),
             recovery: Recovery::None,
         };
         let walk = simulate(&sim).unwrap();
