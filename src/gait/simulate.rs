@@ -99,55 +99,29 @@ impl Schedule {
             Err(GaitError::InvalidInput { detail, .. }) => Err(detail),
             _ => Ok(()),
         };
-        type Check<'a> = &'a dyn Fn(f64) -> Result<(), &'static str>;
-        let lists: [(&str, &str, &[(usize, f64)], Check); 2] = [
-            ("disturbances", "delta_speed", disturbances, &push),
-            ("target_changes", "target_speed", target_changes, &target),
-        ];
-        let mut maps = [BTreeMap::new(), BTreeMap::new()];
-        for ((list, field, entries, check), map) in lists.into_iter().zip(&mut maps) {
-            let mut first_at: BTreeMap<usize, usize> = BTreeMap::new();
-            for (index, &(step, value)) in entries.iter().enumerate() {
-                let mut fault = |field, detail| {
-                    errors.push(EntryError {
-                        list,
-                        index,
-                        field,
-                        detail,
-                    });
-                };
-                if step >= step_count {
-                    fault(
-                        "step",
-                        format!(
-                            "must be a step of the simulation: below step_count ({step_count})"
-                        ),
-                    );
-                } else if let Some(first) = first_at.get(&step) {
-                    fault(
-                        "step",
-                        format!(
-                            "step {step} is already given in /{list}/{first}: one entry a step"
-                        ),
-                    );
-                } else {
-                    first_at.insert(step, index);
-                }
-                if let Err(detail) = check(value) {
-                    fault(field, detail.to_owned());
-                }
-                map.entry(step).or_insert(value);
-            }
-        }
-        if !errors.is_empty() {
-            return Err(errors);
-        }
-        let [pushes, targets] = maps;
-        Ok(Schedule {
+        let pushes = by_step(
+            ("disturbances", "delta_speed"),
+            disturbances,
             step_count,
-            pushes,
-            targets,
-        })
+            push,
+            &mut errors,
+        );
+        let targets = by_step(
+            ("target_changes", "target_speed"),
+            target_changes,
+            step_count,
+            target,
+            &mut errors,
+        );
+        if errors.is_empty() {
+            Ok(Schedule {
+                step_count,
+                pushes,
+                targets,
+            })
+        } else {
+            Err(errors)
+        }
     }
 
     /// A walk of `step_count` steps with nothing happening.
@@ -176,6 +150,47 @@ impl Schedule {
     pub fn target_change_at(&self, k: usize) -> Option<f64> {
         self.targets.get(&k).copied()
     }
+}
+
+/// The entries of one list by step, each error pushed onto `errors`: a step outside the walk,
+/// one already given, a value `check` refuses.
+fn by_step(
+    (list, field): (&'static str, &'static str),
+    entries: &[(usize, f64)],
+    step_count: usize,
+    check: impl Fn(f64) -> Result<(), &'static str>,
+    errors: &mut Vec<EntryError>,
+) -> BTreeMap<usize, f64> {
+    let mut map = BTreeMap::new();
+    let mut first_at: BTreeMap<usize, usize> = BTreeMap::new();
+    for (index, &(step, value)) in entries.iter().enumerate() {
+        let mut fault = |field, detail| {
+            errors.push(EntryError {
+                list,
+                index,
+                field,
+                detail,
+            });
+        };
+        if step >= step_count {
+            fault(
+                "step",
+                format!("must be a step of the simulation: below step_count ({step_count})"),
+            );
+        } else if let Some(first) = first_at.get(&step) {
+            fault(
+                "step",
+                format!("step {step} is already given in /{list}/{first}: one entry a step"),
+            );
+        } else {
+            first_at.insert(step, index);
+            map.insert(step, value);
+        }
+        if let Err(detail) = check(value) {
+            fault(field, detail.to_owned());
+        }
+    }
+    map
 }
 
 /// What to simulate.
