@@ -1,10 +1,14 @@
 openapi: 3.1.0
 info:
   title: compass-gait
-  description: 'Gait computations of a point-mass compass-gait walker controlled by ankle push-off and foot placement (Bhounsule): steady gaits, one-step control, reachability, capture point. Every number is non-dimensional (length / ℓ, time / √(ℓ/g), speed / √(gℓ), impulse / (M√(gℓ)), energy / (Mgℓ), force / (Mg)) unless its key ends in a unit; angles are in radians. Errors are RFC 9457 problem details.'
+  description: 'Gait computations of a point-mass compass-gait walker controlled by ankle push-off and foot placement (Bhounsule): steady gaits, one-step control, reachability, capture point, multi-step plans, simulations and the paper''s figures. Every number is non-dimensional (length / ℓ, time / √(ℓ/g), speed / √(gℓ), impulse / (M√(gℓ)), energy / (Mgℓ), force / (Mg)) unless its key ends in a unit; angles are in radians. Errors are RFC 9457 problem details.'
   license:
     name: MIT OR Apache-2.0
+    identifier: MIT OR Apache-2.0
   version: 0.1.0
+servers:
+- url: /
+  description: This server
 paths:
   /:
     get:
@@ -24,6 +28,7 @@ paths:
       tags:
       - control
       summary: 'The one-step capture point (Fig 6): where to step, without push-off, to stop upright.'
+      description: The step of zero push-off that brings the walker from mid-stance speed `speed` to rest upright over its new foot (§5.5). Above about 0.79 no such step exists (422, `takeoff_before_heel_strike`).
       operationId: post_capture
       requestBody:
         content:
@@ -66,6 +71,7 @@ paths:
       summary: |-
         One-step (dead-beat) control: the foot placement and push-off that take the walker from
         the measured mid-stance speed to the target at the next mid-stance.
+      description: 'Given the measured mid-stance speed and a nominal gait, the step (θ, P) that makes the next mid-stance speed equal `target_speed` (default the nominal w₀), chosen by `strategy`, within `limits`. `measured_speeds` instead of `measured_speed` asks for a batch: one answer or one problem per entry, in order.'
       operationId: post_control
       requestBody:
         content:
@@ -126,6 +132,7 @@ paths:
       summary: |-
         The fewest feasible steps (up to `max_steps`) that bring the walker to the target within the
         limits: one when one suffices, a short recovery from beyond one-step reach.
+      description: 'Multi-step recovery: the fewest feasible steps, at most `max_steps` (default 10, at most 1000), each chosen by the optimal controller with `objective`, that take the walker from `measured_speed` to `target_speed` within `limits`. A plan that falls short is an answer (`reached: false`, with the closest approach and the reason).'
       operationId: post_plan
       requestBody:
         content:
@@ -176,6 +183,7 @@ paths:
         A controller tabulated over evenly spaced measured speeds, as an embedded controller
         interpolates it; each row has the step or the reason there is none. JSON, or CSV with
         `Accept: text/csv`.
+      description: 'The controller''s answer at `count` evenly spaced measured speeds from `from_speed` to `to_speed` (at most 10000 rows by default: `--max-table-rows`), each aimed at `target_speed`. In CSV the columns are the JSON row''s keys; with `units`, the SI values follow as extra columns named by their keys.'
       operationId: post_table
       requestBody:
         content:
@@ -198,7 +206,7 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/TableOut'
-            text/csv:
+            text/csv; charset=utf-8:
               schema:
                 type: string
               example: measured_speed,ok,half_angle,...
@@ -220,96 +228,10 @@ paths:
     get:
       tags:
       - figures
-      summary: |-
-        Fig 5 data: the one-step basin of attraction, its four edges, and with `grid=true` the
-        reachable/unreachable grid (computed in parallel).
+      summary: Fig 5 data
+      description: 'Fig 5 data: the one-step basin of attraction, its four edges, and with `grid=true` the reachable/unreachable grid (computed in parallel). The nominal gait is named by query parameters as a `gait` object is (exactly two quantities, or `human_speed_mps` alone with `leg_length_m` and `gravity_mps2`); without them it is the paper''s §5.1 human gait (1.3 m/s, g = 10 m/s², ℓ = 1 m). Unknown parameters are refused (422, pointer `/name`).'
       operationId: get_basin
       parameters:
-      - name: half_angle
-        in: query
-        description: |-
-          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
-          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
-          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-      - name: interleg_angle
-        in: query
-        description: 'Nominal gait: 2θ₀, rad.'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-      - name: step_length
-        in: query
-        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-      - name: midstance_speed
-        in: query
-        description: 'Nominal gait: w₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: push_off
-        in: query
-        description: 'Nominal gait: P₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: speed
-        in: query
-        description: 'Nominal gait: V₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: step_time
-        in: query
-        description: 'Nominal gait: T₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: human_speed_mps
-        in: query
-        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-        example: 1.3
-      - name: leg_length_m
-        in: query
-        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000000000
-          minimum: 1e-12
       - name: gravity_mps2
         in: query
         description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
@@ -319,27 +241,54 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-      - name: min_from_speed
+      - name: grid
         in: query
-        description: The smallest wᵢ on the horizontal axis (default 0).
+        description: |-
+          Also compute the reachable/unreachable grid, `resolution` × `resolution` cells over
+          the axes (JSON and CSV only; default false).
+        required: false
+        schema:
+          type: boolean
+      - name: half_angle
+        in: query
+        description: θ₀, half the inter-leg angle at heel-strike, rad.
         required: false
         schema:
           type: number
           format: double
-          maximum: 1
-          minimum: 0
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 2θ₀, the inter-leg angle at heel-strike, rad.
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
       - name: max_from_speed
         in: query
         description: The largest wᵢ on the horizontal axis (default 1).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1
-          minimum: 0
-      - name: min_to_speed
-        in: query
-        description: The smallest wᵢ₊₁ on the vertical axis (default 0).
         required: false
         schema:
           type: number
@@ -355,6 +304,42 @@ paths:
           format: double
           maximum: 1
           minimum: 0
+      - name: midstance_speed
+        in: query
+        description: w₀, the stance-leg angular speed at mid-stance.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: min_from_speed
+        in: query
+        description: The smallest wᵢ on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: min_to_speed
+        in: query
+        description: The smallest wᵢ₊₁ on the vertical axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: push_off
+        in: query
+        description: P₀, the push-off impulse.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       - name: resolution
         in: query
         description: |-
@@ -365,22 +350,43 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
-      - name: grid
+      - name: speed
         in: query
-        description: |-
-          Also compute the reachable/unreachable grid, `resolution` × `resolution` cells over
-          the axes (JSON and CSV only; default false).
+        description: V₀ = D₀/T₀, the average forward speed.
         required: false
         schema:
-          type: boolean
+          type: number
+          format: double
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: D₀ = 2 sin θ₀, the step length (leg lengths).
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: T₀, the step time.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       responses:
         '200':
-          description: 'Fig 5''s edges and grid (CSV: `edge,from_speed,to_speed` for the edges, or with `grid=true` `from_speed,to_speed,reachable`, one row a cell)'
+          description: 'The figure''s data (CSV: `edge,from_speed,to_speed` for the edges, or with `grid=true` `from_speed,to_speed,reachable`, one row a cell)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/BasinOut'
-            text/csv:
+            text/csv; charset=utf-8:
               schema:
                 type: string
         '406':
@@ -393,94 +399,10 @@ paths:
     get:
       tags:
       - figures
-      summary: 'Fig 5 drawn: the basin grey, its right edge, steady walking on the red dashed diagonal.'
+      summary: Fig 5 drawn
+      description: 'Fig 5 drawn: the basin grey, its right edge, steady walking on the red dashed diagonal (the grid is not drawn). The nominal gait is named by query parameters as a `gait` object is (exactly two quantities, or `human_speed_mps` alone with `leg_length_m` and `gravity_mps2`); without them it is the paper''s §5.1 human gait (1.3 m/s, g = 10 m/s², ℓ = 1 m). Unknown parameters are refused (422, pointer `/name`).'
       operationId: get_basin_svg
       parameters:
-      - name: half_angle
-        in: query
-        description: |-
-          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
-          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
-          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-      - name: interleg_angle
-        in: query
-        description: 'Nominal gait: 2θ₀, rad.'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-      - name: step_length
-        in: query
-        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-      - name: midstance_speed
-        in: query
-        description: 'Nominal gait: w₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: push_off
-        in: query
-        description: 'Nominal gait: P₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: speed
-        in: query
-        description: 'Nominal gait: V₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: step_time
-        in: query
-        description: 'Nominal gait: T₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: human_speed_mps
-        in: query
-        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-        example: 1.3
-      - name: leg_length_m
-        in: query
-        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000000000
-          minimum: 1e-12
       - name: gravity_mps2
         in: query
         description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
@@ -490,27 +412,54 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-      - name: min_from_speed
+      - name: grid
         in: query
-        description: The smallest wᵢ on the horizontal axis (default 0).
+        description: |-
+          Also compute the reachable/unreachable grid, `resolution` × `resolution` cells over
+          the axes (JSON and CSV only; default false).
+        required: false
+        schema:
+          type: boolean
+      - name: half_angle
+        in: query
+        description: θ₀, half the inter-leg angle at heel-strike, rad.
         required: false
         schema:
           type: number
           format: double
-          maximum: 1
-          minimum: 0
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 2θ₀, the inter-leg angle at heel-strike, rad.
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
       - name: max_from_speed
         in: query
         description: The largest wᵢ on the horizontal axis (default 1).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1
-          minimum: 0
-      - name: min_to_speed
-        in: query
-        description: The smallest wᵢ₊₁ on the vertical axis (default 0).
         required: false
         schema:
           type: number
@@ -526,6 +475,42 @@ paths:
           format: double
           maximum: 1
           minimum: 0
+      - name: midstance_speed
+        in: query
+        description: w₀, the stance-leg angular speed at mid-stance.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: min_from_speed
+        in: query
+        description: The smallest wᵢ on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: min_to_speed
+        in: query
+        description: The smallest wᵢ₊₁ on the vertical axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: push_off
+        in: query
+        description: P₀, the push-off impulse.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       - name: resolution
         in: query
         description: |-
@@ -536,17 +521,38 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
-      - name: grid
+      - name: speed
         in: query
-        description: |-
-          Also compute the reachable/unreachable grid, `resolution` × `resolution` cells over
-          the axes (JSON and CSV only; default false).
+        description: V₀ = D₀/T₀, the average forward speed.
         required: false
         schema:
-          type: boolean
+          type: number
+          format: double
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: D₀ = 2 sin θ₀, the step length (leg lengths).
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: T₀, the step time.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       responses:
         '200':
-          description: Fig 5 as SVG
+          description: The figure as SVG
           content:
             image/svg+xml:
               schema:
@@ -559,96 +565,10 @@ paths:
     get:
       tags:
       - figures
-      summary: |-
-        Fig 6 data: the capture step against the mid-stance speed, and the speed where it stops
-        existing.
+      summary: Fig 6 data
+      description: 'Fig 6 data: the capture step against the mid-stance speed, and the speed where it stops existing. The nominal gait is named by query parameters as a `gait` object is (exactly two quantities, or `human_speed_mps` alone with `leg_length_m` and `gravity_mps2`); without them it is the paper''s §5.1 human gait (1.3 m/s, g = 10 m/s², ℓ = 1 m). Unknown parameters are refused (422, pointer `/name`).'
       operationId: get_capture
       parameters:
-      - name: half_angle
-        in: query
-        description: |-
-          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
-          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
-          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-      - name: interleg_angle
-        in: query
-        description: 'Nominal gait: 2θ₀, rad.'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-      - name: step_length
-        in: query
-        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-      - name: midstance_speed
-        in: query
-        description: 'Nominal gait: w₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: push_off
-        in: query
-        description: 'Nominal gait: P₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: speed
-        in: query
-        description: 'Nominal gait: V₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: step_time
-        in: query
-        description: 'Nominal gait: T₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: human_speed_mps
-        in: query
-        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-        example: 1.3
-      - name: leg_length_m
-        in: query
-        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000000000
-          minimum: 1e-12
       - name: gravity_mps2
         in: query
         description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
@@ -658,15 +578,43 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-      - name: min_speed
+      - name: half_angle
         in: query
-        description: The smallest speed on the horizontal axis (default 0).
+        description: θ₀, half the inter-leg angle at heel-strike, rad.
         required: false
         schema:
           type: number
           format: double
-          maximum: 1
-          minimum: 0
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 2θ₀, the inter-leg angle at heel-strike, rad.
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
       - name: max_speed
         in: query
         description: The largest speed on the horizontal axis (default 1).
@@ -676,6 +624,33 @@ paths:
           format: double
           maximum: 1
           minimum: 0
+      - name: midstance_speed
+        in: query
+        description: w₀, the stance-leg angular speed at mid-stance.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: push_off
+        in: query
+        description: P₀, the push-off impulse.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -684,14 +659,43 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: speed
+        in: query
+        description: V₀ = D₀/T₀, the average forward speed.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: D₀ = 2 sin θ₀, the step length (leg lengths).
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: T₀, the step time.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       responses:
         '200':
-          description: 'Fig 6''s curve and edge (CSV: `measured_speed,half_angle,step_length`, one row a sample, empty cells past the edge)'
+          description: 'The figure''s data (CSV: `measured_speed,half_angle,step_length`, one row a sample, empty cells past the edge)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/CaptureFigureOut'
-            text/csv:
+            text/csv; charset=utf-8:
               schema:
                 type: string
         '406':
@@ -704,94 +708,10 @@ paths:
     get:
       tags:
       - figures
-      summary: 'Fig 6 drawn: the capture step length against the speed, ending at its edge.'
+      summary: Fig 6 drawn
+      description: 'Fig 6 drawn: the capture step length against the speed, ending at its edge. The nominal gait is named by query parameters as a `gait` object is (exactly two quantities, or `human_speed_mps` alone with `leg_length_m` and `gravity_mps2`); without them it is the paper''s §5.1 human gait (1.3 m/s, g = 10 m/s², ℓ = 1 m). Unknown parameters are refused (422, pointer `/name`).'
       operationId: get_capture_svg
       parameters:
-      - name: half_angle
-        in: query
-        description: |-
-          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
-          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
-          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-      - name: interleg_angle
-        in: query
-        description: 'Nominal gait: 2θ₀, rad.'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-      - name: step_length
-        in: query
-        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-      - name: midstance_speed
-        in: query
-        description: 'Nominal gait: w₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: push_off
-        in: query
-        description: 'Nominal gait: P₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: speed
-        in: query
-        description: 'Nominal gait: V₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: step_time
-        in: query
-        description: 'Nominal gait: T₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: human_speed_mps
-        in: query
-        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-        example: 1.3
-      - name: leg_length_m
-        in: query
-        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000000000
-          minimum: 1e-12
       - name: gravity_mps2
         in: query
         description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
@@ -801,15 +721,43 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-      - name: min_speed
+      - name: half_angle
         in: query
-        description: The smallest speed on the horizontal axis (default 0).
+        description: θ₀, half the inter-leg angle at heel-strike, rad.
         required: false
         schema:
           type: number
           format: double
-          maximum: 1
-          minimum: 0
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 2θ₀, the inter-leg angle at heel-strike, rad.
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
       - name: max_speed
         in: query
         description: The largest speed on the horizontal axis (default 1).
@@ -819,6 +767,33 @@ paths:
           format: double
           maximum: 1
           minimum: 0
+      - name: midstance_speed
+        in: query
+        description: w₀, the stance-leg angular speed at mid-stance.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: push_off
+        in: query
+        description: P₀, the push-off impulse.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -827,9 +802,38 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: speed
+        in: query
+        description: V₀ = D₀/T₀, the average forward speed.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: D₀ = 2 sin θ₀, the step length (leg lengths).
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: T₀, the step time.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       responses:
         '200':
-          description: Fig 6 as SVG
+          description: The figure as SVG
           content:
             image/svg+xml:
               schema:
@@ -842,97 +846,10 @@ paths:
     get:
       tags:
       - figures
-      summary: |-
-        Fig 3 data: push-off control's P and step-length control's θ against the measured speed
-        around the nominal gait, and where each controller and the switching controller answer,
-        with the edges computed from the model.
+      summary: Fig 3 data
+      description: 'Fig 3 data: push-off control''s P and step-length control''s θ against the measured speed around the nominal gait, and where each controller and the switching controller answer, with the edges computed from the model. The nominal gait is named by query parameters as a `gait` object is (exactly two quantities, or `human_speed_mps` alone with `leg_length_m` and `gravity_mps2`); without them it is the paper''s §5.1 human gait (1.3 m/s, g = 10 m/s², ℓ = 1 m). Unknown parameters are refused (422, pointer `/name`).'
       operationId: get_controllers
       parameters:
-      - name: half_angle
-        in: query
-        description: |-
-          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
-          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
-          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-      - name: interleg_angle
-        in: query
-        description: 'Nominal gait: 2θ₀, rad.'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-      - name: step_length
-        in: query
-        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-      - name: midstance_speed
-        in: query
-        description: 'Nominal gait: w₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: push_off
-        in: query
-        description: 'Nominal gait: P₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: speed
-        in: query
-        description: 'Nominal gait: V₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: step_time
-        in: query
-        description: 'Nominal gait: T₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: human_speed_mps
-        in: query
-        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-        example: 1.3
-      - name: leg_length_m
-        in: query
-        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000000000
-          minimum: 1e-12
       - name: gravity_mps2
         in: query
         description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
@@ -942,15 +859,43 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-      - name: min_speed
+      - name: half_angle
         in: query
-        description: The smallest speed on the horizontal axis (default 0).
+        description: θ₀, half the inter-leg angle at heel-strike, rad.
         required: false
         schema:
           type: number
           format: double
-          maximum: 1
-          minimum: 0
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 2θ₀, the inter-leg angle at heel-strike, rad.
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
       - name: max_speed
         in: query
         description: The largest speed on the horizontal axis (default 1).
@@ -960,6 +905,33 @@ paths:
           format: double
           maximum: 1
           minimum: 0
+      - name: midstance_speed
+        in: query
+        description: w₀, the stance-leg angular speed at mid-stance.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: push_off
+        in: query
+        description: P₀, the push-off impulse.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -968,14 +940,43 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: speed
+        in: query
+        description: V₀ = D₀/T₀, the average forward speed.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: D₀ = 2 sin θ₀, the step length (leg lengths).
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: T₀, the step time.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       responses:
         '200':
-          description: 'Fig 3''s curves and ranges (CSV: `measured_speed,push_off,half_angle,switching`, one row a sample, empty cells where a controller has no answer)'
+          description: 'The figure''s data (CSV: `measured_speed,push_off,half_angle,switching`, one row a sample, empty cells where a controller has no answer)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/ControllersOut'
-            text/csv:
+            text/csv; charset=utf-8:
               schema:
                 type: string
         '406':
@@ -988,96 +989,10 @@ paths:
     get:
       tags:
       - figures
-      summary: |-
-        Fig 3 drawn: push-off control blue dashed, step-length control red solid, grey where the
-        switching controller answers, white where it has no one-step answer.
+      summary: Fig 3 drawn
+      description: 'Fig 3 drawn: push-off control blue dashed, step-length control red solid, grey where the switching controller answers, white where it has no one-step answer. The nominal gait is named by query parameters as a `gait` object is (exactly two quantities, or `human_speed_mps` alone with `leg_length_m` and `gravity_mps2`); without them it is the paper''s §5.1 human gait (1.3 m/s, g = 10 m/s², ℓ = 1 m). Unknown parameters are refused (422, pointer `/name`).'
       operationId: get_controllers_svg
       parameters:
-      - name: half_angle
-        in: query
-        description: |-
-          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
-          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
-          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-      - name: interleg_angle
-        in: query
-        description: 'Nominal gait: 2θ₀, rad.'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-      - name: step_length
-        in: query
-        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-      - name: midstance_speed
-        in: query
-        description: 'Nominal gait: w₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: push_off
-        in: query
-        description: 'Nominal gait: P₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: speed
-        in: query
-        description: 'Nominal gait: V₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: step_time
-        in: query
-        description: 'Nominal gait: T₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: human_speed_mps
-        in: query
-        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-        example: 1.3
-      - name: leg_length_m
-        in: query
-        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000000000
-          minimum: 1e-12
       - name: gravity_mps2
         in: query
         description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
@@ -1087,15 +1002,43 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-      - name: min_speed
+      - name: half_angle
         in: query
-        description: The smallest speed on the horizontal axis (default 0).
+        description: θ₀, half the inter-leg angle at heel-strike, rad.
         required: false
         schema:
           type: number
           format: double
-          maximum: 1
-          minimum: 0
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 2θ₀, the inter-leg angle at heel-strike, rad.
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
       - name: max_speed
         in: query
         description: The largest speed on the horizontal axis (default 1).
@@ -1105,6 +1048,33 @@ paths:
           format: double
           maximum: 1
           minimum: 0
+      - name: midstance_speed
+        in: query
+        description: w₀, the stance-leg angular speed at mid-stance.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: push_off
+        in: query
+        description: P₀, the push-off impulse.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -1113,9 +1083,38 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: speed
+        in: query
+        description: V₀ = D₀/T₀, the average forward speed.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: D₀ = 2 sin θ₀, the step length (leg lengths).
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: T₀, the step time.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       responses:
         '200':
-          description: Fig 3 as SVG
+          description: The figure as SVG
           content:
             image/svg+xml:
               schema:
@@ -1128,96 +1127,10 @@ paths:
     get:
       tags:
       - figures
-      summary: |-
-        Fig 4 data: the feasible steady gaits in the (w₀, θ₀) plane, below θ₀ = arccos((w₀² + 2)/3)
-        (the corrected Eqn 14), with the nominal gait.
+      summary: Fig 4 data
+      description: 'Fig 4 data: the feasible steady gaits in the (w₀, θ₀) plane, below θ₀ = arccos((w₀² + 2)/3) (the corrected Eqn 14), with the nominal gait. The nominal gait is named by query parameters as a `gait` object is (exactly two quantities, or `human_speed_mps` alone with `leg_length_m` and `gravity_mps2`); without them it is the paper''s §5.1 human gait (1.3 m/s, g = 10 m/s², ℓ = 1 m). Unknown parameters are refused (422, pointer `/name`).'
       operationId: get_feasible_region
       parameters:
-      - name: half_angle
-        in: query
-        description: |-
-          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
-          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
-          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-      - name: interleg_angle
-        in: query
-        description: 'Nominal gait: 2θ₀, rad.'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-      - name: step_length
-        in: query
-        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-      - name: midstance_speed
-        in: query
-        description: 'Nominal gait: w₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: push_off
-        in: query
-        description: 'Nominal gait: P₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: speed
-        in: query
-        description: 'Nominal gait: V₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: step_time
-        in: query
-        description: 'Nominal gait: T₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: human_speed_mps
-        in: query
-        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-        example: 1.3
-      - name: leg_length_m
-        in: query
-        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000000000
-          minimum: 1e-12
       - name: gravity_mps2
         in: query
         description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
@@ -1227,15 +1140,43 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-      - name: min_speed
+      - name: half_angle
         in: query
-        description: The smallest speed on the horizontal axis (default 0).
+        description: θ₀, half the inter-leg angle at heel-strike, rad.
         required: false
         schema:
           type: number
           format: double
-          maximum: 1
-          minimum: 0
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 2θ₀, the inter-leg angle at heel-strike, rad.
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
       - name: max_speed
         in: query
         description: The largest speed on the horizontal axis (default 1).
@@ -1245,6 +1186,33 @@ paths:
           format: double
           maximum: 1
           minimum: 0
+      - name: midstance_speed
+        in: query
+        description: w₀, the stance-leg angular speed at mid-stance.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: push_off
+        in: query
+        description: P₀, the push-off impulse.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -1253,14 +1221,43 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: speed
+        in: query
+        description: V₀ = D₀/T₀, the average forward speed.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: D₀ = 2 sin θ₀, the step length (leg lengths).
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: T₀, the step time.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       responses:
         '200':
-          description: 'Fig 4''s boundary (CSV: `midstance_speed,half_angle`, one row a sample)'
+          description: 'The figure''s data (CSV: `midstance_speed,half_angle`, one row a sample)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/FeasibleRegionOut'
-            text/csv:
+            text/csv; charset=utf-8:
               schema:
                 type: string
         '406':
@@ -1273,94 +1270,10 @@ paths:
     get:
       tags:
       - figures
-      summary: 'Fig 4 drawn: the feasible region grey, its boundary, the nominal gait marked.'
+      summary: Fig 4 drawn
+      description: 'Fig 4 drawn: the feasible region grey, its boundary, the nominal gait marked. The nominal gait is named by query parameters as a `gait` object is (exactly two quantities, or `human_speed_mps` alone with `leg_length_m` and `gravity_mps2`); without them it is the paper''s §5.1 human gait (1.3 m/s, g = 10 m/s², ℓ = 1 m). Unknown parameters are refused (422, pointer `/name`).'
       operationId: get_feasible_region_svg
       parameters:
-      - name: half_angle
-        in: query
-        description: |-
-          Nominal gait: θ₀, rad. Name the nominal gait like a `gait` object, by exactly two
-          quantities (or `human_speed_mps` alone); default the paper's §5.1 human gait
-          (1.3 m/s, g = 10 m/s², ℓ = 1 m).
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 1.5707963267948966
-          exclusiveMinimum: 0
-      - name: interleg_angle
-        in: query
-        description: 'Nominal gait: 2θ₀, rad.'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 3.141592653589793
-          exclusiveMinimum: 0
-      - name: step_length
-        in: query
-        description: 'Nominal gait: D₀ = 2 sin θ₀ (leg lengths).'
-        required: false
-        schema:
-          type: number
-          format: double
-          exclusiveMaximum: 2
-          exclusiveMinimum: 0
-      - name: midstance_speed
-        in: query
-        description: 'Nominal gait: w₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: push_off
-        in: query
-        description: 'Nominal gait: P₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: speed
-        in: query
-        description: 'Nominal gait: V₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: step_time
-        in: query
-        description: 'Nominal gait: T₀.'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-      - name: human_speed_mps
-        in: query
-        description: 'Nominal gait: the §5.1 human gait at this walking speed, m/s (alone).'
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000
-          exclusiveMinimum: 0
-        example: 1.3
-      - name: leg_length_m
-        in: query
-        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
-        required: false
-        schema:
-          type: number
-          format: double
-          maximum: 1000000000000
-          minimum: 1e-12
       - name: gravity_mps2
         in: query
         description: Gravity g in m/s² for `human_speed_mps` (default 10, the paper's).
@@ -1370,15 +1283,43 @@ paths:
           format: double
           maximum: 1000000000000
           minimum: 1e-12
-      - name: min_speed
+      - name: half_angle
         in: query
-        description: The smallest speed on the horizontal axis (default 0).
+        description: θ₀, half the inter-leg angle at heel-strike, rad.
         required: false
         schema:
           type: number
           format: double
-          maximum: 1
-          minimum: 0
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+      - name: human_speed_mps
+        in: query
+        description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: interleg_angle
+        in: query
+        description: 2θ₀, the inter-leg angle at heel-strike, rad.
+        required: false
+        schema:
+          type: number
+          format: double
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+      - name: leg_length_m
+        in: query
+        description: Leg length ℓ in m for `human_speed_mps` (default 1, the paper's).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000000000
+          minimum: 1e-12
       - name: max_speed
         in: query
         description: The largest speed on the horizontal axis (default 1).
@@ -1388,6 +1329,33 @@ paths:
           format: double
           maximum: 1
           minimum: 0
+      - name: midstance_speed
+        in: query
+        description: w₀, the stance-leg angular speed at mid-stance.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: min_speed
+        in: query
+        description: The smallest speed on the horizontal axis (default 0).
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1
+          minimum: 0
+      - name: push_off
+        in: query
+        description: P₀, the push-off impulse.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -1396,9 +1364,38 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: speed
+        in: query
+        description: V₀ = D₀/T₀, the average forward speed.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+      - name: step_length
+        in: query
+        description: D₀ = 2 sin θ₀, the step length (leg lengths).
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+      - name: step_time
+        in: query
+        description: T₀, the step time.
+        required: false
+        schema:
+          type: number
+          format: double
+          maximum: 1000000
+          exclusiveMinimum: 0
       responses:
         '200':
-          description: Fig 4 as SVG
+          description: The figure as SVG
           content:
             image/svg+xml:
               schema:
@@ -1412,6 +1409,7 @@ paths:
       tags:
       - gaits
       summary: The steady gait fixed by two quantities.
+      description: 'A gait is named by exactly two independent quantities: at most one of `half_angle`, `interleg_angle`, `step_length`, and one or two of `midstance_speed`, `push_off`, `speed`, `step_time`; or `human_speed_mps` alone (the §5.1 gait, D₀ = 1.25 V₀^0.6, with `units`). The answer has every quantity of the gait, its energy and its ground-force margins; 422 with the failed margins when no feasible gait has the two values.'
       operationId: post_gait
       requestBody:
         content:
@@ -1457,6 +1455,7 @@ paths:
       tags:
       - operations
       summary: 'Liveness: 200 while the process serves requests.'
+      description: 'Liveness: 200 while the process serves requests.'
       operationId: healthz
       responses:
         '200':
@@ -1472,12 +1471,13 @@ paths:
       summary: |-
         Prometheus metrics: request counts and latency histograms per route and status, solver
         failures by reason.
+      description: 'Prometheus metrics in the text exposition format: `compass_gait_http_requests_total` and `compass_gait_http_request_duration_seconds` by method, route and status, `compass_gait_solver_failures_total` by reason.'
       operationId: metrics
       responses:
         '200':
           description: Prometheus text exposition format
           content:
-            text/plain; version=0.0.4:
+            text/plain; version=0.0.4; charset=utf-8:
               schema:
                 type: string
   /openapi.yaml:
@@ -1485,14 +1485,15 @@ paths:
       tags:
       - operations
       summary: The OpenAPI document, byte for byte the repository's `openapi.yaml`.
+      description: 'This OpenAPI 3.1 document, as YAML: byte for byte the repository''s `openapi.yaml`.'
       operationId: openapi_yaml
       responses:
         '200':
-          description: OpenAPI 3.1 document (a YAML mapping)
+          description: The OpenAPI 3.1 document, as YAML
           content:
             application/yaml:
               schema:
-                type: object
+                type: string
   /reachability:
     post:
       tags:
@@ -1500,6 +1501,7 @@ paths:
       summary: |-
         Whether one step takes wᵢ to wᵢ₊₁ (the one-step basin of Fig 5), which half-angles do it,
         and a recommended step.
+      description: 'The half-angle intervals over which some push-off within the limits takes `from_speed` to `to_speed` in one step with every margin held (at most two, each with its push-off range), and the step of least push-off work among them. An unreachable pair is an answer, not an error: no intervals, and `reason` says why.'
       operationId: post_reachability
       requestBody:
         content:
@@ -1542,6 +1544,7 @@ paths:
       tags:
       - operations
       summary: 'Readiness: 200 when the server takes new work, 503 once it is shutting down.'
+      description: 'Readiness: 200 when the server takes new work, 503 once it is shutting down (SIGTERM): take it out of the load balancer.'
       operationId: readyz
       responses:
         '200':
@@ -1563,6 +1566,7 @@ paths:
       summary: |-
         Walks `step_count` steps from `initial_speed` under a controller, with pushes at mid-stance
         and target changes; records every step, where it fell and why, and on request the hip path.
+      description: 'A walk of `step_count` steps (at most 10000 by default) under `strategy`: at most one push (`disturbances`) and one target change (`target_changes`) a step, each at a step the walk takes. With `recovery: plan` a walker whose controller has no one-step answer re-plans (the fewest steps) and takes the plan''s first step. `trajectory` asks for the hip''s path, sampled every `dt`.'
       operationId: post_simulate
       requestBody:
         content:
@@ -1641,9 +1645,9 @@ components:
           type: number
           format: double
           description: P tried.
-    BasinEdgeName:
+    BasinEdge:
       type: string
-      description: The edges of the basin (§5.4).
+      description: 'An edge of the one-step basin (§5.4): `bottom` (wᵢ₊₁ = 0, excluded), `right` (the passive step on the take-off bound of Eqn 3), `top` (wᵢ₊₁ = 1, Eqn 7), `left` (wᵢ = 0, excluded).'
       enum:
       - bottom
       - right
@@ -1657,7 +1661,7 @@ components:
       - points
       properties:
         edge:
-          $ref: '#/components/schemas/BasinEdgeName'
+          $ref: '#/components/schemas/BasinEdge'
           description: Which edge.
         points:
           type: array
@@ -1861,10 +1865,55 @@ components:
           format: double
           description: P = 0.
         si:
-          oneOf:
-          - $ref: '#/components/schemas/CaptureSi'
-            description: SI values, when `units` were given.
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - measured_speed_mps
+          - step_length_m
+          - push_off_ns
+          - next_speed_mps
+          - first_half_time_s
+          - push_off_work_j
+          - collision_loss_j
+          properties:
+            collision_loss_j:
+              type: number
+              description: In J.
+            first_half_time_s:
+              type: number
+              description: In s.
+            ground_force_n:
+              type: object
+              description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+              required:
+              - midstance_n
+              - before_heel_strike_n
+              - after_heel_strike_n
+              properties:
+                after_heel_strike_n:
+                  type: number
+                  description: In N.
+                before_heel_strike_n:
+                  type: number
+                  description: In N.
+                midstance_n:
+                  type: number
+                  description: In N.
+            measured_speed_mps:
+              type: number
+              description: In m/s.
+            next_speed_mps:
+              type: number
+              description: In m/s.
+            push_off_ns:
+              type: number
+              description: In N·s.
+            push_off_work_j:
+              type: number
+              description: In J.
+            step_length_m:
+              type: number
+              description: In m.
         step_length:
           type: number
           format: double
@@ -1915,50 +1964,6 @@ components:
           - 'null'
           format: double
           description: D = 2 sin θ; null where none exists.
-    CaptureSi:
-      type: object
-      description: The capture step in SI units.
-      required:
-      - measured_speed_mps
-      - step_length_m
-      - push_off_ns
-      - next_speed_mps
-      - first_half_time_s
-      - push_off_work_j
-      - collision_loss_j
-      - ground_force_n
-      properties:
-        collision_loss_j:
-          type: number
-          format: double
-          description: 'C, J: all the kinetic energy the step removes.'
-        first_half_time_s:
-          type: number
-          format: double
-          description: Mid-stance to heel-strike, s.
-        ground_force_n:
-          $ref: '#/components/schemas/GroundForceSi'
-          description: The margins as leg forces.
-        measured_speed_mps:
-          type: number
-          format: double
-          description: Hip speed at mid-stance, m/s.
-        next_speed_mps:
-          type: number
-          format: double
-          description: wᵢ₊₁ = 0, m/s.
-        push_off_ns:
-          type: number
-          format: double
-          description: P = 0, N·s.
-        push_off_work_j:
-          type: number
-          format: double
-          description: Wₚ = 0, J.
-        step_length_m:
-          type: number
-          format: double
-          description: D, m.
     ControlOut:
       oneOf:
       - $ref: '#/components/schemas/StepOut'
@@ -1994,19 +1999,21 @@ components:
             items:
               type: number
               format: double
-            description: 'A batch of measured speeds: one answer or one problem each, in order.'
+            description: |-
+              A batch of measured speeds: one answer or one problem each, in order (at most 1024 by
+              default: `--max-batch`).
             maxItems: 1024
             minItems: 1
           nominal:
             $ref: '#/components/schemas/GaitIn'
             description: The nominal gait the controller works around (its w₀ is the default target).
           objective:
-            $ref: '#/components/schemas/ObjectiveIn'
+            $ref: '#/components/schemas/Objective'
             description: |-
               For `optimal`: what to minimise (default `nearest_nominal`); the other strategies have
               nothing to choose and take no notice of it.
           strategy:
-            $ref: '#/components/schemas/StrategyIn'
+            $ref: '#/components/schemas/Strategy'
             description: The controller (default `switching`).
           target_speed:
             type:
@@ -2035,6 +2042,8 @@ components:
           properties:
             measured_speeds:
               type: array
+              items:
+                type: number
     ControllerSampleOut:
       type: object
       description: One measured speed of Fig 3.
@@ -2059,7 +2068,7 @@ components:
           description: Push-off control's P (θ = θ₀); null where it has no answer.
         switching:
           oneOf:
-          - $ref: '#/components/schemas/StrategyUsed'
+          - $ref: '#/components/schemas/Strategy'
             description: The controller the switching controller uses; null where it has no answer.
           - type: 'null'
     ControllersOut:
@@ -2139,14 +2148,14 @@ components:
         delta_speed:
           type: number
           format: double
-          description: The change of the mid-stance speed.
+          description: The change of the mid-stance speed, in [-1e6, 1e6].
           example: 0.15
           maximum: 1000000
           minimum: -1000000
         step:
           type: integer
           format: int32
-          description: The step at whose mid-stance it acts (from 0; below `step_count`).
+          description: The step at whose mid-stance it acts (from 0; below `step_count`; one push a step).
           maximum: 9999
           minimum: 0
       additionalProperties: false
@@ -2158,7 +2167,7 @@ components:
       - reason
       properties:
         reason:
-          $ref: '#/components/schemas/ReasonCode'
+          $ref: '#/components/schemas/Reason'
           description: What `POST /control` answers just beyond it, on the side without an answer.
         speed:
           type: number
@@ -2215,7 +2224,7 @@ components:
           - array
           - 'null'
           items:
-            $ref: '#/components/schemas/MarginName'
+            $ref: '#/components/schemas/Margin'
           description: The margins that were too small (empty when the fall is not about a margin).
         ground_force:
           oneOf:
@@ -2227,37 +2236,42 @@ components:
           format: double
           description: The mid-stance speed the controller faced there, the disturbance included.
         reason:
-          $ref: '#/components/schemas/ReasonCode'
+          $ref: '#/components/schemas/Reason'
           description: Why.
         si:
-          oneOf:
-          - $ref: '#/components/schemas/FallSi'
-            description: SI values, when `units` were given.
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - delta_speed_mps
+          - measured_speed_mps
+          properties:
+            delta_speed_mps:
+              type: number
+              description: In m/s.
+            ground_force_n:
+              type: object
+              description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+              required:
+              - midstance_n
+              - before_heel_strike_n
+              - after_heel_strike_n
+              properties:
+                after_heel_strike_n:
+                  type: number
+                  description: In N.
+                before_heel_strike_n:
+                  type: number
+                  description: In N.
+                midstance_n:
+                  type: number
+                  description: In N.
+            measured_speed_mps:
+              type: number
+              description: In m/s.
         step:
           type: integer
           description: The step at whose mid-stance no feasible step existed.
           minimum: 0
-    FallSi:
-      type: object
-      description: Where it fell, in SI units.
-      required:
-      - delta_speed_mps
-      - measured_speed_mps
-      properties:
-        delta_speed_mps:
-          type: number
-          format: double
-          description: The disturbance, m/s.
-        ground_force_n:
-          oneOf:
-          - $ref: '#/components/schemas/GroundForceSi'
-            description: The margins of the step tried as leg forces, when one was.
-          - type: 'null'
-        measured_speed_mps:
-          type: number
-          format: double
-          description: The hip speed at that mid-stance, m/s.
     FeasibleRegionOut:
       type: object
       description: |-
@@ -2301,299 +2315,81 @@ components:
           type: string
           description: JSON pointer (RFC 6901) to the offending value; `""` for the whole body.
     GaitIn:
-      allOf:
-      - type: object
-        description: |-
-          A steady gait, named by exactly two independent quantities: at most one of
-          `half_angle`, `interleg_angle`, `step_length`, and any of `midstance_speed`, `push_off`,
-          `speed`, `step_time`. Or `human_speed_mps` alone.
-        properties:
-          half_angle:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: θ₀, half the inter-leg angle at heel-strike, rad.
-            exclusiveMaximum: 1.5707963267948966
-            exclusiveMinimum: 0
-          human_speed_mps:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
-            maximum: 1000000
-            exclusiveMinimum: 0
-          interleg_angle:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: 2θ₀, the inter-leg angle at heel-strike, rad.
-            exclusiveMaximum: 3.141592653589793
-            exclusiveMinimum: 0
-          midstance_speed:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: w₀, the stance-leg angular speed at mid-stance.
-            maximum: 1000000
-            exclusiveMinimum: 0
-          push_off:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: P₀, the push-off impulse.
-            maximum: 1000000
-            exclusiveMinimum: 0
-          speed:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: V₀ = D₀/T₀, the average forward speed.
-            example: 0.41
-            maximum: 1000000
-            exclusiveMinimum: 0
-          step_length:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: D₀ = 2 sin θ₀, the step length (leg lengths).
-            example: 0.73
-            exclusiveMaximum: 2
-            exclusiveMinimum: 0
-          step_time:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: T₀, the step time.
-            maximum: 1000000
-            exclusiveMinimum: 0
-        additionalProperties: false
-      - oneOf:
-        - type: object
-          required:
-          - human_speed_mps
-          properties:
-            half_angle:
-              type: 'null'
-            human_speed_mps:
-              type: number
-            interleg_angle:
-              type: 'null'
-            midstance_speed:
-              type: 'null'
-            push_off:
-              type: 'null'
-            speed:
-              type: 'null'
-            step_length:
-              type: 'null'
-            step_time:
-              type: 'null'
-        - type: object
-          required:
-          - half_angle
-          - midstance_speed
-          properties:
-            half_angle:
-              type: number
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-        - type: object
-          required:
-          - half_angle
-          - push_off
-          properties:
-            half_angle:
-              type: number
-            human_speed_mps:
-              type: 'null'
-            push_off:
-              type: number
-        - type: object
-          required:
-          - half_angle
-          - speed
-          properties:
-            half_angle:
-              type: number
-            human_speed_mps:
-              type: 'null'
-            speed:
-              type: number
-        - type: object
-          required:
-          - half_angle
-          - step_time
-          properties:
-            half_angle:
-              type: number
-            human_speed_mps:
-              type: 'null'
-            step_time:
-              type: number
-        - type: object
-          required:
-          - interleg_angle
-          - midstance_speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            interleg_angle:
-              type: number
-            midstance_speed:
-              type: number
-        - type: object
-          required:
-          - interleg_angle
-          - push_off
-          properties:
-            human_speed_mps:
-              type: 'null'
-            interleg_angle:
-              type: number
-            push_off:
-              type: number
-        - type: object
-          required:
-          - interleg_angle
-          - speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            interleg_angle:
-              type: number
-            speed:
-              type: number
-        - type: object
-          required:
-          - interleg_angle
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            interleg_angle:
-              type: number
-            step_time:
-              type: number
-        - type: object
-          required:
-          - step_length
-          - midstance_speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-            step_length:
-              type: number
-        - type: object
-          required:
-          - step_length
-          - push_off
-          properties:
-            human_speed_mps:
-              type: 'null'
-            push_off:
-              type: number
-            step_length:
-              type: number
-        - type: object
-          required:
-          - step_length
-          - speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            speed:
-              type: number
-            step_length:
-              type: number
-        - type: object
-          required:
-          - step_length
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            step_length:
-              type: number
-            step_time:
-              type: number
-        - type: object
-          required:
-          - midstance_speed
-          - push_off
-          properties:
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-            push_off:
-              type: number
-        - type: object
-          required:
-          - midstance_speed
-          - speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-            speed:
-              type: number
-        - type: object
-          required:
-          - midstance_speed
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-            step_time:
-              type: number
-        - type: object
-          required:
-          - push_off
-          - speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            push_off:
-              type: number
-            speed:
-              type: number
-        - type: object
-          required:
-          - push_off
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            push_off:
-              type: number
-            step_time:
-              type: number
-        - type: object
-          required:
-          - speed
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            speed:
-              type: number
-            step_time:
-              type: number
+      type: object
+      description: |-
+        A steady gait, named by exactly two independent quantities: at most one of
+        `half_angle`, `interleg_angle`, `step_length`, and one or two of `midstance_speed`,
+        `push_off`, `speed`, `step_time`. Or `human_speed_mps` alone. (A key given as null
+        counts as absent.) The server checks the rule and answers 422 for any other choice.
+      properties:
+        half_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: θ₀, half the inter-leg angle at heel-strike, rad.
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+        human_speed_mps:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+        interleg_angle:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 2θ₀, the inter-leg angle at heel-strike, rad.
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+        midstance_speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: w₀, the stance-leg angular speed at mid-stance.
+          maximum: 1000000
+          exclusiveMinimum: 0
+        push_off:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: P₀, the push-off impulse.
+          maximum: 1000000
+          exclusiveMinimum: 0
+        speed:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: V₀ = D₀/T₀, the average forward speed.
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+        step_length:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: D₀ = 2 sin θ₀, the step length (leg lengths).
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+        step_time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: T₀, the step time.
+          maximum: 1000000
+          exclusiveMinimum: 0
+      additionalProperties: false
     GaitOut:
       type: object
       description: 'A steady gait: all its quantities, energy and margins.'
@@ -2631,10 +2427,67 @@ components:
           format: double
           description: P₀ = tan θ₀ √(w₀² + 4 sin²(θ₀/2)) (Eqn 13).
         si:
-          oneOf:
-          - $ref: '#/components/schemas/GaitSi'
-            description: SI values, when `units` were given.
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - leg_length_m
+          - gravity_mps2
+          - mass_kg
+          - step_length_m
+          - midstance_speed_mps
+          - push_off_ns
+          - speed_mps
+          - step_time_s
+          - push_off_work_j
+          - collision_loss_j
+          properties:
+            collision_loss_j:
+              type: number
+              description: In J.
+            gravity_mps2:
+              type: number
+              description: g used, m/s².
+            ground_force_n:
+              type: object
+              description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+              required:
+              - midstance_n
+              - before_heel_strike_n
+              - after_heel_strike_n
+              properties:
+                after_heel_strike_n:
+                  type: number
+                  description: In N.
+                before_heel_strike_n:
+                  type: number
+                  description: In N.
+                midstance_n:
+                  type: number
+                  description: In N.
+            leg_length_m:
+              type: number
+              description: ℓ used, m.
+            mass_kg:
+              type: number
+              description: M used, kg.
+            midstance_speed_mps:
+              type: number
+              description: In m/s.
+            push_off_ns:
+              type: number
+              description: In N·s.
+            push_off_work_j:
+              type: number
+              description: In J.
+            speed_mps:
+              type: number
+              description: In m/s.
+            step_length_m:
+              type: number
+              description: In m.
+            step_time_s:
+              type: number
+              description: In s.
         speed:
           type: number
           format: double
@@ -2663,360 +2516,82 @@ components:
           format: double
           description: w₀.
     GaitRequest:
-      allOf:
-      - type: object
-        description: A steady gait (as `GaitIn`), with optional units.
-        properties:
-          half_angle:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: θ₀, half the inter-leg angle at heel-strike, rad.
-            exclusiveMaximum: 1.5707963267948966
-            exclusiveMinimum: 0
-          human_speed_mps:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
-            maximum: 1000000
-            exclusiveMinimum: 0
-          interleg_angle:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: 2θ₀, the inter-leg angle at heel-strike, rad.
-            exclusiveMaximum: 3.141592653589793
-            exclusiveMinimum: 0
-          midstance_speed:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: w₀, the stance-leg angular speed at mid-stance.
-            maximum: 1000000
-            exclusiveMinimum: 0
-          push_off:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: P₀, the push-off impulse.
-            maximum: 1000000
-            exclusiveMinimum: 0
-          speed:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: V₀ = D₀/T₀, the average forward speed.
-            example: 0.41
-            maximum: 1000000
-            exclusiveMinimum: 0
-          step_length:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: D₀ = 2 sin θ₀, the step length (leg lengths).
-            example: 0.73
-            exclusiveMaximum: 2
-            exclusiveMinimum: 0
-          step_time:
-            type:
-            - number
-            - 'null'
-            format: double
-            description: T₀, the step time.
-            maximum: 1000000
-            exclusiveMinimum: 0
-          units:
-            oneOf:
-            - $ref: '#/components/schemas/UnitsIn'
-              description: Units for `human_speed_mps` and for the `si` object of the answer.
-            - type: 'null'
-        additionalProperties: false
-      - oneOf:
-        - type: object
-          required:
-          - human_speed_mps
-          properties:
-            half_angle:
-              type: 'null'
-            human_speed_mps:
-              type: number
-            interleg_angle:
-              type: 'null'
-            midstance_speed:
-              type: 'null'
-            push_off:
-              type: 'null'
-            speed:
-              type: 'null'
-            step_length:
-              type: 'null'
-            step_time:
-              type: 'null'
-        - type: object
-          required:
-          - half_angle
-          - midstance_speed
-          properties:
-            half_angle:
-              type: number
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-        - type: object
-          required:
-          - half_angle
-          - push_off
-          properties:
-            half_angle:
-              type: number
-            human_speed_mps:
-              type: 'null'
-            push_off:
-              type: number
-        - type: object
-          required:
-          - half_angle
-          - speed
-          properties:
-            half_angle:
-              type: number
-            human_speed_mps:
-              type: 'null'
-            speed:
-              type: number
-        - type: object
-          required:
-          - half_angle
-          - step_time
-          properties:
-            half_angle:
-              type: number
-            human_speed_mps:
-              type: 'null'
-            step_time:
-              type: number
-        - type: object
-          required:
-          - interleg_angle
-          - midstance_speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            interleg_angle:
-              type: number
-            midstance_speed:
-              type: number
-        - type: object
-          required:
-          - interleg_angle
-          - push_off
-          properties:
-            human_speed_mps:
-              type: 'null'
-            interleg_angle:
-              type: number
-            push_off:
-              type: number
-        - type: object
-          required:
-          - interleg_angle
-          - speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            interleg_angle:
-              type: number
-            speed:
-              type: number
-        - type: object
-          required:
-          - interleg_angle
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            interleg_angle:
-              type: number
-            step_time:
-              type: number
-        - type: object
-          required:
-          - step_length
-          - midstance_speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-            step_length:
-              type: number
-        - type: object
-          required:
-          - step_length
-          - push_off
-          properties:
-            human_speed_mps:
-              type: 'null'
-            push_off:
-              type: number
-            step_length:
-              type: number
-        - type: object
-          required:
-          - step_length
-          - speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            speed:
-              type: number
-            step_length:
-              type: number
-        - type: object
-          required:
-          - step_length
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            step_length:
-              type: number
-            step_time:
-              type: number
-        - type: object
-          required:
-          - midstance_speed
-          - push_off
-          properties:
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-            push_off:
-              type: number
-        - type: object
-          required:
-          - midstance_speed
-          - speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-            speed:
-              type: number
-        - type: object
-          required:
-          - midstance_speed
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            midstance_speed:
-              type: number
-            step_time:
-              type: number
-        - type: object
-          required:
-          - push_off
-          - speed
-          properties:
-            human_speed_mps:
-              type: 'null'
-            push_off:
-              type: number
-            speed:
-              type: number
-        - type: object
-          required:
-          - push_off
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            push_off:
-              type: number
-            step_time:
-              type: number
-        - type: object
-          required:
-          - speed
-          - step_time
-          properties:
-            human_speed_mps:
-              type: 'null'
-            speed:
-              type: number
-            step_time:
-              type: number
-    GaitSi:
       type: object
-      description: A steady gait in SI units.
-      required:
-      - leg_length_m
-      - gravity_mps2
-      - mass_kg
-      - step_length_m
-      - midstance_speed_mps
-      - push_off_ns
-      - speed_mps
-      - step_time_s
-      - push_off_work_j
-      - collision_loss_j
-      - ground_force_n
+      description: A steady gait (as `GaitIn`), with optional units.
       properties:
-        collision_loss_j:
-          type: number
+        half_angle:
+          type:
+          - number
+          - 'null'
           format: double
-          description: C, J.
-        gravity_mps2:
-          type: number
+          description: θ₀, half the inter-leg angle at heel-strike, rad.
+          exclusiveMaximum: 1.5707963267948966
+          exclusiveMinimum: 0
+        human_speed_mps:
+          type:
+          - number
+          - 'null'
           format: double
-          description: g used, m/s².
-        ground_force_n:
-          $ref: '#/components/schemas/GroundForceSi'
-          description: The margins as leg forces.
-        leg_length_m:
-          type: number
+          description: 'A human walking speed in m/s: the §5.1 gait (D₀ = 1.25 V₀^0.6), alone.'
+          example: 1.3
+          maximum: 1000000
+          exclusiveMinimum: 0
+        interleg_angle:
+          type:
+          - number
+          - 'null'
           format: double
-          description: ℓ used, m.
-        mass_kg:
-          type: number
+          description: 2θ₀, the inter-leg angle at heel-strike, rad.
+          exclusiveMaximum: 3.141592653589793
+          exclusiveMinimum: 0
+        midstance_speed:
+          type:
+          - number
+          - 'null'
           format: double
-          description: M used, kg.
-        midstance_speed_mps:
-          type: number
+          description: w₀, the stance-leg angular speed at mid-stance.
+          maximum: 1000000
+          exclusiveMinimum: 0
+        push_off:
+          type:
+          - number
+          - 'null'
           format: double
-          description: Hip speed at mid-stance, w₀√(gℓ), m/s.
-        push_off_ns:
-          type: number
+          description: P₀, the push-off impulse.
+          maximum: 1000000
+          exclusiveMinimum: 0
+        speed:
+          type:
+          - number
+          - 'null'
           format: double
-          description: P₀, N·s.
-        push_off_work_j:
-          type: number
+          description: V₀ = D₀/T₀, the average forward speed.
+          example: 0.41
+          maximum: 1000000
+          exclusiveMinimum: 0
+        step_length:
+          type:
+          - number
+          - 'null'
           format: double
-          description: Wₚ, J.
-        speed_mps:
-          type: number
+          description: D₀ = 2 sin θ₀, the step length (leg lengths).
+          example: 0.73
+          exclusiveMaximum: 2
+          exclusiveMinimum: 0
+        step_time:
+          type:
+          - number
+          - 'null'
           format: double
-          description: V₀, m/s.
-        step_length_m:
-          type: number
-          format: double
-          description: D₀, m.
-        step_time_s:
-          type: number
-          format: double
-          description: T₀, s.
+          description: T₀, the step time.
+          maximum: 1000000
+          exclusiveMinimum: 0
+        units:
+          oneOf:
+          - $ref: '#/components/schemas/UnitsIn'
+            description: Units for `human_speed_mps` and for the `si` object of the answer.
+          - type: 'null'
+      additionalProperties: false
     GroundForceOut:
       type: object
       description: |-
@@ -3039,26 +2614,6 @@ components:
           type: number
           format: double
           description: 1 − wᵢ², at mid-stance.
-    GroundForceSi:
-      type: object
-      description: The ground-force margins as leg forces in N.
-      required:
-      - midstance_n
-      - before_heel_strike_n
-      - after_heel_strike_n
-      properties:
-        after_heel_strike_n:
-          type: number
-          format: double
-          description: Just after heel-strike, N.
-        before_heel_strike_n:
-          type: number
-          format: double
-          description: Just before heel-strike, N.
-        midstance_n:
-          type: number
-          format: double
-          description: At mid-stance, N.
     Health:
       type: object
       description: A health answer.
@@ -3100,25 +2655,18 @@ components:
           format: double
           description: Least push-off over the interval.
         si:
-          oneOf:
-          - $ref: '#/components/schemas/IntervalSi'
-            description: The push-off range in N·s, when `units` were given.
-          - type: 'null'
-    IntervalSi:
-      type: object
-      description: An interval's push-off range in SI units.
-      required:
-      - min_push_off_ns
-      - max_push_off_ns
-      properties:
-        max_push_off_ns:
-          type: number
-          format: double
-          description: Largest push-off, N·s.
-        min_push_off_ns:
-          type: number
-          format: double
-          description: Least push-off, N·s.
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - min_push_off_ns
+          - max_push_off_ns
+          properties:
+            max_push_off_ns:
+              type: number
+              description: In N·s.
+            min_push_off_ns:
+              type: number
+              description: In N·s.
     LimitsIn:
       type: object
       description: Actuator and safety limits; each optional. They apply to every controller.
@@ -3162,16 +2710,16 @@ components:
           minimum: 0
           exclusiveMaximum: 1.5707963267948966
       additionalProperties: false
-    MarginName:
+    Margin:
       type: string
-      description: The ground-force margin names, as in a `ground_force` object.
+      description: A ground-force margin, as named in a `ground_force` object.
       enum:
       - midstance
       - before_heel_strike
       - after_heel_strike
-    ObjectiveIn:
+    Objective:
       type: string
-      description: What the optimal controller minimises.
+      description: 'What the optimal controller minimises: `nearest_nominal`, the least change from the nominal step ((θ − θ₀)/θ₀)² + ((P − P₀)/P₀)²; `least_work`, the least push-off work P²/2 (favours short steps: bound them with `min_half_angle`).'
       enum:
       - nearest_nominal
       - least_work
@@ -3196,7 +2744,7 @@ components:
           description: Its inter-leg angle 2θ, rad.
         reason:
           oneOf:
-          - $ref: '#/components/schemas/ReasonCode'
+          - $ref: '#/components/schemas/Reason'
             description: Why not, when it is not.
           - type: 'null'
     PlanOut:
@@ -3223,14 +2771,22 @@ components:
           description: Whether the last step lands on the target.
         reason:
           oneOf:
-          - $ref: '#/components/schemas/ReasonCode'
+          - $ref: '#/components/schemas/Reason'
             description: Why the target is not reached, when it is not.
           - type: 'null'
         si:
-          oneOf:
-          - $ref: '#/components/schemas/PlanSi'
-            description: SI values, when `units` were given (the steps and totals carry their own).
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - target_speed_mps
+          - final_speed_mps
+          properties:
+            final_speed_mps:
+              type: number
+              description: In m/s.
+            target_speed_mps:
+              type: number
+              description: In m/s.
         steps:
           type: array
           items:
@@ -3275,8 +2831,10 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait (its w₀ is the default target).
         objective:
-          $ref: '#/components/schemas/ObjectiveIn'
-          description: How each step is chosen among those that land where the plan needs (default `nearest_nominal`).
+          $ref: '#/components/schemas/Objective'
+          description: |-
+            How each step is chosen among those that land where the plan needs (default
+            `nearest_nominal`).
         target_speed:
           type:
           - number
@@ -3291,24 +2849,9 @@ components:
             description: Units for the nominal `human_speed_mps` and the `si` objects.
           - type: 'null'
       additionalProperties: false
-    PlanSi:
-      type: object
-      description: A target and the speed reached, in SI units.
-      required:
-      - target_speed_mps
-      - final_speed_mps
-      properties:
-        final_speed_mps:
-          type: number
-          format: double
-          description: The hip speed at mid-stance after the last step, m/s.
-        target_speed_mps:
-          type: number
-          format: double
-          description: The target hip speed at mid-stance, m/s.
     Problem:
       type: object
-      description: An RFC 9457 problem-details body.
+      description: 'An RFC 9457 problem-details body: the answer of every error.'
       required:
       - type
       - title
@@ -3333,7 +2876,7 @@ components:
           - array
           - 'null'
           items:
-            $ref: '#/components/schemas/MarginName'
+            $ref: '#/components/schemas/Margin'
           description: |-
             A physical failure: the margins that were too small; empty when the failure is not
             about a margin (no step could be tried: an unreachable speed, a walker at rest).
@@ -3344,7 +2887,7 @@ components:
           - type: 'null'
         reason:
           oneOf:
-          - $ref: '#/components/schemas/ReasonCode'
+          - $ref: '#/components/schemas/Reason'
             description: 'A physical failure: why no answer exists.'
           - type: 'null'
         status:
@@ -3391,14 +2934,22 @@ components:
           description: Whether some step (θ, P) within the limits works.
         reason:
           oneOf:
-          - $ref: '#/components/schemas/ReasonCode'
+          - $ref: '#/components/schemas/Reason'
             description: Why not, when unreachable.
           - type: 'null'
         si:
-          oneOf:
-          - $ref: '#/components/schemas/ReachabilitySi'
-            description: SI values, when `units` were given (the intervals and the choice carry their own).
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - from_speed_mps
+          - to_speed_mps
+          properties:
+            from_speed_mps:
+              type: number
+              description: In m/s.
+            to_speed_mps:
+              type: number
+              description: In m/s.
         to_speed:
           type: number
           format: double
@@ -3435,22 +2986,7 @@ components:
             description: Units for the `si` objects of the answer, its intervals and its recommended step.
           - type: 'null'
       additionalProperties: false
-    ReachabilitySi:
-      type: object
-      description: The two speeds of a reachability question in SI units.
-      required:
-      - from_speed_mps
-      - to_speed_mps
-      properties:
-        from_speed_mps:
-          type: number
-          format: double
-          description: Hip speed at mid-stance now, m/s.
-        to_speed_mps:
-          type: number
-          format: double
-          description: Hip speed wanted at the next mid-stance, m/s.
-    ReasonCode:
+    Reason:
       type: string
       description: Why a well-formed request has no physical answer.
       enum:
@@ -3461,16 +2997,16 @@ components:
       - at_rest
       - outside_limits
       - no_solution
-    RecoveryIn:
+    Recovery:
       type: string
-      description: What the walker does when its controller has no one-step answer.
+      description: 'What a simulated walker does when its controller has no one-step answer: `none`, the walk ends (`fell`); `plan`, it re-plans every step (the fewest steps, up to 10) and takes the plan''s first step.'
       enum:
       - none
       - plan
     SimStepOut:
       allOf:
       - $ref: '#/components/schemas/StepOut'
-        description: The step.
+        description: The step (its `si` has this step's quantities and `delta_speed_mps`).
       - type: object
         required:
         - step
@@ -3546,10 +3082,10 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait; its w₀ is the target until a target change.
         objective:
-          $ref: '#/components/schemas/ObjectiveIn'
+          $ref: '#/components/schemas/Objective'
           description: For `optimal` and for recovery plans (default `nearest_nominal`); otherwise unused.
         recovery:
-          $ref: '#/components/schemas/RecoveryIn'
+          $ref: '#/components/schemas/Recovery'
           description: What to do when the controller has no one-step answer (default `none`).
         step_count:
           type: integer
@@ -3559,7 +3095,7 @@ components:
           maximum: 10000
           minimum: 0
         strategy:
-          $ref: '#/components/schemas/StrategyIn'
+          $ref: '#/components/schemas/Strategy'
           description: The controller (default `switching`).
         target_changes:
           type:
@@ -3669,10 +3205,71 @@ components:
           format: double
           description: 'T½(wᵢ₊₁, θ): heel-strike to the next mid-stance.'
         si:
-          oneOf:
-          - $ref: '#/components/schemas/StepSi'
-            description: SI values, when `units` were given.
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - measured_speed_mps
+          - target_speed_mps
+          - next_speed_mps
+          - step_length_m
+          - push_off_ns
+          - step_time_s
+          - first_half_time_s
+          - second_half_time_s
+          - speed_mps
+          - push_off_work_j
+          - collision_loss_j
+          properties:
+            collision_loss_j:
+              type: number
+              description: In J.
+            first_half_time_s:
+              type: number
+              description: In s.
+            ground_force_n:
+              type: object
+              description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+              required:
+              - midstance_n
+              - before_heel_strike_n
+              - after_heel_strike_n
+              properties:
+                after_heel_strike_n:
+                  type: number
+                  description: In N.
+                before_heel_strike_n:
+                  type: number
+                  description: In N.
+                midstance_n:
+                  type: number
+                  description: In N.
+            measured_speed_mps:
+              type: number
+              description: In m/s.
+            next_speed_mps:
+              type: number
+              description: In m/s.
+            push_off_ns:
+              type: number
+              description: In N·s.
+            push_off_work_j:
+              type: number
+              description: In J.
+            second_half_time_s:
+              type: number
+              description: In s.
+            speed_mps:
+              type: number
+              description: In m/s.
+            step_length_m:
+              type: number
+              description: In m.
+            step_time_s:
+              type: number
+              description: In s.
+            target_speed_mps:
+              type: number
+              description: In m/s.
         speed:
           type: number
           format: double
@@ -3686,94 +3283,19 @@ components:
           format: double
           description: T = T½(wᵢ, θ) + T½(wᵢ₊₁, θ).
         strategy_used:
-          $ref: '#/components/schemas/StrategyUsed'
-          description: Which controller chose the step.
+          $ref: '#/components/schemas/Strategy'
+          description: |-
+            Which controller chose the step (`push_off`, `step_length` or `optimal`: the switching
+            controller says which of the first two it used).
         target_speed:
           type: number
           format: double
           description: w*, the speed the step was chosen to reach.
-    StepSi:
-      type: object
-      description: A step in SI units.
-      required:
-      - measured_speed_mps
-      - target_speed_mps
-      - next_speed_mps
-      - step_length_m
-      - push_off_ns
-      - step_time_s
-      - first_half_time_s
-      - second_half_time_s
-      - speed_mps
-      - push_off_work_j
-      - collision_loss_j
-      - ground_force_n
-      properties:
-        collision_loss_j:
-          type: number
-          format: double
-          description: C, J.
-        delta_speed_mps:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: 'A simulated step: the push at its mid-stance, m/s.'
-        first_half_time_s:
-          type: number
-          format: double
-          description: Mid-stance to heel-strike, s.
-        ground_force_n:
-          $ref: '#/components/schemas/GroundForceSi'
-          description: The margins as leg forces.
-        measured_speed_mps:
-          type: number
-          format: double
-          description: Hip speed at the measured mid-stance, m/s.
-        next_speed_mps:
-          type: number
-          format: double
-          description: Hip speed at the next mid-stance, m/s.
-        push_off_ns:
-          type: number
-          format: double
-          description: P, N·s.
-        push_off_work_j:
-          type: number
-          format: double
-          description: Wₚ, J.
-        second_half_time_s:
-          type: number
-          format: double
-          description: Heel-strike to the next mid-stance, s.
-        speed_mps:
-          type: number
-          format: double
-          description: V, m/s.
-        step_length_m:
-          type: number
-          format: double
-          description: D, m.
-        step_time_s:
-          type: number
-          format: double
-          description: T, s.
-        target_speed_mps:
-          type: number
-          format: double
-          description: Hip speed the step aims at, at the next mid-stance, m/s.
-    StrategyIn:
+    Strategy:
       type: string
-      description: Which controller to use.
+      description: 'A one-step controller: `push_off` (θ = θ₀, P solved, §5.3.1), `step_length` (P = P₀, θ solved, §5.3.2), `switching` (push-off control below the target, step-length control at or above it, §5.3.3), `optimal` (both inputs free, chosen by `objective` within `limits`).'
       enum:
       - switching
-      - push_off
-      - step_length
-      - optimal
-    StrategyUsed:
-      type: string
-      description: The controller that chose a step.
-      enum:
       - push_off
       - step_length
       - optimal
@@ -3790,10 +3312,14 @@ components:
             $ref: '#/components/schemas/TableRow'
           description: The rows, by increasing measured speed.
         si:
-          oneOf:
-          - $ref: '#/components/schemas/TableSi'
-            description: SI values, when `units` were given.
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - target_speed_mps
+          properties:
+            target_speed_mps:
+              type: number
+              description: In m/s.
         target_speed:
           type: number
           format: double
@@ -3830,10 +3356,10 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait (its w₀ is the default target).
         objective:
-          $ref: '#/components/schemas/ObjectiveIn'
+          $ref: '#/components/schemas/Objective'
           description: For `optimal` (default `nearest_nominal`); the other strategies take no notice of it.
         strategy:
-          $ref: '#/components/schemas/StrategyIn'
+          $ref: '#/components/schemas/Strategy'
           description: The controller (default `switching`).
         target_speed:
           type:
@@ -3920,14 +3446,66 @@ components:
           description: Wₚ.
         reason:
           oneOf:
-          - $ref: '#/components/schemas/ReasonCode'
+          - $ref: '#/components/schemas/Reason'
             description: Why there is no step, when there is none.
           - type: 'null'
         si:
-          oneOf:
-          - $ref: '#/components/schemas/TableRowSi'
-            description: SI values, when `units` were given (each null where the row has no step).
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - measured_speed_mps
+          - push_off_ns
+          - next_speed_mps
+          - step_length_m
+          - step_time_s
+          - first_half_time_s
+          - push_off_work_j
+          - collision_loss_j
+          - min_ground_force_n
+          properties:
+            collision_loss_j:
+              type:
+              - number
+              - 'null'
+              description: In J (null where the answer has none).
+            first_half_time_s:
+              type:
+              - number
+              - 'null'
+              description: In s (null where the answer has none).
+            measured_speed_mps:
+              type: number
+              description: In m/s.
+            min_ground_force_n:
+              type:
+              - number
+              - 'null'
+              description: In N (null where the answer has none).
+            next_speed_mps:
+              type:
+              - number
+              - 'null'
+              description: In m/s (null where the answer has none).
+            push_off_ns:
+              type:
+              - number
+              - 'null'
+              description: In N·s (null where the answer has none).
+            push_off_work_j:
+              type:
+              - number
+              - 'null'
+              description: In J (null where the answer has none).
+            step_length_m:
+              type:
+              - number
+              - 'null'
+              description: In m (null where the answer has none).
+            step_time_s:
+              type:
+              - number
+              - 'null'
+              description: In s (null where the answer has none).
         step_length:
           type:
           - number
@@ -3942,79 +3520,9 @@ components:
           description: T.
         strategy_used:
           oneOf:
-          - $ref: '#/components/schemas/StrategyUsed'
+          - $ref: '#/components/schemas/Strategy'
             description: The controller that chose the step.
           - type: 'null'
-    TableRowSi:
-      type: object
-      description: |-
-        A table row in SI units. In CSV these are the extra columns, in this order, when `units`
-        were given.
-      required:
-      - measured_speed_mps
-      properties:
-        collision_loss_j:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: C, J.
-        first_half_time_s:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: Mid-stance to heel-strike, s.
-        measured_speed_mps:
-          type: number
-          format: double
-          description: Hip speed at the measured mid-stance, m/s.
-        min_ground_force_n:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: The least margin as a leg force, N.
-        next_speed_mps:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: Hip speed at the next mid-stance, m/s.
-        push_off_ns:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: P, N·s.
-        push_off_work_j:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: Wₚ, J.
-        step_length_m:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: D, m.
-        step_time_s:
-          type:
-          - number
-          - 'null'
-          format: double
-          description: T, s.
-    TableSi:
-      type: object
-      description: A table's target in SI units.
-      required:
-      - target_speed_mps
-      properties:
-        target_speed_mps:
-          type: number
-          format: double
-          description: The target hip speed at mid-stance, m/s.
     TargetChangeIn:
       type: object
       description: A new target speed from a step on (a gait switch, §5.4).
@@ -4025,7 +3533,7 @@ components:
         step:
           type: integer
           format: int32
-          description: The first step that aims at the new target (below `step_count`).
+          description: The first step that aims at the new target (below `step_count`; one change a step).
           maximum: 9999
           minimum: 0
         target_speed:
@@ -4072,10 +3580,30 @@ components:
           format: double
           description: Σ Wₚ, the push-off work.
         si:
-          oneOf:
-          - $ref: '#/components/schemas/TotalsSi'
-            description: SI values, when `units` were given.
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - time_s
+          - distance_m
+          - push_off_work_j
+          - collision_loss_j
+          - disturbance_work_j
+          properties:
+            collision_loss_j:
+              type: number
+              description: In J.
+            distance_m:
+              type: number
+              description: In m.
+            disturbance_work_j:
+              type: number
+              description: In J.
+            push_off_work_j:
+              type: number
+              description: In J.
+            time_s:
+              type: number
+              description: In s.
         step_count:
           type: integer
           description: Number of steps.
@@ -4084,36 +3612,6 @@ components:
           type: number
           format: double
           description: Total time, Σ T.
-    TotalsSi:
-      type: object
-      description: The sums in SI units.
-      required:
-      - time_s
-      - distance_m
-      - push_off_work_j
-      - collision_loss_j
-      - disturbance_work_j
-      properties:
-        collision_loss_j:
-          type: number
-          format: double
-          description: Σ C, J.
-        distance_m:
-          type: number
-          format: double
-          description: Σ D, m.
-        disturbance_work_j:
-          type: number
-          format: double
-          description: The disturbances' work, J.
-        push_off_work_j:
-          type: number
-          format: double
-          description: Σ Wₚ, J.
-        time_s:
-          type: number
-          format: double
-          description: Σ T, s.
     TrajectoryIn:
       type: object
       description: Whether to sample the hip's path, and how finely.
@@ -4150,10 +3648,38 @@ components:
             format: double
           description: Where each stance foot stood, and the foot after the last heel-strike.
         si:
-          oneOf:
-          - $ref: '#/components/schemas/TrajectorySi'
-            description: The path in SI units, when `units` were given.
-          - type: 'null'
+          type: object
+          description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+          required:
+          - dt_s
+          - t_s
+          - x_m
+          - y_m
+          - feet_m
+          properties:
+            dt_s:
+              type: number
+              description: In s.
+            feet_m:
+              type: array
+              items:
+                type: number
+                description: In m.
+            t_s:
+              type: array
+              items:
+                type: number
+                description: In s.
+            x_m:
+              type: array
+              items:
+                type: number
+                description: In m.
+            y_m:
+              type: array
+              items:
+                type: number
+                description: In m.
         step:
           type: array
           items:
@@ -4178,44 +3704,6 @@ components:
             type: number
             format: double
           description: Hip height (on a unit circle about the stance foot).
-    TrajectorySi:
-      type: object
-      description: 'The hip''s path in SI units: the same samples, scaled.'
-      required:
-      - dt_s
-      - t_s
-      - x_m
-      - y_m
-      - feet_m
-      properties:
-        dt_s:
-          type: number
-          format: double
-          description: The sampling interval, s.
-        feet_m:
-          type: array
-          items:
-            type: number
-            format: double
-          description: The feet, m.
-        t_s:
-          type: array
-          items:
-            type: number
-            format: double
-          description: Time, s.
-        x_m:
-          type: array
-          items:
-            type: number
-            format: double
-          description: Hip position forward, m.
-        y_m:
-          type: array
-          items:
-            type: number
-            format: double
-          description: Hip height, m.
     UnitsIn:
       type: object
       description: |-
@@ -4269,7 +3757,6 @@ components:
         Retry-After:
           schema:
             type: integer
-            format: int64
             minimum: 0
           description: Seconds to wait before retrying
       content:
@@ -4283,17 +3770,13 @@ components:
           schema:
             $ref: '#/components/schemas/Problem'
     RequestTimeout:
-      description: |-
-        The client did not send the whole body within the request time limit; the server closes
-        the connection (`Connection: close`).
+      description: 'The client did not send the whole body within the request time limit; the server closes the connection (`Connection: close`).'
       content:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
     Unprocessable:
-      description: |-
-        Invalid input (`errors` lists each offending value by JSON pointer), or a valid request
-        with no physical answer (`reason`, with the margins of the step tried).
+      description: Invalid input (`errors` lists each offending value by JSON pointer), or a valid request with no physical answer (`reason`, with the margins of the step tried).
       content:
         application/problem+json:
           schema:
@@ -4304,11 +3787,12 @@ components:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
+security: []
 tags:
 - name: gaits
   description: Steady (periodic) gaits
 - name: control
-  description: One-step control, reachability and capture
+  description: One-step control, reachability and capture; plans, tables and simulations over many steps
 - name: figures
   description: The paper's Figs 3-6 as data (JSON, CSV) and as SVG, for its parameters or others
 - name: operations

@@ -20,6 +20,7 @@ pub mod gait;
 pub mod plot;
 pub mod server;
 pub mod telemetry;
+pub mod wire;
 
 use std::future::Future;
 use std::io;

@@ -34,7 +34,7 @@ async fn run(cli: Cli) -> ExitCode {
             }
         }
         Command::Openapi => {
-            print!("{}", compass_gait::api::docs::openapi_yaml());
+            print!("{}", compass_gait::api::openapi::openapi_yaml());
             ExitCode::SUCCESS
         }
         Command::Figures(args) => match compass_gait::write_figures(&args.dir) {

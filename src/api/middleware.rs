@@ -30,7 +30,7 @@ use tracing::Level;
 
 use super::AppState;
 use super::error::ApiError;
-use super::json::BodyLimit;
+use super::extract::BodyLimit;
 use crate::config::Config;
 
 /// The request-id header, taken from the client when present, else generated.
@@ -153,7 +153,7 @@ async fn buffered(req: Request) -> Result<Request, ApiError> {
         Err(e) if e.is::<http_body_util::LengthLimitError>() => {
             Err(ApiError::PayloadTooLarge(limit))
         }
-        Err(_) => Err(ApiError::Malformed(super::error::FieldError::new(
+        Err(_) => Err(ApiError::Malformed(crate::wire::FieldError::new(
             "",
             "the body could not be read",
         ))),

@@ -1,19 +1,37 @@
-//! The HTTP layer: routes, request and response types, the error type, the extractor, and
-//! the middleware around them. Handlers are thin: convert, call [`crate::gait`], convert back.
+//! The HTTP layer: thin handlers that convert a request into the solver's inputs, call
+//! [`crate::gait`], and answer with [`crate::wire`] types.
+//!
+//! # Layout
+//! - One file per resource, named as its route: [`gait`], [`control`], [`reachability`],
+//!   [`capture`], [`plan`], [`table`], [`simulate`], [`figures`], [`ops`] (health, readiness,
+//!   metrics, the spec) and [`page`] (the home page). Each holds its handler and its spec.
+//! - [`extract`]: the extractors (a JSON body, a query, the `Accept` header), on [`decode`]
+//!   (serde with errors as data) and [`accept`] (RFC 9110 negotiation).
+//! - [`input`]: validation, `TryFrom<Request> for Input`, once, at the border.
+//! - [`error`]: the one error type, its problem+json answer, the spec's error answers.
+//! - [`middleware`]: the layers around the routes.
+//! - [`openapi`]: the document; the only module that depends on the routes.
+//!
+//! A handler reads: extract, `Input::try_from`, call the solver, answer. Nothing here does
+//! physics.
 
+pub mod accept;
+pub mod capture;
 pub mod control;
-pub mod docs;
+pub mod decode;
 pub mod error;
+pub mod extract;
 pub mod figures;
 pub mod gait;
-pub mod health;
-pub mod json;
+pub mod input;
 pub mod middleware;
-pub mod model;
-pub mod negotiate;
+pub mod openapi;
+pub mod ops;
 pub mod page;
-pub mod query;
-pub mod walk;
+pub mod plan;
+pub mod reachability;
+pub mod simulate;
+pub mod table;
 
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -23,6 +41,7 @@ use axum::routing::{get, post};
 use metrics_exporter_prometheus::PrometheusHandle;
 
 use crate::config::Config;
+use crate::gait::figures::{Basin, CaptureCurve, Controllers, FeasibleRegion};
 
 /// What every handler may need; cloned for every request, so one `Arc` for all of it.
 #[derive(Clone)]
@@ -62,12 +81,12 @@ pub fn router(state: AppState) -> Router {
     let light = Router::new()
         .route("/gait", post(gait::post_gait))
         .route("/control", post(control::post_control))
-        .route("/reachability", post(gait::post_reachability))
-        .route("/capture", post(gait::post_capture))
-        .route("/healthz", get(health::healthz))
-        .route("/readyz", get(health::readyz))
-        .route("/metrics", get(health::metrics))
-        .route("/openapi.yaml", get(health::openapi_yaml))
+        .route("/reachability", post(reachability::post_reachability))
+        .route("/capture", post(capture::post_capture))
+        .route("/healthz", get(ops::healthz))
+        .route("/readyz", get(ops::readyz))
+        .route("/metrics", get(ops::metrics))
+        .route("/openapi.yaml", get(ops::openapi_yaml))
         .route("/", get(page::index));
     let heavy = middleware::shed_load(heavy_routes(), &state.config);
     middleware::wrap(light.merge(heavy), &state).with_state(state)
@@ -76,27 +95,39 @@ pub fn router(state: AppState) -> Router {
 /// The routes whose work grows with the request (tables, plans, simulations, figures): they
 /// share one concurrency limit, and past it are shed with 503 so the light routes stay fast.
 fn heavy_routes() -> Router<AppState> {
-    Router::new()
-        .route("/control/plan", post(walk::post_plan))
-        .route("/control/table", post(walk::post_table))
-        .route("/simulate", post(walk::post_simulate))
-        .route(
-            "/figures/feasible-region",
-            get(figures::get_feasible_region),
-        )
-        .route(
-            "/figures/feasible-region.svg",
-            get(figures::get_feasible_region_svg),
-        )
-        .route("/figures/controllers", get(figures::get_controllers))
-        .route(
-            "/figures/controllers.svg",
-            get(figures::get_controllers_svg),
-        )
-        .route("/figures/basin", get(figures::get_basin))
-        .route("/figures/basin.svg", get(figures::get_basin_svg))
-        .route("/figures/capture", get(figures::get_capture))
-        .route("/figures/capture.svg", get(figures::get_capture_svg))
+    let figure = |router: Router<AppState>, name: &str, data, drawing| {
+        router
+            .route(&format!("/figures/{name}"), data)
+            .route(&format!("/figures/{name}.svg"), drawing)
+    };
+    let routes = Router::new()
+        .route("/control/plan", post(plan::post_plan))
+        .route("/control/table", post(table::post_table))
+        .route("/simulate", post(simulate::post_simulate));
+    let routes = figure(
+        routes,
+        <FeasibleRegion as figures::Drawn>::NAME,
+        get(figures::data::<FeasibleRegion>),
+        get(figures::drawing::<FeasibleRegion>),
+    );
+    let routes = figure(
+        routes,
+        <Controllers as figures::Drawn>::NAME,
+        get(figures::data::<Controllers>),
+        get(figures::drawing::<Controllers>),
+    );
+    let routes = figure(
+        routes,
+        <Basin as figures::Drawn>::NAME,
+        get(figures::data::<Basin>),
+        get(figures::drawing::<Basin>),
+    );
+    figure(
+        routes,
+        <CaptureCurve as figures::Drawn>::NAME,
+        get(figures::data::<CaptureCurve>),
+        get(figures::drawing::<CaptureCurve>),
+    )
 }
 
 /// Runs CPU-bound work (a grid, a table, a simulation) off the async runtime, so that it

@@ -26,11 +26,11 @@ pub enum Strategy {
 }
 
 impl Strategy {
-    /// Every strategy.
+    /// Every strategy, the default first.
     pub const ALL: [Strategy; 4] = [
+        Strategy::Switching,
         Strategy::PushOff,
         Strategy::StepLength,
-        Strategy::Switching,
         Strategy::Optimal,
     ];
 
@@ -60,8 +60,8 @@ pub enum Objective {
 }
 
 impl Objective {
-    /// Every objective.
-    pub const ALL: [Objective; 2] = [Objective::LeastWork, Objective::NearestNominal];
+    /// Every objective, the default first.
+    pub const ALL: [Objective; 2] = [Objective::NearestNominal, Objective::LeastWork];
 
     /// The API name.
     #[must_use]

@@ -93,7 +93,7 @@ pub const MAX_FEASIBLE_HALF_ANGLE: f64 = 0.841_068_670_567_930_3;
 
 /// The machine-readable reason a well-formed request has no physical answer.
 #[non_exhaustive]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
 pub enum Reason {
     /// The step would need a negative push-off (a tensional leg force).
     NegativePushOff,
@@ -107,7 +107,9 @@ pub enum Reason {
     AtRest,
     /// A physical answer exists but not within the caller's limits.
     OutsideLimits,
-    /// No step or gait has the requested values at all.
+    /// No step or gait has the requested values at all (and the reason of a failure that
+    /// has no more specific one).
+    #[default]
     NoSolution,
 }
 

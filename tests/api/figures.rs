@@ -560,7 +560,7 @@ async fn the_home_page_is_self_contained_with_the_four_figures() {
 
 #[test]
 fn the_spec_documents_the_figure_routes_and_their_parameters() {
-    let spec = compass_gait::api::docs::openapi_yaml();
+    let spec = compass_gait::api::openapi::openapi_yaml();
     for name in ["feasible-region", "controllers", "basin", "capture"] {
         for path in [format!("/figures/{name}:"), format!("/figures/{name}.svg:")] {
             assert!(spec.contains(&format!("\n  {path}\n")), "spec lacks {path}");

@@ -761,7 +761,7 @@ fn numbers_are_read_as_the_nearest_double_so_bounds_hold_exactly() {
         send(json!({"speed": 0.5, "units": {"leg_length_m": 1e12}})),
         StatusCode::OK
     );
-    let parsed: f64 = compass_gait::api::json::parse(b"0.30000000000000004").expect("parse");
+    let parsed: f64 = compass_gait::api::decode::json(b"0.30000000000000004").expect("parse");
     assert_eq!(parsed, 0.1 + 0.2);
 }
 

@@ -11,8 +11,8 @@ use axum::Router;
 use axum::extract::State;
 use axum::routing::get;
 use compass_gait::api::error::ApiError;
-use compass_gait::api::json::ApiJson;
-use compass_gait::api::{AppState, blocking, health, middleware};
+use compass_gait::api::extract::ApiJson;
+use compass_gait::api::{AppState, blocking, middleware, ops};
 use compass_gait::config::Config;
 use compass_gait::server;
 use serde_json::{Value, json};
@@ -32,7 +32,7 @@ fn test_router(args: &[&str], gauge: Arc<Gauge>) -> Router {
     let state = compass_gait::state(Config::from_args(args).expect("config"));
     let heavy: Router<AppState> = Router::new().route("/slow", get(slow)).with_state(gauge);
     let light = Router::new()
-        .route("/healthz", get(health::healthz))
+        .route("/healthz", get(ops::healthz))
         .route("/hang", get(hang))
         .route("/hang-after-body", axum::routing::post(hang_after_body))
         .route("/boom", get(boom))

@@ -25,7 +25,7 @@ async fn the_served_spec_is_the_committed_openapi_yaml() {
 
 #[test]
 fn the_committed_openapi_yaml_is_generated_from_the_code() {
-    let generated = compass_gait::api::docs::openapi_yaml();
+    let generated = compass_gait::api::openapi::openapi_yaml();
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/openapi.yaml");
     if std::env::var_os("UPDATE_OPENAPI").is_some() {
         std::fs::write(path, &generated).unwrap();
@@ -39,7 +39,7 @@ fn the_committed_openapi_yaml_is_generated_from_the_code() {
 
 #[test]
 fn the_spec_documents_every_route_and_every_reason() {
-    let spec = compass_gait::api::docs::openapi_yaml();
+    let spec = compass_gait::api::openapi::openapi_yaml();
     for path in [
         "/gait:",
         "/control:",

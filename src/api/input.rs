@@ -1,0 +1,649 @@
+//! Validation: a request becomes its solver inputs once, at the border, by `TryFrom` (with the
+//! configured bounds when the request's size is bounded). The raw request (a wire type) and
+//! the resolved input (a type here, holding solver types) differ on purpose: what a handler
+//! gets is valid. Every value found wrong is reported, each at its JSON pointer; a nominal gait
+//! with no physical answer is then reported as such, located at `/nominal`.
+
+use super::error::ApiError;
+use crate::config::Config;
+use crate::gait::figures::{
+    self, DEFAULT_RESOLUTION, MAX_CURVE_RESOLUTION, MAX_GRID_RESOLUTION, PAPER_GRAVITY_MPS2,
+    PAPER_LEG_LENGTH_M, SpeedRange,
+};
+use crate::gait::plan::{DEFAULT_MAX_STEPS, MAX_PLAN_STEPS};
+use crate::gait::simulate::{Schedule, Simulation};
+use crate::gait::table::speed_grid;
+use crate::gait::{
+    self, GaitError, GaitSpec, Limits, Objective, Quantity, SteadyGait, Strategy, Units,
+};
+use crate::wire::{
+    BasinQuery, CaptureRequest, ControlRequest, CurveQuery, FieldError, GaitIn, GaitRequest,
+    LimitsIn, PlanRequest, ReachabilityRequest, SimulateRequest, TableRequest, UnitsIn,
+};
+
+/// What is wrong with a request, collected while it is converted: field errors, and the first
+/// physical failure found on the way (a human gait too fast to exist, say).
+#[derive(Debug, Default)]
+pub struct Errors {
+    fields: Vec<FieldError>,
+    physical: Option<(GaitError, String)>,
+}
+
+impl Errors {
+    /// Records a solver error under `prefix` (a JSON pointer), returning `None`.
+    pub fn solver<T>(&mut self, prefix: &str, r: Result<T, GaitError>) -> Option<T> {
+        match r {
+            Ok(v) => Some(v),
+            Err(GaitError::InvalidInput { quantity, detail }) => {
+                self.push(format!("{prefix}/{quantity}"), detail);
+                None
+            }
+            Err(other) => {
+                self.physical.get_or_insert((other, prefix.to_owned()));
+                None
+            }
+        }
+    }
+
+    /// Records a solver's verdict on one value at exactly `pointer`, returning the value.
+    pub fn at<T>(&mut self, pointer: &str, r: Result<T, GaitError>) -> Option<T> {
+        match r {
+            Err(GaitError::InvalidInput { detail, .. }) => {
+                self.push(pointer, detail);
+                None
+            }
+            other => self.solver(pointer, other),
+        }
+    }
+
+    /// Records a field error.
+    pub fn push(&mut self, pointer: impl Into<String>, detail: impl Into<String>) {
+        self.fields.push(FieldError::new(pointer, detail));
+    }
+
+    /// `Ok(value)` when nothing was recorded and every part is there.
+    ///
+    /// # Errors
+    /// [`ApiError::Invalid`] with every field error, else [`ApiError::Solver`] with the
+    /// physical failure.
+    pub fn finish<T>(self, value: Option<T>) -> Result<T, ApiError> {
+        match (self.fields.is_empty(), self.physical) {
+            (false, _) => Err(ApiError::Invalid(self.fields)),
+            (true, Some((e, prefix))) => Err(ApiError::Solver(e, prefix)),
+            (true, None) => value.ok_or(ApiError::Internal),
+        }
+    }
+}
+
+/// Units from the request (defaults for missing fields); `None` when none were given.
+fn units(input: Option<&UnitsIn>, errors: &mut Errors) -> Option<Units> {
+    let u = input?;
+    let d = Units::default();
+    let units = Units::new(
+        u.leg_length_m.unwrap_or(d.leg_length_m()),
+        u.gravity_mps2.unwrap_or(d.gravity_mps2()),
+        u.mass_kg.unwrap_or(d.mass_kg()),
+    );
+    Some(errors.solver("/units", units).unwrap_or(d))
+}
+
+/// Limits from the request.
+fn limits(input: Option<&LimitsIn>, errors: &mut Errors) -> Limits {
+    let Some(l) = input else { return Limits::NONE };
+    let limits = Limits::new(
+        l.max_push_off,
+        l.min_half_angle,
+        l.max_half_angle,
+        l.min_ground_force,
+    );
+    errors.solver("/limits", limits).unwrap_or(Limits::NONE)
+}
+
+/// The gait spec named by `gait` (at pointer `at`): exactly two quantities, at most one of them
+/// an angle, or `human_speed_mps` alone (with `units`).
+fn gait_spec(gait: &GaitIn, units: &Units, at: &str, errors: &mut Errors) -> Option<GaitSpec> {
+    let quantities = gait.quantities();
+    if let Some(human) = gait.human_speed_mps {
+        if !quantities.is_empty() {
+            errors.push(
+                format!("{at}/human_speed_mps"),
+                "human_speed_mps names a whole gait: give it alone",
+            );
+            return None;
+        }
+        return errors.solver(at, GaitSpec::human(human, units));
+    }
+    let angles = quantities
+        .iter()
+        .filter(|q| {
+            matches!(
+                q,
+                Quantity::HalfAngle(_) | Quantity::InterlegAngle(_) | Quantity::StepLength(_)
+            )
+        })
+        .count();
+    if angles > 1 {
+        errors.push(
+            at,
+            "half_angle, interleg_angle and step_length name the same quantity: give at most one",
+        );
+        return None;
+    }
+    let [a, b] = quantities[..] else {
+        let names: Vec<&str> = quantities.iter().map(|q| q.name()).collect();
+        errors.push(
+            at,
+            format!(
+                "a gait is fixed by exactly two quantities (or human_speed_mps alone); got {}",
+                if names.is_empty() {
+                    "none".to_owned()
+                } else {
+                    names.join(", ")
+                }
+            ),
+        );
+        return None;
+    };
+    // Validate each on its own first, so that both bad values are reported.
+    let (a, b) = (
+        errors.solver(at, a.validate()),
+        errors.solver(at, b.validate()),
+    );
+    errors.solver(at, GaitSpec::new(a?, b?))
+}
+
+/// The nominal gait of a controller request, solved and remembered per worker thread: a
+/// walking robot sends the same nominal with every step, and its solve (a root search, ~1 µs)
+/// need not be repeated. The memo holds answers only (never errors); the solver is
+/// deterministic, so an answer from the memo is the answer the solver would give.
+///
+/// # Errors
+/// The solver's, for a nominal gait with no feasible solution.
+pub fn nominal_gait(spec: &GaitSpec) -> Result<SteadyGait, GaitError> {
+    use std::cell::RefCell;
+    const SLOTS: usize = 8;
+    /// A ring of the last solves: the next slot to fill, and the slots.
+    type Memo = (usize, [Option<(GaitSpec, SteadyGait)>; SLOTS]);
+    thread_local! {
+        static MEMO: RefCell<Memo> = const { RefCell::new((0, [None; SLOTS])) };
+    }
+    let hit = MEMO.with_borrow(|(_, slots)| {
+        slots
+            .iter()
+            .flatten()
+            .find(|(s, _)| s == spec)
+            .map(|(_, g)| *g)
+    });
+    if let Some(g) = hit {
+        return Ok(g);
+    }
+    let gait = spec.solve()?;
+    MEMO.with_borrow_mut(|(next, slots)| {
+        slots[*next] = Some((*spec, gait));
+        *next = (*next + 1) % SLOTS;
+    });
+    Ok(gait)
+}
+
+/// The nominal gait, limits and units that every controller request takes.
+pub struct Controller {
+    /// The nominal gait, solved.
+    pub nominal: SteadyGait,
+    /// The limits on every step.
+    pub limits: Limits,
+    /// The units, when given.
+    pub units: Option<Units>,
+}
+
+/// Validates a request's nominal gait, limits and units with `rest` (the request's own checks,
+/// run on the same `errors`), then solves the nominal (its failure located at `/nominal`).
+fn controller<T>(
+    (nominal, l, u): (&GaitIn, Option<&LimitsIn>, Option<&UnitsIn>),
+    rest: impl FnOnce(&mut Errors) -> Option<T>,
+) -> Result<(Controller, T), ApiError> {
+    let mut errors = Errors::default();
+    let units = units(u, &mut errors);
+    let limits = limits(l, &mut errors);
+    let spec = gait_spec(nominal, &units.unwrap_or_default(), "/nominal", &mut errors);
+    let rest = rest(&mut errors);
+    let (spec, rest) = errors.finish(spec.zip(rest))?;
+    let nominal = nominal_gait(&spec).map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))?;
+    Ok((
+        Controller {
+            nominal,
+            limits,
+            units,
+        },
+        rest,
+    ))
+}
+
+/// A speed to start from (in (0, 1e6]) at `pointer`.
+fn speed(x: f64, pointer: &str, errors: &mut Errors) -> Option<f64> {
+    errors.at(pointer, gait::positive("speed", x))
+}
+
+/// A speed to reach (in [1e-6, 1e6]) at `pointer`, when given.
+fn target(w: Option<f64>, pointer: &str, errors: &mut Errors) -> Option<Option<f64>> {
+    match w {
+        None => Some(None),
+        Some(w) => errors
+            .at(pointer, gait::target("target_speed", w))
+            .map(Some),
+    }
+}
+
+/// A validated `POST /gait`.
+pub struct GaitInput {
+    /// The gait named.
+    pub spec: GaitSpec,
+    /// The units, when given.
+    pub units: Option<Units>,
+}
+
+impl TryFrom<GaitRequest> for GaitInput {
+    type Error = ApiError;
+    fn try_from(req: GaitRequest) -> Result<Self, ApiError> {
+        let mut errors = Errors::default();
+        let units = units(req.units.as_ref(), &mut errors);
+        let spec = gait_spec(&req.gait(), &units.unwrap_or_default(), "", &mut errors);
+        Ok(GaitInput {
+            spec: errors.finish(spec)?,
+            units,
+        })
+    }
+}
+
+/// The measured speed(s) of a `POST /control`.
+pub enum Measured {
+    /// `measured_speed`.
+    One(f64),
+    /// `measured_speeds`: each checked on its own, a bad one a problem of its own entry.
+    Many(Vec<f64>),
+}
+
+/// A validated `POST /control`.
+pub struct ControlInput {
+    /// The nominal gait, limits and units.
+    pub controller: Controller,
+    /// What was measured.
+    pub measured: Measured,
+    /// The target: the request's, or the nominal w₀.
+    pub target: f64,
+    /// The controller.
+    pub strategy: Strategy,
+    /// What the optimal controller minimises.
+    pub objective: Objective,
+}
+
+impl TryFrom<(ControlRequest, &Config)> for ControlInput {
+    type Error = ApiError;
+    fn try_from((req, config): (ControlRequest, &Config)) -> Result<Self, ApiError> {
+        let max_batch = config.max_batch;
+        let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
+        let (controller, (measured, target)) = controller(common, |errors| {
+            let target = target(req.target_speed, "/target_speed", errors);
+            let measured = match (req.measured_speed, &req.measured_speeds) {
+                (Some(w), None) => speed(w, "/measured_speed", errors).map(Measured::One),
+                (None, Some(ws)) if ws.is_empty() => {
+                    errors.push("/measured_speeds", "must hold at least one speed");
+                    None
+                }
+                (None, Some(ws)) if ws.len() > max_batch => {
+                    errors.push(
+                        "/measured_speeds",
+                        format!("holds {} speeds; at most {max_batch} are allowed", ws.len()),
+                    );
+                    None
+                }
+                // Bad entries of a batch become problems of their own, not a rejection.
+                (None, Some(ws)) => Some(Measured::Many(ws.clone())),
+                (Some(_), Some(_)) => {
+                    errors.push(
+                        "/measured_speeds",
+                        "give measured_speed or measured_speeds, not both",
+                    );
+                    None
+                }
+                (None, None) => {
+                    errors.push(
+                        "/measured_speed",
+                        "required (or measured_speeds for a batch)",
+                    );
+                    None
+                }
+            };
+            measured.zip(target)
+        })?;
+        Ok(ControlInput {
+            target: target.unwrap_or(controller.nominal.midstance_speed),
+            controller,
+            measured,
+            strategy: req.strategy,
+            objective: req.objective,
+        })
+    }
+}
+
+/// A validated `POST /reachability`.
+pub struct ReachInput {
+    /// wᵢ.
+    pub from: f64,
+    /// wᵢ₊₁.
+    pub to: f64,
+    /// The limits.
+    pub limits: Limits,
+    /// The units, when given.
+    pub units: Option<Units>,
+}
+
+impl TryFrom<ReachabilityRequest> for ReachInput {
+    type Error = ApiError;
+    fn try_from(req: ReachabilityRequest) -> Result<Self, ApiError> {
+        let mut errors = Errors::default();
+        let units = units(req.units.as_ref(), &mut errors);
+        let limits = limits(req.limits.as_ref(), &mut errors);
+        let from = speed(req.from_speed, "/from_speed", &mut errors);
+        let to = errors.at("/to_speed", gait::target("to_speed", req.to_speed));
+        let (from, to) = errors.finish(from.zip(to))?;
+        Ok(ReachInput {
+            from,
+            to,
+            limits,
+            units,
+        })
+    }
+}
+
+/// A validated `POST /capture`.
+pub struct CaptureInput {
+    /// wᵢ.
+    pub speed: f64,
+    /// The limits.
+    pub limits: Limits,
+    /// The units, when given.
+    pub units: Option<Units>,
+}
+
+impl TryFrom<CaptureRequest> for CaptureInput {
+    type Error = ApiError;
+    fn try_from(req: CaptureRequest) -> Result<Self, ApiError> {
+        let mut errors = Errors::default();
+        let units = units(req.units.as_ref(), &mut errors);
+        let limits = limits(req.limits.as_ref(), &mut errors);
+        let speed = speed(req.speed, "/speed", &mut errors);
+        Ok(CaptureInput {
+            speed: errors.finish(speed)?,
+            limits,
+            units,
+        })
+    }
+}
+
+/// A validated `POST /control/plan`.
+pub struct PlanInput {
+    /// The nominal gait, limits and units.
+    pub controller: Controller,
+    /// wᵢ.
+    pub start: f64,
+    /// The target: the request's, or the nominal w₀.
+    pub target: f64,
+    /// The most steps.
+    pub max_steps: usize,
+    /// How each step is chosen.
+    pub objective: Objective,
+}
+
+impl TryFrom<PlanRequest> for PlanInput {
+    type Error = ApiError;
+    fn try_from(req: PlanRequest) -> Result<Self, ApiError> {
+        let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
+        let (controller, (start, target, max_steps)) = controller(common, |errors| {
+            let start = speed(req.measured_speed, "/measured_speed", errors);
+            let target = target(req.target_speed, "/target_speed", errors);
+            let max_steps = req.max_steps.map_or(DEFAULT_MAX_STEPS, |n| n as usize);
+            if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
+                errors.push(
+                    "/max_steps",
+                    format!("must be an integer in [1, {MAX_PLAN_STEPS}]"),
+                );
+            }
+            Some((start?, target?, max_steps))
+        })?;
+        Ok(PlanInput {
+            target: target.unwrap_or(controller.nominal.midstance_speed),
+            controller,
+            start,
+            max_steps,
+            objective: req.objective,
+        })
+    }
+}
+
+/// A validated `POST /control/table`.
+pub struct TableInput {
+    /// The nominal gait, limits and units.
+    pub controller: Controller,
+    /// The measured speeds of the rows.
+    pub grid: Vec<f64>,
+    /// The target of every row: the request's, or the nominal w₀.
+    pub target: f64,
+    /// The controller.
+    pub strategy: Strategy,
+    /// What the optimal controller minimises.
+    pub objective: Objective,
+}
+
+impl TryFrom<(TableRequest, &Config)> for TableInput {
+    type Error = ApiError;
+    fn try_from((req, config): (TableRequest, &Config)) -> Result<Self, ApiError> {
+        let max_rows = config.max_table_rows;
+        let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
+        let (controller, (grid, target)) = controller(common, |errors| {
+            let target = target(req.target_speed, "/target_speed", errors);
+            let count = req.count as usize;
+            // The grid only within the bound: a count of 4e9 must not be allocated to be refused.
+            let grid = if count > max_rows {
+                errors.push("/count", format!("at most {max_rows} rows"));
+                None
+            } else {
+                errors.solver("", speed_grid(req.from_speed, req.to_speed, count))
+            };
+            grid.zip(target)
+        })?;
+        Ok(TableInput {
+            target: target.unwrap_or(controller.nominal.midstance_speed),
+            controller,
+            grid,
+            strategy: req.strategy,
+            objective: req.objective,
+        })
+    }
+}
+
+/// A validated `POST /simulate`.
+pub struct SimulateInput {
+    /// The walk.
+    pub simulation: Simulation,
+    /// The hip path's sampling interval, when asked for.
+    pub dt: Option<f64>,
+    /// The most hip-path samples.
+    pub max_samples: usize,
+    /// The units, when given.
+    pub units: Option<Units>,
+}
+
+impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
+    type Error = ApiError;
+    fn try_from((req, config): (SimulateRequest, &Config)) -> Result<Self, ApiError> {
+        let max = config.max_simulation_steps;
+        let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
+        let (controller, (start, schedule, dt)) = controller(common, |errors| {
+            let start = speed(req.initial_speed, "/initial_speed", errors);
+            let step_count = req.step_count as usize;
+            if step_count > max {
+                errors.push("/step_count", format!("at most {max} steps"));
+            }
+            let entries = |list: &str, len: usize, errors: &mut Errors| {
+                if len > max {
+                    errors.push(list, format!("at most {max} entries"));
+                }
+            };
+            let pushes: Vec<(usize, f64)> = req
+                .disturbances
+                .iter()
+                .flatten()
+                .map(|d| (d.step as usize, d.delta_speed))
+                .collect();
+            let targets: Vec<(usize, f64)> = req
+                .target_changes
+                .iter()
+                .flatten()
+                .map(|t| (t.step as usize, t.target_speed))
+                .collect();
+            entries("/disturbances", pushes.len(), errors);
+            entries("/target_changes", targets.len(), errors);
+            let schedule = Schedule::new(step_count, &pushes, &targets)
+                .map_err(|list| {
+                    for e in list {
+                        errors.push(format!("/{}/{}/{}", e.list, e.index, e.field), e.detail);
+                    }
+                })
+                .ok();
+            let dt = match req.trajectory {
+                Some(t) => Some(Some(
+                    errors.at("/trajectory/dt", gait::positive("dt", t.dt))?,
+                )),
+                None => Some(None),
+            };
+            Some((start?, schedule?, dt?))
+        })?;
+        Ok(SimulateInput {
+            simulation: Simulation {
+                nominal: controller.nominal,
+                initial_speed: start,
+                strategy: req.strategy,
+                objective: req.objective,
+                limits: controller.limits,
+                schedule,
+                recovery: req.recovery,
+            },
+            dt,
+            max_samples: config.max_trajectory_samples,
+            units: controller.units,
+        })
+    }
+}
+
+/// The nominal gait of a figure's query (named as a `gait` object, or the paper's §5.1 gait),
+/// with its units (the paper's ℓ = 1 m and g = 10 m/s² by default).
+fn figure_nominal(
+    gait: GaitIn,
+    (leg_length_m, gravity_mps2): (Option<f64>, Option<f64>),
+    errors: &mut Errors,
+) -> Option<GaitSpec> {
+    let units = Units::new(
+        leg_length_m.unwrap_or(PAPER_LEG_LENGTH_M),
+        gravity_mps2.unwrap_or(PAPER_GRAVITY_MPS2),
+        1.0,
+    );
+    let units = errors.solver("", units)?;
+    let gait = if gait == GaitIn::default() {
+        GaitIn {
+            human_speed_mps: Some(figures::PAPER_HUMAN_SPEED_MPS),
+            ..GaitIn::default()
+        }
+    } else {
+        gait
+    };
+    gait_spec(&gait, &units, "", errors)
+}
+
+/// A validated query of Figs 4, 3 and 6.
+pub struct CurveInput {
+    /// The nominal gait, solved.
+    pub nominal: SteadyGait,
+    /// The speed axis.
+    pub speeds: SpeedRange,
+    /// Samples along it.
+    pub resolution: usize,
+}
+
+impl TryFrom<CurveQuery> for CurveInput {
+    type Error = ApiError;
+    fn try_from(q: CurveQuery) -> Result<Self, ApiError> {
+        let mut errors = Errors::default();
+        let nominal = figure_nominal(q.gait(), (q.leg_length_m, q.gravity_mps2), &mut errors);
+        let range = SpeedRange::new(
+            q.min_speed.unwrap_or(0.0),
+            q.max_speed.unwrap_or(1.0),
+            ("min_speed", "max_speed"),
+        );
+        let speeds = errors.solver("", range);
+        let n = q.resolution.unwrap_or(DEFAULT_RESOLUTION);
+        let resolution = errors.solver("", figures::resolution(n, MAX_CURVE_RESOLUTION));
+        let (nominal, (speeds, resolution)) = errors.finish(nominal.zip(speeds.zip(resolution)))?;
+        Ok(CurveInput {
+            nominal: nominal.solve()?,
+            speeds,
+            resolution,
+        })
+    }
+}
+
+/// A validated query of Fig 5.
+pub struct BasinInput {
+    /// The nominal gait, solved.
+    pub nominal: SteadyGait,
+    /// The wᵢ axis.
+    pub from: SpeedRange,
+    /// The wᵢ₊₁ axis.
+    pub to: SpeedRange,
+    /// Samples along the right edge (and per grid axis).
+    pub resolution: usize,
+    /// Whether to compute the grid.
+    pub grid: bool,
+}
+
+impl TryFrom<BasinQuery> for BasinInput {
+    type Error = ApiError;
+    fn try_from(q: BasinQuery) -> Result<Self, ApiError> {
+        let mut errors = Errors::default();
+        let nominal = figure_nominal(q.gait(), (q.leg_length_m, q.gravity_mps2), &mut errors);
+        let axis = |min: Option<f64>, max: Option<f64>, names, errors: &mut Errors| {
+            errors.solver(
+                "",
+                SpeedRange::new(min.unwrap_or(0.0), max.unwrap_or(1.0), names),
+            )
+        };
+        let from = axis(
+            q.min_from_speed,
+            q.max_from_speed,
+            ("min_from_speed", "max_from_speed"),
+            &mut errors,
+        );
+        let to = axis(
+            q.min_to_speed,
+            q.max_to_speed,
+            ("min_to_speed", "max_to_speed"),
+            &mut errors,
+        );
+        let grid = q.grid.unwrap_or(false);
+        let max = if grid {
+            MAX_GRID_RESOLUTION
+        } else {
+            MAX_CURVE_RESOLUTION
+        };
+        let n = q.resolution.unwrap_or(DEFAULT_RESOLUTION);
+        let resolution = errors.solver("", figures::resolution(n, max));
+        let (nominal, ((from, to), resolution)) =
+            errors.finish(nominal.zip(from.zip(to).zip(resolution)))?;
+        Ok(BasinInput {
+            nominal: nominal.solve()?,
+            from,
+            to,
+            resolution,
+            grid,
+        })
+    }
+}

@@ -1,0 +1,47 @@
+//! `POST /simulate`.
+
+use axum::Json;
+use axum::extract::State;
+
+use super::AppState;
+use super::blocking;
+use super::error::{ApiError, HeavyBodyErrors};
+use super::extract::{ApiJson, JsonOnly};
+use super::input::SimulateInput;
+use crate::gait::simulate::{simulate, trajectory};
+use crate::wire::{SimulateOut, SimulateRequest};
+
+/// Walks `step_count` steps from `initial_speed` under a controller, with pushes at mid-stance
+/// and target changes; records every step, where it fell and why, and on request the hip path.
+#[utoipa::path(
+    post,
+    path = "/simulate",
+    tag = "control",
+    description = "A walk of `step_count` steps (at most 10000 by default) under `strategy`: at most one push (`disturbances`) and one target change (`target_changes`) a step, each at a step the walk takes. With `recovery: plan` a walker whose controller has no one-step answer re-plans (the fewest steps) and takes the plan's first step. `trajectory` asks for the hip's path, sampled every `dt`.",
+    request_body(content = SimulateRequest, examples(
+        ("a push, recovered in one step" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37428616014110433, "step_count": 6, "disturbances": [{"step": 2, "delta_speed": 0.15}]}))),
+        ("a gait switch" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37428616014110433, "step_count": 4, "strategy": "optimal", "target_changes": [{"step": 2, "target_speed": 0.5}]}))),
+        ("a hard push, recovered by a plan, with the hip path" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37428616014110433, "step_count": 6, "strategy": "optimal", "recovery": "plan", "disturbances": [{"step": 1, "delta_speed": 0.55}], "trajectory": {"dt": 0.1}}))),
+    )),
+    responses((status = 200, description = "The walk", body = SimulateOut), HeavyBodyErrors)
+)]
+pub async fn post_simulate(
+    _: JsonOnly,
+    State(state): State<AppState>,
+    ApiJson(req): ApiJson<SimulateRequest>,
+) -> Result<Json<SimulateOut>, ApiError> {
+    let i = SimulateInput::try_from((req, &state.config))?;
+    blocking(move || {
+        let walk = simulate(&i.simulation)?;
+        let path = match i.dt {
+            Some(dt) => Some((
+                trajectory(&walk.steps, dt, i.max_samples)
+                    .map_err(|e| ApiError::Solver(e, "/trajectory".to_owned()))?,
+                dt,
+            )),
+            None => None,
+        };
+        Ok(Json(SimulateOut::new(&walk, path, i.units.as_ref())))
+    })
+    .await
+}
