@@ -15,6 +15,8 @@
 //!   subcommands do.
 
 pub mod api;
+#[cfg(feature = "client")]
+pub mod client;
 pub mod config;
 pub mod gait;
 pub mod plot;

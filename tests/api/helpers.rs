@@ -14,6 +14,9 @@ use tokio::task::JoinHandle;
 /// The service running on 127.0.0.1:<ephemeral>, stopped when dropped.
 pub struct Server {
     pub base: String,
+    /// The typed client, as another service would call it.
+    pub api: compass_gait::client::Client,
+    /// A plain HTTP client, for raw requests.
     pub client: reqwest::Client,
     shutdown: Option<oneshot::Sender<()>>,
     handle: Option<JoinHandle<std::io::Result<()>>>,
@@ -97,8 +100,14 @@ impl Server {
             .timeout(Duration::from_secs(30))
             .build()
             .expect("client");
+        let base = format!("http://{addr}");
+        let api = compass_gait::client::Client::builder(&base)
+            .timeout(Duration::from_secs(30))
+            .build()
+            .expect("typed client");
         Server {
-            base: format!("http://{addr}"),
+            base,
+            api,
             client,
             shutdown: Some(tx),
             handle: Some(handle),

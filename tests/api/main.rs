@@ -5,6 +5,7 @@ mod helpers;
 
 mod binary;
 mod browser;
+mod client;
 mod connections;
 mod control_http;
 mod figures;
