@@ -11,5 +11,7 @@ if [ -z "${CHROMIUM:-}" ] && [ ! -x /usr/bin/chromium ]; then
     "${sudo[@]}" apt-get update
     "${sudo[@]}" apt-get install -y chromium
 fi
+# The browser test fails instead of skipping when the browser is missing.
+export COMPASS_GAIT_REQUIRE_BROWSER=1
 cargo test --locked --all-targets
 cargo test --locked --doc

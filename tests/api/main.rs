@@ -4,7 +4,6 @@
 mod helpers;
 
 mod binary;
-mod browser;
 mod client;
 mod connections;
 mod control_http;

@@ -2,30 +2,55 @@
 //! with a query that fills the form and submits it (`form.requestSubmit()`, so the page's own
 //! submit handler calls `POST /gait`), and the answer must appear in the DOM.
 //!
-//! `scripts/test.sh` installs Debian's `chromium` when `/usr/bin/chromium` is missing;
-//! `CHROMIUM` names another binary.
+//! A test target of its own, so that `cargo test` passes on a machine without a browser:
+//! there each test says loudly (on standard error, past the test harness's capture) that it
+//! skipped. Where the browser is required (`CI` set, or `COMPASS_GAIT_REQUIRE_BROWSER=1`, which
+//! `scripts/test.sh` sets after installing Debian's `chromium`), a missing browser fails.
+//! `CHROMIUM` names another binary than `/usr/bin/chromium`.
 
+use std::io::Write as _;
 use std::process::{Command, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-use crate::helpers::Server;
+use compass_gait::config::Config;
+use tokio::net::TcpListener;
 
 /// The longest a page load may take, wall clock, before the browser is killed.
 const BROWSER_TIMEOUT: Duration = Duration::from_secs(90);
 
-fn chromium() -> String {
+/// The browser, or `None` when there is none and none is required (after saying so).
+fn chromium(test: &str) -> Option<String> {
     let path = std::env::var("CHROMIUM").unwrap_or_else(|_| "/usr/bin/chromium".to_owned());
+    if std::path::Path::new(&path).exists() {
+        return Some(path);
+    }
+    let required = std::env::var_os("CI").is_some_and(|v| !v.is_empty())
+        || std::env::var("COMPASS_GAIT_REQUIRE_BROWSER").is_ok_and(|v| v == "1");
     assert!(
-        std::path::Path::new(&path).exists(),
-        "no browser at {path}: run scripts/test.sh (it installs Debian's chromium) or set CHROMIUM"
+        !required,
+        "no browser at {path}, and CI or COMPASS_GAIT_REQUIRE_BROWSER=1 requires one: run scripts/test.sh (it installs Debian's chromium) or set CHROMIUM"
     );
-    path
+    // Straight to the standard error, which the test harness does not capture.
+    let _ = writeln!(
+        std::io::stderr(),
+        "\n*** SKIPPED {test}: no browser at {path} (install Debian's chromium, or run scripts/test.sh) ***\n"
+    );
+    None
+}
+
+/// The service on 127.0.0.1:<ephemeral>, and its base URL.
+async fn server() -> String {
+    let listener = TcpListener::bind("127.0.0.1:0").await.expect("bind");
+    let base = format!("http://{}", listener.local_addr().expect("addr"));
+    let config = Config::from_args::<&str>(&[]).expect("default config");
+    tokio::spawn(compass_gait::run(listener, config, std::future::pending()));
+    base
 }
 
 /// The DOM of `url` after its scripts ran (and the fetches they started finished), from
 /// headless Chromium with a fresh profile; bounded by [`BROWSER_TIMEOUT`].
-fn dump_dom(url: &str) -> String {
+fn dump_dom(browser: &str, url: &str) -> String {
     static RUNS: AtomicUsize = AtomicUsize::new(0);
     let profile = std::env::temp_dir().join(format!(
         "compass-gait-chromium-{}-{}",
@@ -38,7 +63,7 @@ fn dump_dom(url: &str) -> String {
     let out = std::fs::File::create(&out_path).expect("dom file");
     let err_path = profile.join("stderr.txt");
     let err = std::fs::File::create(&err_path).expect("stderr file");
-    let mut child = Command::new(chromium())
+    let mut child = Command::new(browser)
         .args([
             "--headless",
             "--no-sandbox",
@@ -83,17 +108,20 @@ fn dump_dom(url: &str) -> String {
     dom
 }
 
-async fn page_dom(s: &Server, query: &str) -> String {
-    let url = format!("{}/{query}", s.base);
-    tokio::task::spawn_blocking(move || dump_dom(&url))
+async fn page_dom(browser: &str, base: &str, query: &str) -> String {
+    let (browser, url) = (browser.to_owned(), format!("{base}/{query}"));
+    tokio::task::spawn_blocking(move || dump_dom(&browser, &url))
         .await
         .expect("browser task")
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_form_solves_a_gait_in_a_real_browser() {
-    let s = Server::start().await;
-    let dom = page_dom(&s, "?step_length=0.73&speed=0.41&submit").await;
+    let Some(browser) = chromium("the_form_solves_a_gait_in_a_real_browser") else {
+        return;
+    };
+    let base = server().await;
+    let dom = page_dom(&browser, &base, "?step_length=0.73&speed=0.41&submit").await;
     assert!(
         dom.contains(r#"id="result" data-status="ok""#),
         "no answer shown: {}",
@@ -108,8 +136,17 @@ async fn the_form_solves_a_gait_in_a_real_browser() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_form_shows_why_a_gait_does_not_exist_in_a_real_browser() {
-    let s = Server::start().await;
-    let dom = page_dom(&s, "?half_angle=0.8&midstance_speed=0.9&submit").await;
+    let Some(browser) = chromium("the_form_shows_why_a_gait_does_not_exist_in_a_real_browser")
+    else {
+        return;
+    };
+    let base = server().await;
+    let dom = page_dom(
+        &browser,
+        &base,
+        "?half_angle=0.8&midstance_speed=0.9&submit",
+    )
+    .await;
     assert!(dom.contains(r#"data-status="problem""#), "no problem shown");
     assert!(
         dom.contains("takeoff_before_heel_strike"),
@@ -123,7 +160,7 @@ async fn the_form_shows_why_a_gait_does_not_exist_in_a_real_browser() {
         "failed margin not marked"
     );
     // Invalid input: the pointer and the reason are shown.
-    let dom = page_dom(&s, "?step_length=abc&speed=0.41&submit").await;
+    let dom = page_dom(&browser, &base, "?step_length=abc&speed=0.41&submit").await;
     assert!(dom.contains(r#"data-status="problem""#));
     assert!(dom.contains("/step_length"), "the pointer is not shown");
 }
