@@ -2,9 +2,18 @@
 //! ankle push-off and foot placement, as a library and an HTTP/JSON service.
 //!
 //! # Layout
+//! ```text
+//!  request ─→ api::extract ─→ api::input ─→ gait ──────┐   (the solver: pure, exact)
+//!             (decode, accept)  (TryFrom)               │
+//!  answer  ←─ api::{gait, control, …, figures, ops} ←─ wire ←─→ client (feature `client`)
+//!                         api::openapi describes wire and the routes
+//! ```
 //! - [`gait`]: the solver. Pure and exact: plain functions and types, typed errors, no HTTP.
-//! - [`api`]: the HTTP layer. Routes, request/response types, the error type, the extractor,
-//!   middleware; thin handlers that convert, call [`gait`], convert back.
+//! - [`wire`]: every request and answer, defined once; depends on the solver alone. The server
+//!   reads requests and writes answers with it, the client the reverse, the spec describes it.
+//! - [`api`]: the HTTP layer: one file per route, the extractors, validation (`TryFrom`), the
+//!   error type, middleware and the spec; handlers convert, call [`gait`], answer.
+//! - `client` (cargo feature `client`): the typed client for other services.
 //! - [`plot`]: the paper's figures drawn as SVG (plotters), from [`gait::figures`].
 //! - [`config`]: the command line and environment (`COMPASS_GAIT_*`).
 //! - [`server`]: the accept loop: hyper HTTP/1.1 connections with a header-read timeout, an
