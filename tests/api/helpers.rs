@@ -1,9 +1,15 @@
 //! A real server on an ephemeral port, a client, and an independent restatement of the
 //! model's equations (MODEL.md) to check answers against.
 
+use std::fmt::Debug;
 use std::time::Duration;
 
+use compass_gait::client::Error;
 use compass_gait::config::Config;
+use compass_gait::wire::{
+    BatchEntry, CaptureRequest, ControlOut, ControlRequest, GaitIn, GaitRequest, Problem, Si,
+    StepOut,
+};
 use reqwest::StatusCode;
 use reqwest::header::HeaderMap;
 use serde_json::Value;
@@ -147,6 +153,28 @@ impl Server {
         .await
     }
 
+    /// `POST /control` for one measured speed, through the typed client: the step.
+    ///
+    /// # Errors
+    /// The client's error (a problem document when the controller has no step).
+    pub async fn step(&self, request: &ControlRequest) -> Result<StepOut, Error> {
+        match self.api.control(request).await? {
+            ControlOut::Step(step) => Ok(*step),
+            ControlOut::Batch(b) => panic!("a batch for one measured speed: {b:?}"),
+        }
+    }
+
+    /// `POST /control` for `measured_speeds`, through the typed client: the entries, in order.
+    ///
+    /// # Errors
+    /// The client's error (a problem document when the request as a whole is refused).
+    pub async fn batch(&self, request: &ControlRequest) -> Result<Vec<BatchEntry>, Error> {
+        match self.api.control(request).await? {
+            ControlOut::Batch(b) => Ok(b.results),
+            ControlOut::Step(step) => panic!("one step for a batch: {step:?}"),
+        }
+    }
+
     /// Stops the server and waits for it to finish.
     pub async fn stop(mut self) {
         if let Some(tx) = self.shutdown.take() {
@@ -179,12 +207,69 @@ async fn answer(r: reqwest::Response) -> Answer {
     }
 }
 
+/// The §5.1 human gait at 1.3 m/s: the nominal gait of most tests.
+pub fn human() -> GaitIn {
+    GaitIn {
+        human_speed_mps: Some(1.3),
+        ..GaitIn::default()
+    }
+}
+
 /// A number of a JSON answer.
 #[track_caller]
 pub fn num(v: &Value, key: &str) -> f64 {
     v[key]
         .as_f64()
         .unwrap_or_else(|| panic!("no number {key} in {v}"))
+}
+
+/// `POST /gait`: the gait named by its half-angle and mid-stance speed.
+pub fn by_angle_and_speed(half_angle: f64, midstance_speed: f64) -> GaitRequest {
+    GaitRequest {
+        half_angle: Some(half_angle),
+        midstance_speed: Some(midstance_speed),
+        ..GaitRequest::default()
+    }
+}
+
+/// `POST /capture`: the capture step from `speed`.
+pub fn capture(speed: f64) -> CaptureRequest {
+    CaptureRequest {
+        speed,
+        ..CaptureRequest::default()
+    }
+}
+
+/// Asserts that a typed call failed with a problem document of this status, and returns it
+/// (the typed twin of [`Answer::problem`]). The client's `Error::Problem` is a body that parsed
+/// as a problem: `type`, `title`, `status` and `detail` there, `reason` and `failed_margins`
+/// among the known codes.
+#[track_caller]
+pub fn problem<T: Debug>(answer: Result<T, Error>, status: u16) -> Problem {
+    let e = match answer {
+        Ok(a) => panic!("an answer where a {status} problem was expected: {a:?}"),
+        Err(e) => e,
+    };
+    let Some(p) = e.problem() else {
+        panic!("not a problem document: {e:?}");
+    };
+    assert_eq!(p.status, status, "{p:?}");
+    assert_eq!(e.status(), Some(status), "{e:?}");
+    // A physical failure always names its margins (an empty list when none was at fault).
+    if p.reason.is_some() {
+        assert!(
+            p.failed_margins.is_some(),
+            "a physical failure without failed_margins: {p:?}"
+        );
+    }
+    p.clone()
+}
+
+/// The SI number at `key` of an answer's `si`.
+#[track_caller]
+pub fn si(si: Option<&Si>, key: &str) -> f64 {
+    si.and_then(|s| s.number(key))
+        .unwrap_or_else(|| panic!("no SI number {key} in {si:?}"))
 }
 
 /// Every number in a JSON value is finite (serde_json cannot even hold NaN; this checks that
