@@ -2,36 +2,95 @@
 //! controller against the paper's two.
 
 use approx::assert_relative_eq;
-use serde_json::{Value, json};
+use compass_gait::gait::plan::DEFAULT_MAX_STEPS;
+use compass_gait::gait::simulate::Recovery;
+use compass_gait::gait::{Objective, Reason, Strategy};
+use compass_gait::wire::{
+    ControlRequest, DisturbanceIn, GaitRequest, LimitsIn, PlanRequest, ReachabilityRequest,
+    SimulateRequest, StepOut, TableRequest, TargetChangeIn, TrajectoryIn,
+};
 
-use crate::helpers::{Server, model, num};
-
-fn human() -> Value {
-    json!({"human_speed_mps": 1.3})
-}
+use crate::helpers::{Server, human, model, problem};
 
 async fn w0(s: &Server) -> f64 {
-    num(s.post("/gait", &human()).await.ok(), "midstance_speed")
+    let request = GaitRequest {
+        human_speed_mps: Some(1.3),
+        ..GaitRequest::default()
+    };
+    s.api.gait(&request).await.unwrap().midstance_speed
+}
+
+/// One step from `wi` with `strategy`, around the human gait.
+fn control(wi: f64, strategy: Strategy) -> ControlRequest {
+    ControlRequest {
+        nominal: human(),
+        measured_speed: Some(wi),
+        strategy,
+        ..ControlRequest::default()
+    }
+}
+
+/// A plan from `wi` to the human gait.
+fn plan(wi: f64) -> PlanRequest {
+    PlanRequest {
+        nominal: human(),
+        measured_speed: wi,
+        ..PlanRequest::default()
+    }
+}
+
+/// A table of `count` rows from `from` to `to`, around the human gait.
+fn table(from: f64, to: f64, count: u32) -> TableRequest {
+    TableRequest {
+        nominal: human(),
+        from_speed: from,
+        to_speed: to,
+        count,
+        ..TableRequest::default()
+    }
+}
+
+/// A walk of `steps` steps from `w`, around the human gait.
+fn walk(w: f64, steps: u32) -> SimulateRequest {
+    SimulateRequest {
+        nominal: human(),
+        initial_speed: w,
+        step_count: steps,
+        ..SimulateRequest::default()
+    }
+}
+
+fn push(step: u32, delta_speed: f64) -> DisturbanceIn {
+    DisturbanceIn { step, delta_speed }
+}
+
+fn switch(step: u32, target_speed: f64) -> TargetChangeIn {
+    TargetChangeIn { step, target_speed }
 }
 
 /// Every step is feasible, chains onto the next, and lands where the step map says.
 #[track_caller]
-fn check_chain(steps: &[Value], start: f64) {
+fn check_chain<'a>(steps: impl IntoIterator<Item = &'a StepOut>, start: f64) {
     let mut w = start;
-    for (k, st) in steps.iter().enumerate() {
-        assert_relative_eq!(num(st, "measured_speed"), w, max_relative = 1e-15);
-        let (th, p) = (num(st, "half_angle"), num(st, "push_off"));
+    for (k, st) in steps.into_iter().enumerate() {
+        assert_relative_eq!(st.measured_speed, w, max_relative = 1e-15);
+        let (th, p) = (st.half_angle, st.push_off);
         assert!(p >= 0.0, "step {k}: P = {p}");
-        for m in ["midstance", "before_heel_strike", "after_heel_strike"] {
-            assert!(num(&st["ground_force"], m) > 0.0, "step {k}: {m}");
+        let g = &st.ground_force;
+        for (m, x) in [
+            ("midstance", g.midstance),
+            ("before_heel_strike", g.before_heel_strike),
+            ("after_heel_strike", g.after_heel_strike),
+        ] {
+            assert!(x > 0.0, "step {k}: {m}");
         }
         let next = model::next_speed(w, th, p).expect("reaches mid-stance");
         assert!(
-            (next - num(st, "next_speed")).abs() < 1e-12,
+            (next - st.next_speed).abs() < 1e-12,
             "step {k}: map {next} vs {}",
-            num(st, "next_speed")
+            st.next_speed
         );
-        w = num(st, "next_speed");
+        w = st.next_speed;
     }
 }
 
@@ -39,18 +98,11 @@ fn check_chain(steps: &[Value], start: f64) {
 async fn a_plan_from_within_one_step_reach_is_one_step() {
     let s = Server::start().await;
     let target = w0(&s).await;
-    let a = s
-        .post(
-            "/control/plan",
-            &json!({"nominal": human(), "measured_speed": 0.5}),
-        )
-        .await;
-    let p = a.ok();
-    assert_eq!(p["reached"], true);
-    let steps = p["steps"].as_array().unwrap();
-    assert_eq!(steps.len(), 1);
-    check_chain(steps, 0.5);
-    assert!((num(p, "final_speed") - target).abs() < 1e-12);
+    let p = s.api.plan(&plan(0.5)).await.unwrap();
+    assert!(p.reached);
+    assert_eq!(p.steps.len(), 1);
+    check_chain(&p.steps, 0.5);
+    assert!((p.final_speed - target).abs() < 1e-12);
 }
 
 #[tokio::test]
@@ -59,157 +111,143 @@ async fn from_beyond_one_step_reach_the_plan_is_a_short_multi_step_recovery() {
     let target = w0(&s).await;
     for start in [0.86, 0.9, 0.95] {
         // Not one step ...
-        let one = s
-            .post(
-                "/reachability",
-                &json!({"from_speed": start, "to_speed": target}),
-            )
-            .await;
-        assert_eq!(one.ok()["reachable"], false, "from {start}");
+        let one = ReachabilityRequest {
+            from_speed: start,
+            to_speed: target,
+            ..ReachabilityRequest::default()
+        };
+        assert!(
+            !s.api.reachability(&one).await.unwrap().reachable,
+            "from {start}"
+        );
         // ... but a few.
-        let a = s
-            .post(
-                "/control/plan",
-                &json!({"nominal": human(), "measured_speed": start}),
-            )
-            .await;
-        let p = a.ok();
-        assert_eq!(p["reached"], true, "from {start}: {}", a.text);
-        let steps = p["steps"].as_array().unwrap();
+        let p = s.api.plan(&plan(start)).await.unwrap();
+        assert!(p.reached, "from {start}: {p:?}");
+        let steps = &p.steps;
         assert!(
             (2..=4).contains(&steps.len()),
             "from {start}: {} steps",
             steps.len()
         );
         check_chain(steps, start);
-        let last = num(&steps[steps.len() - 1], "next_speed");
+        let last = steps[steps.len() - 1].next_speed;
         assert!((last - target).abs() < 1e-12);
         // The energy books balance over the plan, and the totals are the sums.
-        let work: f64 = steps
-            .iter()
-            .map(|st| num(&st["energy"], "push_off_work"))
-            .sum();
-        let loss: f64 = steps
-            .iter()
-            .map(|st| num(&st["energy"], "collision_loss"))
-            .sum();
+        let work: f64 = steps.iter().map(|st| st.energy.push_off_work).sum();
+        let loss: f64 = steps.iter().map(|st| st.energy.collision_loss).sum();
         assert!((0.5 * (last * last - start * start) - (work - loss)).abs() < 1e-12);
-        assert_relative_eq!(
-            num(&p["totals"], "push_off_work"),
-            work,
-            max_relative = 1e-12
-        );
-        let time: f64 = steps.iter().map(|st| num(st, "step_time")).sum();
-        assert_relative_eq!(num(&p["totals"], "time"), time, max_relative = 1e-12);
+        assert_relative_eq!(p.totals.push_off_work, work, max_relative = 1e-12);
+        let time: f64 = steps.iter().map(|st| st.step_time).sum();
+        assert_relative_eq!(p.totals.time, time, max_relative = 1e-12);
     }
 }
 
 #[tokio::test]
 async fn a_plan_that_cannot_make_it_says_how_close_it_came_and_why() {
     let s = Server::start().await;
-    let a = s
-        .post(
-            "/control/plan",
-            &json!({"nominal": human(), "measured_speed": 0.95, "max_steps": 1}),
-        )
-        .await;
-    let p = a.ok();
-    assert_eq!(p["reached"], false);
-    assert!(p["reason"].is_string() && p["detail"].is_string());
-    assert_eq!(p["steps"].as_array().unwrap().len(), 1);
+    let request = PlanRequest {
+        max_steps: Some(1),
+        ..plan(0.95)
+    };
+    let p = s.api.plan(&request).await.unwrap();
+    assert!(!p.reached);
+    assert!(p.reason.is_some() && p.detail.is_some());
+    assert_eq!(p.steps.len(), 1);
     // The one step it takes goes as far as one step can.
-    let closest = num(p, "final_speed");
-    assert!(closest < 0.95 && closest > num(p, "target_speed"));
+    let closest = p.final_speed;
+    assert!(closest < 0.95 && closest > p.target_speed);
     // A weak ankle cannot speed up from near rest within 5 steps.
-    let a = s
-        .post(
-            "/control/plan",
-            &json!({"nominal": human(), "measured_speed": 0.05, "max_steps": 5, "limits": {"max_push_off": 0.1}}),
-        )
-        .await;
-    let p = a.ok();
-    assert_eq!(p["reached"], false);
+    let request = PlanRequest {
+        max_steps: Some(5),
+        limits: Some(LimitsIn {
+            max_push_off: Some(0.1),
+            ..LimitsIn::default()
+        }),
+        ..plan(0.05)
+    };
+    let p = s.api.plan(&request).await.unwrap();
+    assert!(!p.reached);
     // It still takes the steps it can, all within the limit.
-    assert!(!p["steps"].as_array().unwrap().is_empty(), "{}", a.text);
-    check_chain(p["steps"].as_array().unwrap(), 0.05);
-    for st in p["steps"].as_array().unwrap() {
-        assert!(num(st, "push_off") <= 0.1 + 1e-15);
+    assert!(!p.steps.is_empty(), "{p:?}");
+    check_chain(&p.steps, 0.05);
+    for st in &p.steps {
+        assert!(st.push_off <= 0.1 + 1e-15);
     }
 }
 
 #[tokio::test]
 async fn plan_bounds_are_422() {
     let s = Server::start().await;
-    for (body, pointer) in [
+    for (request, pointer) in [
         (
-            json!({"nominal": human(), "measured_speed": 0.5, "max_steps": 0}),
+            PlanRequest {
+                max_steps: Some(0),
+                ..plan(0.5)
+            },
             "/max_steps",
         ),
         (
-            json!({"nominal": human(), "measured_speed": 0.5, "max_steps": 1001}),
+            PlanRequest {
+                max_steps: Some(1001),
+                ..plan(0.5)
+            },
             "/max_steps",
         ),
         (
-            json!({"nominal": human(), "measured_speed": 0.5, "target_speed": 1e-9}),
+            PlanRequest {
+                target_speed: Some(1e-9),
+                ..plan(0.5)
+            },
             "/target_speed",
         ),
-        (
-            json!({"nominal": human(), "measured_speed": -0.5}),
-            "/measured_speed",
-        ),
+        (plan(-0.5), "/measured_speed"),
     ] {
-        let a = s.post("/control/plan", &body).await;
-        assert_eq!(a.problem(422)["errors"][0]["pointer"], pointer, "{body}");
+        let a = s.api.plan(&request).await;
+        assert_eq!(problem(a, 422).errors[0].pointer, pointer, "{request:?}");
     }
 }
 
 #[tokio::test]
 async fn a_table_matches_control_row_by_row_and_marks_failures() {
     let s = Server::start().await;
-    let a = s
-        .post(
-            "/control/table",
-            &json!({"nominal": human(), "from_speed": 0.1, "to_speed": 0.95, "count": 18}),
-        )
-        .await;
-    let t = a.ok();
-    let rows = t["rows"].as_array().unwrap();
+    let t = s.api.table(&table(0.1, 0.95, 18)).await.unwrap();
+    let rows = &t.rows;
     assert_eq!(rows.len(), 18);
-    assert_eq!(num(&rows[0], "measured_speed"), 0.1);
-    assert_eq!(num(&rows[17], "measured_speed"), 0.95);
+    assert_eq!(rows[0].measured_speed, 0.1);
+    assert_eq!(rows[17].measured_speed, 0.95);
     let (mut ok, mut failed) = (0, 0);
     for r in rows {
-        let w = num(r, "measured_speed");
-        let c = s
-            .post(
-                "/control",
-                &json!({"nominal": human(), "measured_speed": w}),
-            )
-            .await;
-        if r["ok"] == true {
+        let w = r.measured_speed;
+        let c = s.step(&control(w, Strategy::default())).await;
+        if r.ok {
             ok += 1;
-            assert_eq!(num(r, "half_angle"), num(c.ok(), "half_angle"));
-            assert_eq!(num(r, "push_off"), num(c.ok(), "push_off"));
-            assert_eq!(r["strategy_used"], c.ok()["strategy_used"]);
+            let c = c.unwrap();
+            assert_eq!(r.half_angle, Some(c.half_angle));
+            assert_eq!(r.push_off, Some(c.push_off));
+            assert_eq!(r.strategy_used, Some(c.strategy_used));
         } else {
             failed += 1;
-            assert!(r["half_angle"].is_null());
-            assert_eq!(r["reason"], c.problem(422)["reason"]);
+            assert!(r.half_angle.is_none());
+            assert_eq!(r.reason, problem(c, 422).reason);
         }
     }
     // The switching controller fails at the high-speed end only.
     assert!(ok > 0 && failed > 0);
-    assert_eq!(rows[17]["reason"], "takeoff_before_heel_strike");
+    assert_eq!(rows[17].reason, Some(Reason::TakeoffBeforeHeelStrike));
 }
 
 #[tokio::test]
 async fn a_table_comes_as_csv_when_asked() {
+    // Raw HTTP: the content type of the answer, and 406 for a type the server cannot write.
     let s = Server::start().await;
     let a = s
         .client
         .post(format!("{}/control/table", s.base))
         .header("accept", "text/csv")
-        .json(&json!({"nominal": human(), "from_speed": 0.2, "to_speed": 0.85, "count": 8, "strategy": "push_off"}))
+        .json(&TableRequest {
+            strategy: Strategy::PushOff,
+            ..table(0.2, 0.85, 8)
+        })
         .send()
         .await
         .unwrap();
@@ -242,7 +280,7 @@ async fn a_table_comes_as_csv_when_asked() {
         .client
         .post(format!("{}/control/table", s.base))
         .header("accept", "image/png")
-        .json(&json!({"nominal": human(), "from_speed": 0.2, "to_speed": 0.9, "count": 8}))
+        .json(&table(0.2, 0.9, 8))
         .send()
         .await
         .unwrap();
@@ -252,41 +290,30 @@ async fn a_table_comes_as_csv_when_asked() {
 #[tokio::test]
 async fn a_table_is_bounded() {
     let s = Server::with_args(&["--max-table-rows", "100"]).await;
-    let a = s
-        .post(
-            "/control/table",
-            &json!({"nominal": human(), "from_speed": 0.1, "to_speed": 0.9, "count": 101}),
-        )
-        .await;
-    assert_eq!(a.problem(422)["errors"][0]["pointer"], "/count");
+    let a = s.api.table(&table(0.1, 0.9, 101)).await;
+    assert_eq!(problem(a, 422).errors[0].pointer, "/count");
     // The largest count the type holds is refused, not built first (a grid of 4e9 speeds
     // would be 34 GB).
-    let a = s
-        .post(
-            "/control/table",
-            &json!({"nominal": human(), "from_speed": 0.1, "to_speed": 0.9, "count": u32::MAX}),
-        )
-        .await;
-    assert_eq!(a.problem(422)["errors"][0]["pointer"], "/count");
-    assert_eq!(a.json["errors"].as_array().unwrap().len(), 1, "{}", a.text);
-    let a = s
-        .post(
-            "/control/table",
-            &json!({"nominal": human(), "from_speed": 0.9, "to_speed": 0.1, "count": 10}),
-        )
-        .await;
-    assert_eq!(a.problem(422)["errors"][0]["pointer"], "/to_speed");
+    let a = s.api.table(&table(0.1, 0.9, u32::MAX)).await;
+    let p = problem(a, 422);
+    assert_eq!(p.errors[0].pointer, "/count");
+    assert_eq!(p.errors.len(), 1, "{p:?}");
+    let a = s.api.table(&table(0.9, 0.1, 10)).await;
+    assert_eq!(problem(a, 422).errors[0].pointer, "/to_speed");
 }
 
 #[tokio::test]
 async fn a_large_table_is_computed_whole() {
     let s = Server::start().await;
-    let a = s.post("/control/table", &json!({"nominal": human(), "from_speed": 0.05, "to_speed": 0.95, "count": 2000, "strategy": "optimal"})).await;
-    let rows = a.ok()["rows"].as_array().unwrap().clone();
+    let request = TableRequest {
+        strategy: Strategy::Optimal,
+        ..table(0.05, 0.95, 2000)
+    };
+    let rows = s.api.table(&request).await.unwrap().rows;
     assert_eq!(rows.len(), 2000);
     let mut previous = 0.0;
     for r in &rows {
-        let w = num(r, "measured_speed");
+        let w = r.measured_speed;
         assert!(w > previous);
         previous = w;
     }
@@ -296,28 +323,26 @@ async fn a_large_table_is_computed_whole() {
 async fn a_simulated_push_is_cancelled_in_one_step() {
     let s = Server::start().await;
     let w = w0(&s).await;
-    let a = s
-        .post(
-            "/simulate",
-            &json!({"nominal": human(), "initial_speed": w, "step_count": 6, "disturbances": [{"step": 2, "delta_speed": 0.15}]}),
-        )
-        .await;
-    let r = a.ok();
-    assert!(r["fell"].is_null());
-    let steps = r["steps"].as_array().unwrap();
+    let request = SimulateRequest {
+        disturbances: Some(vec![push(2, 0.15)]),
+        ..walk(w, 6)
+    };
+    let r = s.api.simulate(&request).await.unwrap();
+    assert!(r.fell.is_none());
+    let steps = &r.steps;
     assert_eq!(steps.len(), 6);
     for (k, st) in steps.iter().enumerate() {
-        assert_eq!(st["step"], k);
+        assert_eq!(st.step, k);
         let expected = if k == 2 { 0.15 } else { 0.0 };
-        assert_eq!(num(st, "delta_speed"), expected);
+        assert_eq!(st.delta_speed, expected);
         // Dead-beat: every step ends on w₀.
-        assert!((num(st, "next_speed") - w).abs() < 1e-12, "step {k}");
+        assert!((st.answer.next_speed - w).abs() < 1e-12, "step {k}");
     }
-    assert!((num(&steps[2], "measured_speed") - (w + 0.15)).abs() < 1e-15);
+    assert!((steps[2].answer.measured_speed - (w + 0.15)).abs() < 1e-15);
     // Books: ½(w_end² − w_start²) = Wₚ − C + disturbance work.
-    let t = &r["totals"];
-    let lhs = 0.5 * (num(&steps[5], "next_speed").powi(2) - w * w);
-    let rhs = num(t, "push_off_work") - num(t, "collision_loss") + num(t, "disturbance_work");
+    let t = &r.totals;
+    let lhs = 0.5 * (steps[5].answer.next_speed.powi(2) - w * w);
+    let rhs = t.push_off_work - t.collision_loss + t.disturbance_work;
     assert!((lhs - rhs).abs() < 1e-12);
 }
 
@@ -325,41 +350,45 @@ async fn a_simulated_push_is_cancelled_in_one_step() {
 async fn a_push_too_hard_for_the_controller_is_a_fall_unless_it_plans() {
     let s = Server::start().await;
     let w = w0(&s).await;
-    let body = |recovery: &str| {
-        json!({"nominal": human(), "initial_speed": w, "step_count": 8, "strategy": "optimal",
-               "recovery": recovery, "disturbances": [{"step": 3, "delta_speed": 0.55}]})
+    let request = |recovery: Recovery| SimulateRequest {
+        strategy: Strategy::Optimal,
+        recovery,
+        disturbances: Some(vec![push(3, 0.55)]),
+        ..walk(w, 8)
     };
-    let fell = s.post("/simulate", &body("none")).await;
-    let r = fell.ok();
-    assert_eq!(r["fell"]["step"], 3);
-    assert_eq!(r["fell"]["reason"], "takeoff_before_heel_strike");
-    assert_eq!(r["steps"].as_array().unwrap().len(), 3);
+    let r = s.api.simulate(&request(Recovery::None)).await.unwrap();
+    let fell = r.fell.as_ref().expect("a fall");
+    assert_eq!(fell.step, 3);
+    assert_eq!(fell.reason, Reason::TakeoffBeforeHeelStrike);
+    assert_eq!(r.steps.len(), 3);
     // The fall records the push it fell from, and the books count it.
-    assert_eq!(num(&r["fell"], "delta_speed"), 0.55);
-    let w_end = num(&r["fell"], "measured_speed");
-    let before = num(&r["steps"][2], "next_speed");
+    assert_eq!(fell.delta_speed, 0.55);
+    let w_end = fell.measured_speed;
+    let before = r.steps[2].answer.next_speed;
     assert!((w_end - (before + 0.55)).abs() < 1e-15);
-    let t = &r["totals"];
+    let t = &r.totals;
     let lhs = 0.5 * (w_end * w_end - w * w);
-    let rhs = num(t, "push_off_work") - num(t, "collision_loss") + num(t, "disturbance_work");
+    let rhs = t.push_off_work - t.collision_loss + t.disturbance_work;
     assert!((lhs - rhs).abs() < 1e-12, "{lhs} vs {rhs}");
-    assert!(num(t, "disturbance_work") > 0.0);
+    assert!(t.disturbance_work > 0.0);
 
-    let planned = s.post("/simulate", &body("plan")).await;
-    let r = planned.ok();
-    assert!(r["fell"].is_null(), "{}", planned.text);
-    let steps = r["steps"].as_array().unwrap();
+    let plan = Recovery::Plan {
+        max_steps: DEFAULT_MAX_STEPS,
+    };
+    let r = s.api.simulate(&request(plan)).await.unwrap();
+    assert!(r.fell.is_none(), "{r:?}");
+    let steps = &r.steps;
     assert_eq!(steps.len(), 8);
-    assert_eq!(steps[3]["planned"], true);
+    assert!(steps[3].planned);
     // Recovered within a few steps, and on the gait after that.
     let back = (3..steps.len())
-        .find(|&k| (num(&steps[k], "next_speed") - w).abs() < 1e-12)
+        .find(|&k| (steps[k].answer.next_speed - w).abs() < 1e-12)
         .unwrap();
     assert!(back <= 5, "recovered only at step {back}");
     let mut start = w;
     for st in steps {
-        check_chain(std::slice::from_ref(st), start + num(st, "delta_speed"));
-        start = num(st, "next_speed");
+        check_chain([&st.answer], start + st.delta_speed);
+        start = st.answer.next_speed;
     }
 }
 
@@ -367,22 +396,20 @@ async fn a_push_too_hard_for_the_controller_is_a_fall_unless_it_plans() {
 async fn a_gait_switch_takes_one_step() {
     let s = Server::start().await;
     let w = w0(&s).await;
-    let a = s
-        .post(
-            "/simulate",
-            &json!({"nominal": human(), "initial_speed": w, "step_count": 5, "strategy": "optimal",
-                    "target_changes": [{"step": 2, "target_speed": 0.55}]}),
-        )
-        .await;
-    let steps = a.ok()["steps"].as_array().unwrap().clone();
-    assert!((num(&steps[1], "next_speed") - w).abs() < 1e-12);
-    assert_eq!(num(&steps[2], "target_speed"), 0.55);
+    let request = SimulateRequest {
+        strategy: Strategy::Optimal,
+        target_changes: Some(vec![switch(2, 0.55)]),
+        ..walk(w, 5)
+    };
+    let steps = s.api.simulate(&request).await.unwrap().steps;
+    assert!((steps[1].answer.next_speed - w).abs() < 1e-12);
+    assert_eq!(steps[2].answer.target_speed, 0.55);
     assert!(
-        (num(&steps[2], "next_speed") - 0.55).abs() < 1e-12,
+        (steps[2].answer.next_speed - 0.55).abs() < 1e-12,
         "switched in one step"
     );
     for st in &steps[3..] {
-        assert!((num(st, "next_speed") - 0.55).abs() < 1e-12);
+        assert!((st.answer.next_speed - 0.55).abs() < 1e-12);
     }
 }
 
@@ -391,63 +418,44 @@ async fn the_hip_path_is_continuous_on_unit_circles_and_keeps_the_step_times() {
     let s = Server::start().await;
     let w = w0(&s).await;
     let dt = 0.01;
-    let a = s
-        .post(
-            "/simulate",
-            &json!({"nominal": human(), "initial_speed": 0.8 * w, "step_count": 4,
-                    "disturbances": [{"step": 2, "delta_speed": 0.1}], "trajectory": {"dt": dt}}),
-        )
-        .await;
-    let r = a.ok();
-    let steps = r["steps"].as_array().unwrap();
-    let tr = &r["trajectory"];
-    let (t, x, y, step, feet) = (
-        tr["t"].as_array().unwrap(),
-        tr["x"].as_array().unwrap(),
-        tr["y"].as_array().unwrap(),
-        tr["step"].as_array().unwrap(),
-        tr["feet"].as_array().unwrap(),
-    );
+    let request = SimulateRequest {
+        disturbances: Some(vec![push(2, 0.1)]),
+        trajectory: Some(TrajectoryIn { dt }),
+        ..walk(0.8 * w, 4)
+    };
+    let r = s.api.simulate(&request).await.unwrap();
+    let steps = &r.steps;
+    let tr = r.trajectory.as_ref().expect("trajectory");
+    let (t, x, y, step, feet) = (&tr.t, &tr.x, &tr.y, &tr.step, &tr.feet);
     assert!(t.len() == x.len() && x.len() == y.len() && y.len() == step.len());
     // The last sample is the last mid-stance; the walk's time is the sum of the step times.
-    let total: f64 = steps.iter().map(|st| num(st, "step_time")).sum();
-    assert_relative_eq!(
-        t.last().unwrap().as_f64().unwrap(),
-        total,
-        max_relative = 1e-12
-    );
+    let total: f64 = steps.iter().map(|st| st.answer.step_time).sum();
+    assert_relative_eq!(*t.last().unwrap(), total, max_relative = 1e-12);
     // The feet advance by the step lengths.
     for (k, st) in steps.iter().enumerate() {
-        let d = feet[k + 1].as_f64().unwrap() - feet[k].as_f64().unwrap();
-        assert_relative_eq!(d, num(st, "step_length"), max_relative = 1e-12);
+        let d = feet[k + 1] - feet[k];
+        assert_relative_eq!(d, st.answer.step_length, max_relative = 1e-12);
     }
     let mut step_start = 0.0;
     let mut k_prev = 0;
     for i in 0..t.len() {
-        let (ti, xi, yi) = (
-            t[i].as_f64().unwrap(),
-            x[i].as_f64().unwrap(),
-            y[i].as_f64().unwrap(),
-        );
-        let k = step[i].as_u64().unwrap() as usize;
+        let (ti, xi, yi) = (t[i], x[i], y[i]);
+        let k = step[i];
         if k != k_prev {
-            step_start += num(&steps[k_prev], "step_time");
+            step_start += steps[k_prev].answer.step_time;
             k_prev = k;
         }
         // On a unit circle about the stance foot: the step's own foot before heel-strike,
         // the next one after.
-        let before = ti - step_start <= num(&steps[k], "first_half_time") + 1e-12;
-        let foot = feet[if before { k } else { k + 1 }].as_f64().unwrap();
+        let before = ti - step_start <= steps[k].answer.first_half_time + 1e-12;
+        let foot = feet[if before { k } else { k + 1 }];
         let r2 = (xi - foot).powi(2) + yi * yi;
         assert!((r2 - 1.0).abs() < 1e-12, "sample {i}: radius² {r2}");
         assert!(yi > 0.0);
         if i > 0 {
             // Continuous: the hip moves at most its speed × dt (speeds here are below 1).
-            let (dx, dy) = (
-                xi - x[i - 1].as_f64().unwrap(),
-                yi - y[i - 1].as_f64().unwrap(),
-            );
-            let step_dt = ti - t[i - 1].as_f64().unwrap();
+            let (dx, dy) = (xi - x[i - 1], yi - y[i - 1]);
+            let step_dt = ti - t[i - 1];
             assert!(step_dt > 0.0 && step_dt <= dt + 1e-12);
             assert!(
                 (dx * dx + dy * dy).sqrt() <= 1.0 * step_dt + 1e-12,
@@ -468,90 +476,98 @@ async fn simulation_bounds_are_422() {
     ])
     .await;
     let w = w0(&s).await;
-    for (body, pointer) in [
+    let ten = walk(w, 10);
+    for (request, pointer) in [
+        (walk(w, 51), "/step_count"),
         (
-            json!({"nominal": human(), "initial_speed": w, "step_count": 51}),
-            "/step_count",
-        ),
-        (
-            json!({"nominal": human(), "initial_speed": w, "step_count": 10, "trajectory": {"dt": 1e-3}}),
+            SimulateRequest {
+                trajectory: Some(TrajectoryIn { dt: 1e-3 }),
+                ..ten.clone()
+            },
             "/trajectory/dt",
         ),
         (
-            json!({"nominal": human(), "initial_speed": w, "step_count": 10, "trajectory": {"dt": 0}}),
+            SimulateRequest {
+                trajectory: Some(TrajectoryIn { dt: 0.0 }),
+                ..ten.clone()
+            },
             "/trajectory/dt",
         ),
         (
-            json!({"nominal": human(), "initial_speed": w, "step_count": 10, "disturbances": vec![json!({"step": 1, "delta_speed": 0.1}); 51]}),
+            SimulateRequest {
+                disturbances: Some(vec![push(1, 0.1); 51]),
+                ..ten.clone()
+            },
             "/disturbances",
         ),
         (
-            json!({"nominal": human(), "initial_speed": w, "step_count": 10, "target_changes": [{"step": 1, "target_speed": 0.0}]}),
+            SimulateRequest {
+                target_changes: Some(vec![switch(1, 0.0)]),
+                ..ten.clone()
+            },
             "/target_changes/0/target_speed",
         ),
         (
-            json!({"nominal": human(), "initial_speed": w, "step_count": 10, "disturbances": [{"step": 1, "delta_speed": 0.1}, {"step": 2, "delta_speed": 0.1}, {"step": 1, "delta_speed": -0.1}]}),
+            SimulateRequest {
+                disturbances: Some(vec![push(1, 0.1), push(2, 0.1), push(1, -0.1)]),
+                ..ten.clone()
+            },
             "/disturbances/2/step",
         ),
         (
-            json!({"nominal": human(), "initial_speed": w, "step_count": 10, "target_changes": [{"step": 3, "target_speed": 0.3}, {"step": 3, "target_speed": 0.4}]}),
+            SimulateRequest {
+                target_changes: Some(vec![switch(3, 0.3), switch(3, 0.4)]),
+                ..ten.clone()
+            },
             "/target_changes/1/step",
         ),
     ] {
-        let a = s.post("/simulate", &body).await;
-        assert_eq!(
-            a.problem(422)["errors"][0]["pointer"],
-            pointer,
-            "{}",
-            a.text
-        );
+        let a = s.api.simulate(&request).await;
+        let p = problem(a, 422);
+        assert_eq!(p.errors[0].pointer, pointer, "{p:?}");
     }
 }
 
 #[tokio::test]
 async fn the_optimal_controller_never_does_worse_than_the_papers_two_on_its_objective() {
     let s = Server::start().await;
-    let g = s.post("/gait", &human()).await;
-    let (th0, w, p0) = (
-        num(g.ok(), "half_angle"),
-        num(g.ok(), "midstance_speed"),
-        num(g.ok(), "push_off"),
-    );
-    let nominal_cost = |c: &Value| {
-        ((num(c, "half_angle") - th0) / th0).powi(2) + ((num(c, "push_off") - p0) / p0).powi(2)
+    let request = GaitRequest {
+        human_speed_mps: Some(1.3),
+        ..GaitRequest::default()
     };
+    let g = s.api.gait(&request).await.unwrap();
+    let (th0, w, p0) = (g.half_angle, g.midstance_speed, g.push_off);
+    let nominal_cost =
+        |c: &StepOut| ((c.half_angle - th0) / th0).powi(2) + ((c.push_off - p0) / p0).powi(2);
     let mut compared = 0;
     for k in 1..40 {
         let wi = 0.02 * f64::from(k);
-        for strategy in ["push_off", "step_length"] {
-            let other = s
-                .post(
-                    "/control",
-                    &json!({"nominal": human(), "measured_speed": wi, "strategy": strategy}),
-                )
-                .await;
-            if other.status != 200 {
-                continue;
-            }
+        for strategy in [Strategy::PushOff, Strategy::StepLength] {
+            let other = match s.step(&control(wi, strategy)).await {
+                Ok(other) => other,
+                Err(e) => {
+                    problem::<()>(Err(e), 422);
+                    continue;
+                }
+            };
             compared += 1;
-            let near = s
-                .post(
-                    "/control",
-                    &json!({"nominal": human(), "measured_speed": wi, "strategy": "optimal"}),
-                )
-                .await;
+            let near = s.step(&control(wi, Strategy::Optimal)).await.unwrap();
             assert!(
-                nominal_cost(near.ok()) <= nominal_cost(other.ok()) + 1e-12,
-                "{strategy} at {wi}"
+                nominal_cost(&near) <= nominal_cost(&other) + 1e-12,
+                "{} at {wi}",
+                strategy.code()
             );
-            let least = s
-                .post("/control", &json!({"nominal": human(), "measured_speed": wi, "strategy": "optimal", "objective": "least_work"}))
-                .await;
+            let request = ControlRequest {
+                objective: Objective::LeastWork,
+                ..control(wi, Strategy::Optimal)
+            };
+            let least = s.step(&request).await.unwrap();
             assert!(
-                num(least.ok(), "push_off") <= num(other.ok(), "push_off") + 1e-12,
-                "{strategy} at {wi}"
+                least.push_off <= other.push_off + 1e-12,
+                "{} at {wi}",
+                strategy.code()
             );
-            assert!((num(least.ok(), "next_speed") - w).abs() < 1e-12);
+            assert!((least.next_speed - w).abs() < 1e-12);
         }
     }
     assert!(compared > 30);
