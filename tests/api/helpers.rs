@@ -215,14 +215,6 @@ pub fn human() -> GaitIn {
     }
 }
 
-/// A number of a JSON answer.
-#[track_caller]
-pub fn num(v: &Value, key: &str) -> f64 {
-    v[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("no number {key} in {v}"))
-}
-
 /// `POST /gait`: the gait named by its half-angle and mid-stance speed.
 pub fn by_angle_and_speed(half_angle: f64, midstance_speed: f64) -> GaitRequest {
     GaitRequest {
