@@ -5,7 +5,11 @@ use crate::helpers::Server;
 #[tokio::test]
 async fn healthz_and_readyz_answer_200() {
     let s = Server::start().await;
-    assert_eq!(s.get("/healthz").await.ok()["status"], "ok");
+    let health = s.api.healthz().await.unwrap();
+    assert_eq!(health.status, "ok");
+    assert_eq!(health.version, env!("CARGO_PKG_VERSION"));
+    assert!(s.api.ready().await.unwrap());
+    // The client's `ready` is the status alone: the body is read raw.
     assert_eq!(s.get("/readyz").await.ok()["status"], "ready");
 }
 

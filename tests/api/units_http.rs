@@ -1,17 +1,27 @@
 //! `units` in any request: every answer that carries a dimensional quantity carries it in SI
 //! too, and each SI value is the non-dimensional one times its scale.
 
-use serde_json::{Map, Value, json};
+use compass_gait::client::Client;
+use compass_gait::gait::Strategy;
+use compass_gait::wire::{
+    CaptureRequest, ControlRequest, DisturbanceIn, GaitRequest, LimitsIn, PlanRequest,
+    ReachabilityRequest, SimulateRequest, TableRequest, TrajectoryIn, UnitsIn,
+};
+use serde_json::{Map, Value};
 
-use crate::helpers::Server;
+use crate::helpers::{Server, human};
 
 /// ℓ, g, M of every request here (none of them 1, so a missing scale shows).
 const L: f64 = 0.9;
 const G: f64 = 9.81;
 const M: f64 = 70.0;
 
-fn units() -> Value {
-    json!({"leg_length_m": L, "gravity_mps2": G, "mass_kg": M})
+fn units() -> Option<UnitsIn> {
+    Some(UnitsIn {
+        leg_length_m: Some(L),
+        gravity_mps2: Some(G),
+        mass_kg: Some(M),
+    })
 }
 
 /// The keys that have a dimension, and so an SI twin wherever they appear.
@@ -162,65 +172,175 @@ fn check_si(v: &Value, at: &str) -> usize {
     checked
 }
 
+/// A request to one endpoint, typed.
+#[derive(Debug, Clone)]
+enum Call {
+    Gait(GaitRequest),
+    Control(ControlRequest),
+    Plan(PlanRequest),
+    Table(TableRequest),
+    Reachability(ReachabilityRequest),
+    Capture(CaptureRequest),
+    Simulate(SimulateRequest),
+}
+
+impl Call {
+    fn path(&self) -> &'static str {
+        match self {
+            Call::Gait(_) => "/gait",
+            Call::Control(_) => "/control",
+            Call::Plan(_) => "/control/plan",
+            Call::Table(_) => "/control/table",
+            Call::Reachability(_) => "/reachability",
+            Call::Capture(_) => "/capture",
+            Call::Simulate(_) => "/simulate",
+        }
+    }
+
+    /// The same request without units.
+    fn without_units(&self) -> Call {
+        let mut call = self.clone();
+        match &mut call {
+            Call::Gait(r) => r.units = None,
+            Call::Control(r) => r.units = None,
+            Call::Plan(r) => r.units = None,
+            Call::Table(r) => r.units = None,
+            Call::Reachability(r) => r.units = None,
+            Call::Capture(r) => r.units = None,
+            Call::Simulate(r) => r.units = None,
+        }
+        call
+    }
+
+    /// The request's JSON body.
+    fn body(&self) -> Value {
+        match self {
+            Call::Gait(r) => serde_json::to_value(r),
+            Call::Control(r) => serde_json::to_value(r),
+            Call::Plan(r) => serde_json::to_value(r),
+            Call::Table(r) => serde_json::to_value(r),
+            Call::Reachability(r) => serde_json::to_value(r),
+            Call::Capture(r) => serde_json::to_value(r),
+            Call::Simulate(r) => serde_json::to_value(r),
+        }
+        .unwrap()
+    }
+
+    /// The typed answer through the client, written back as JSON.
+    async fn answer(&self, api: &Client) -> Value {
+        let path = self.path();
+        let answer = match self {
+            Call::Gait(r) => api.gait(r).await.map(serde_json::to_value),
+            Call::Control(r) => api.control(r).await.map(serde_json::to_value),
+            Call::Plan(r) => api.plan(r).await.map(serde_json::to_value),
+            Call::Table(r) => api.table(r).await.map(serde_json::to_value),
+            Call::Reachability(r) => api.reachability(r).await.map(serde_json::to_value),
+            Call::Capture(r) => api.capture(r).await.map(serde_json::to_value),
+            Call::Simulate(r) => api.simulate(r).await.map(serde_json::to_value),
+        };
+        answer.unwrap_or_else(|e| panic!("{path}: {e:?}")).unwrap()
+    }
+}
+
 #[tokio::test]
 async fn every_answer_with_units_carries_every_quantity_in_si() {
     let s = Server::start().await;
-    let nominal = json!({"human_speed_mps": 1.3});
     let u = units();
     let cases = [
-        (
-            "/gait",
-            json!({"step_length": 0.73, "speed": 0.41, "units": u}),
-        ),
-        (
-            "/control",
-            json!({"nominal": nominal, "measured_speed": 0.45, "units": u}),
-        ),
-        (
-            "/control",
-            json!({"nominal": nominal, "measured_speeds": [0.2, 0.45, 0.95], "strategy": "optimal", "units": u}),
-        ),
-        (
-            "/control/plan",
-            json!({"nominal": nominal, "measured_speed": 0.9, "units": u}),
-        ),
-        (
-            "/control/plan",
-            json!({"nominal": nominal, "measured_speed": 0.05, "max_steps": 2, "limits": {"max_push_off": 0.05}, "units": u}),
-        ),
-        (
-            "/control/table",
-            json!({"nominal": nominal, "from_speed": 0.1, "to_speed": 0.95, "count": 12, "units": u}),
-        ),
-        (
-            "/reachability",
-            json!({"from_speed": 0.3, "to_speed": 0.5, "units": u}),
-        ),
-        (
-            "/reachability",
-            json!({"from_speed": 0.95, "to_speed": 0.1, "units": u}),
-        ),
-        ("/capture", json!({"speed": 0.5, "units": u})),
-        (
-            "/simulate",
-            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 4,
-                   "disturbances": [{"step": 1, "delta_speed": 0.1}], "trajectory": {"dt": 0.2}, "units": u}),
-        ),
-        (
-            "/simulate",
-            json!({"nominal": nominal, "initial_speed": 0.37, "step_count": 4,
-                   "disturbances": [{"step": 2, "delta_speed": 0.6}], "units": u}),
-        ),
+        Call::Gait(GaitRequest {
+            step_length: Some(0.73),
+            speed: Some(0.41),
+            units: u,
+            ..GaitRequest::default()
+        }),
+        Call::Control(ControlRequest {
+            nominal: human(),
+            measured_speed: Some(0.45),
+            units: u,
+            ..ControlRequest::default()
+        }),
+        Call::Control(ControlRequest {
+            nominal: human(),
+            measured_speeds: Some(vec![0.2, 0.45, 0.95]),
+            strategy: Strategy::Optimal,
+            units: u,
+            ..ControlRequest::default()
+        }),
+        Call::Plan(PlanRequest {
+            nominal: human(),
+            measured_speed: 0.9,
+            units: u,
+            ..PlanRequest::default()
+        }),
+        Call::Plan(PlanRequest {
+            nominal: human(),
+            measured_speed: 0.05,
+            max_steps: Some(2),
+            limits: Some(LimitsIn {
+                max_push_off: Some(0.05),
+                ..LimitsIn::default()
+            }),
+            units: u,
+            ..PlanRequest::default()
+        }),
+        Call::Table(TableRequest {
+            nominal: human(),
+            from_speed: 0.1,
+            to_speed: 0.95,
+            count: 12,
+            units: u,
+            ..TableRequest::default()
+        }),
+        Call::Reachability(ReachabilityRequest {
+            from_speed: 0.3,
+            to_speed: 0.5,
+            units: u,
+            ..ReachabilityRequest::default()
+        }),
+        Call::Reachability(ReachabilityRequest {
+            from_speed: 0.95,
+            to_speed: 0.1,
+            units: u,
+            ..ReachabilityRequest::default()
+        }),
+        Call::Capture(CaptureRequest {
+            speed: 0.5,
+            units: u,
+            ..CaptureRequest::default()
+        }),
+        Call::Simulate(SimulateRequest {
+            nominal: human(),
+            initial_speed: 0.37,
+            step_count: 4,
+            disturbances: Some(vec![DisturbanceIn {
+                step: 1,
+                delta_speed: 0.1,
+            }]),
+            trajectory: Some(TrajectoryIn { dt: 0.2 }),
+            units: u,
+            ..SimulateRequest::default()
+        }),
+        Call::Simulate(SimulateRequest {
+            nominal: human(),
+            initial_speed: 0.37,
+            step_count: 4,
+            disturbances: Some(vec![DisturbanceIn {
+                step: 2,
+                delta_speed: 0.6,
+            }]),
+            units: u,
+            ..SimulateRequest::default()
+        }),
     ];
-    for (path, body) in cases {
-        let a = s.post(path, &body).await;
-        let v = a.ok();
-        let n = check_si(v, path);
-        assert!(n > 0, "{path}: no si at all in {}", a.text);
-        // Without units, no si anywhere.
-        let mut plain = body.clone();
-        plain.as_object_mut().unwrap().remove("units");
-        let b = s.post(path, &plain).await;
+    for call in cases {
+        let path = call.path();
+        // The typed answer, written back as JSON: the walk checks the client's round trip too.
+        let v = call.answer(&s.api).await;
+        let n = check_si(&v, path);
+        assert!(n > 0, "{path}: no si at all in {v}");
+        // Without units, no si anywhere: in the bytes the server sends (a typed answer could
+        // not tell an `"si": null` from none).
+        let b = s.post(path, &call.without_units().body()).await;
         assert!(!b.text.contains("\"si\""), "{path}: {}", b.text);
     }
 }
@@ -228,18 +348,15 @@ async fn every_answer_with_units_carries_every_quantity_in_si() {
 #[tokio::test]
 async fn a_csv_table_with_units_has_si_columns_that_scale_its_own() {
     let s = Server::start().await;
-    let body = json!({"nominal": {"human_speed_mps": 1.3}, "from_speed": 0.1, "to_speed": 0.95,
-                      "count": 12, "units": units()});
-    let r = s
-        .client
-        .post(format!("{}/control/table", s.base))
-        .header("accept", "text/csv")
-        .json(&body)
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(r.status(), 200);
-    let text = r.text().await.unwrap();
+    let request = TableRequest {
+        nominal: human(),
+        from_speed: 0.1,
+        to_speed: 0.95,
+        count: 12,
+        units: units(),
+        ..TableRequest::default()
+    };
+    let text = s.api.table_csv(&request).await.unwrap();
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
