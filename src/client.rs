@@ -26,7 +26,7 @@
 
 use std::time::Duration;
 
-use reqwest::header::ACCEPT;
+use reqwest::header::{ACCEPT, CONTENT_TYPE};
 use reqwest::{Method, RequestBuilder, StatusCode, Url};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -43,7 +43,8 @@ use crate::wire::{
 /// Why a call failed.
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    /// The server answered with a problem document (4xx or 5xx).
+    /// The server answered with a problem document (4xx or 5xx, sent as
+    /// `application/problem+json`; its `status` is the answer's).
     #[error("{} {}: {}", .0.status, .0.title, .0.detail)]
     Problem(Box<Problem>),
     /// The request did not complete: connection, timeout, or an answer that could not be read.
@@ -194,23 +195,20 @@ impl Client {
     async fn json<T: DeserializeOwned>(request: RequestBuilder) -> Result<T, Error> {
         let response = request.header(ACCEPT, "application/json").send().await?;
         let status = response.status();
-        let bytes = response.bytes().await?;
-        if status.is_success() {
-            serde_json::from_slice(&bytes).map_err(|_| unexpected(status, &bytes))
-        } else {
-            Err(problem(status, &bytes))
+        if !status.is_success() {
+            return Err(problem(response).await);
         }
+        let bytes = response.bytes().await?;
+        serde_json::from_slice(&bytes).map_err(|_| unexpected(status, &bytes))
     }
 
     /// Sends the request and reads a text answer (CSV, SVG, YAML, metrics).
     async fn text(request: RequestBuilder, accept: &str) -> Result<String, Error> {
         let response = request.header(ACCEPT, accept).send().await?;
-        let status = response.status();
-        if status.is_success() {
-            Ok(response.text().await?)
-        } else {
-            Err(problem(status, &response.bytes().await?))
+        if !response.status().is_success() {
+            return Err(problem(response).await);
         }
+        Ok(response.text().await?)
     }
 
     /// `POST /gait`: the steady gait named by two of its quantities.
@@ -348,13 +346,22 @@ impl Client {
         Self::json(self.request(Method::GET, "/healthz")?).await
     }
 
-    /// `GET /readyz`: whether the server takes new work (false once it is shutting down).
+    /// `GET /readyz`: `ready` when the server takes new work, `shutting_down` (its 503) once
+    /// it is stopping.
     ///
     /// # Errors
-    /// [`Error::Transport`] when the server does not answer.
-    pub async fn ready(&self) -> Result<bool, Error> {
+    /// [`Error::Transport`] when the server does not answer; [`Error::Unexpected`] for any
+    /// other answer.
+    pub async fn readyz(&self) -> Result<Health, Error> {
         let response = self.request(Method::GET, "/readyz")?.send().await?;
-        Ok(response.status() == StatusCode::OK)
+        let status = response.status();
+        let bytes = response.bytes().await?;
+        match status {
+            StatusCode::OK | StatusCode::SERVICE_UNAVAILABLE => {
+                serde_json::from_slice(&bytes).map_err(|_| unexpected(status, &bytes))
+            }
+            _ => Err(unexpected(status, &bytes)),
+        }
     }
 
     /// `GET /metrics`, in the Prometheus text format.
@@ -378,11 +385,22 @@ impl Client {
     }
 }
 
-/// The error for a failed answer: its problem document, or what it was instead.
-fn problem(status: StatusCode, body: &[u8]) -> Error {
-    match serde_json::from_slice::<Problem>(body) {
-        Ok(p) => Error::Problem(Box::new(p)),
-        Err(_) => unexpected(status, body),
+/// The error for a failed answer: its problem document, when it is one (sent as
+/// `application/problem+json`, with the status it says), or what it was instead.
+async fn problem(response: reqwest::Response) -> Error {
+    let status = response.status();
+    let is_problem = response
+        .headers()
+        .get(CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|v| v.starts_with("application/problem+json"));
+    let bytes = match response.bytes().await {
+        Ok(b) => b,
+        Err(e) => return Error::Transport(e),
+    };
+    match serde_json::from_slice::<Problem>(&bytes) {
+        Ok(p) if is_problem && p.status == status.as_u16() => Error::Problem(Box::new(p)),
+        _ => unexpected(status, &bytes),
     }
 }
 

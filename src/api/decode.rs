@@ -2,18 +2,18 @@
 //! as data: where, as a JSON pointer made from `serde_path_to_error`'s path, and what, in the
 //! API's words. No message of serde's is parsed.
 //!
-//! [`Strict`] wraps the deserializer, and every visitor, access and seed it hands out, to do
+//! `Strict` wraps the deserializer, and every visitor, access and seed it hands out, to do
 //! what serde alone does not:
 //! - take a struct only from a JSON object (serde's derive also takes an array of its fields,
 //!   which has no keys to check against a typo);
 //! - name what was expected in the API's words ("a number", not "f64"), chosen by the
 //!   `deserialize_*` method that asked, and what was found ("the number `2.5`", not
 //!   "floating point `2.5`"), chosen by serde's [`Unexpected`] variant;
-//! - catch serde's errors about keys (missing, unknown, repeated) as data, in a [`Stash`],
+//! - catch serde's errors about keys (missing, unknown, repeated) as data, in a `Stash`,
 //!   before they become the deserializer's opaque error, so that the pointer can name the key
 //!   (`/to_speed`, not the object that lacks it).
 //!
-//! The wrappers make inner visitors report to a [`Caught`] error, which holds the structure,
+//! The wrappers make inner visitors report to a `Caught` error, which holds the structure,
 //! and turn it back into the deserializer's error on the way out.
 
 use std::cell::Cell;

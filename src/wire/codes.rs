@@ -37,7 +37,15 @@ impl<'de> Visitor<'de> for CodeVisitor {
 macro_rules! by_code {
     ($($ty:ty, $name:literal: $doc:literal;)*) => {$(
         impl Serialize for $ty {
+            /// # Errors
+            /// For a value the wire has no code for (a recovery plan of another length than
+            /// the API's): refused, not sent as another.
             fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+                if !<$ty>::ALL.contains(self) {
+                    return Err(serde::ser::Error::custom(format_args!(
+                        "{self:?} has no code on the wire"
+                    )));
+                }
                 serializer.serialize_str(self.code())
             }
         }
@@ -101,6 +109,12 @@ mod tests {
         }
         let e = serde_json::from_str::<T>("\"no such code\"").unwrap_err();
         assert!(e.to_string().contains("unknown variant"), "{e}");
+    }
+
+    #[test]
+    fn a_value_without_a_code_is_refused_not_sent_as_another() {
+        let three = Recovery::Plan { max_steps: 3 };
+        assert!(serde_json::to_string(&three).is_err());
     }
 
     #[test]

@@ -14,6 +14,11 @@ use crate::gait::{
     Energy, GaitError, GroundForce, Margin, OtherRoot, Quantity, Reason, Step, Strategy, Units,
 };
 
+/// Whether a request's value is its default (and so need not be sent).
+pub(crate) fn is_default<T: Default + PartialEq>(value: &T) -> bool {
+    *value == T::default()
+}
+
 /// Physical units. Give them to get an `si` object with SI values beside the
 /// non-dimensional ones; the human gait (`human_speed_mps`) also uses them.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, ToSchema)]

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::{GaitIn, LimitsIn, Problem, StepOut, UnitsIn};
+use super::common::{GaitIn, LimitsIn, Problem, StepOut, UnitsIn, is_default};
 use crate::gait::{Objective, Strategy};
 
 /// `POST /control` body: exactly one of `measured_speed` and `measured_speeds`.
@@ -26,11 +26,11 @@ pub struct ControlRequest {
     #[schema(minimum = 1e-6, maximum = 1e6)]
     pub target_speed: Option<f64>,
     /// The controller (default `switching`).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub strategy: Strategy,
     /// For `optimal`: what to minimise (default `nearest_nominal`); the other strategies have
     /// nothing to choose and take no notice of it.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub objective: Objective,
     /// Actuator and safety limits, for every strategy.
     #[serde(skip_serializing_if = "Option::is_none")]

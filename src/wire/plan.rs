@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::{GaitIn, LimitsIn, StepOut, TotalsOut, UnitsIn};
+use super::common::{GaitIn, LimitsIn, StepOut, TotalsOut, UnitsIn, is_default};
 use super::si::{Dimension, Dimensional, Si, Sink};
 use crate::gait::plan::Plan;
 use crate::gait::simulate::Totals;
@@ -28,7 +28,7 @@ pub struct PlanRequest {
     pub max_steps: Option<u32>,
     /// How each step is chosen among those that land where the plan needs (default
     /// `nearest_nominal`).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub objective: Objective,
     /// Limits on every step.
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -4,7 +4,9 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::{GaitIn, GroundForceOut, LimitsIn, Problem, StepOut, TotalsOut, UnitsIn};
+use super::common::{
+    GaitIn, GroundForceOut, LimitsIn, Problem, StepOut, TotalsOut, UnitsIn, is_default,
+};
 use super::si::{Dimension, Dimensional, Si, Sink};
 use crate::gait::simulate::{Fall, Recovery, SimStep, Trajectory, Walk};
 use crate::gait::{Margin, Objective, Reason, Strategy, Units};
@@ -55,10 +57,10 @@ pub struct SimulateRequest {
     #[schema(minimum = 0, maximum = 10000, example = 10)]
     pub step_count: u32,
     /// The controller (default `switching`).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub strategy: Strategy,
     /// For `optimal` and for recovery plans (default `nearest_nominal`); otherwise unused.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub objective: Objective,
     /// Limits on every step.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -72,7 +74,7 @@ pub struct SimulateRequest {
     #[schema(max_items = 10000)]
     pub target_changes: Option<Vec<TargetChangeIn>>,
     /// What to do when the controller has no one-step answer (default `none`).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub recovery: Recovery,
     /// Sample the hip's path every `dt`.
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::{GaitIn, LimitsIn, UnitsIn};
+use super::common::{GaitIn, LimitsIn, UnitsIn, is_default};
 use super::si::{Dimension, Dimensional, Si, SiValue, Sink};
 use crate::gait::control::Control;
 use crate::gait::{GaitError, Objective, Reason, Strategy, Units};
@@ -30,10 +30,10 @@ pub struct TableRequest {
     #[schema(minimum = 1e-6, maximum = 1e6)]
     pub target_speed: Option<f64>,
     /// The controller (default `switching`).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub strategy: Strategy,
     /// For `optimal` (default `nearest_nominal`); the other strategies take no notice of it.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "is_default")]
     pub objective: Objective,
     /// Limits on every step.
     #[serde(skip_serializing_if = "Option::is_none")]

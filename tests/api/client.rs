@@ -125,7 +125,7 @@ async fn text_answers_come_as_text() {
             .contains("compass_gait_http_requests_total")
     );
     assert_eq!(s.api.healthz().await.unwrap().status, "ok");
-    assert!(s.api.ready().await.unwrap());
+    assert_eq!(s.api.readyz().await.unwrap().status, "ready");
 }
 
 #[tokio::test]
@@ -175,4 +175,80 @@ async fn a_call_slower_than_the_timeout_is_a_transport_error() {
     assert!(matches!(&e, Error::Transport(t) if t.is_timeout()), "{e:?}");
     assert!(started.elapsed() < Duration::from_secs(3));
     hold.abort();
+}
+
+/// A server that answers every request with `head` and `body`, once per connection.
+async fn answering(head: &'static str, body: &'static str) -> String {
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let addr = listener.local_addr().unwrap();
+    tokio::spawn(async move {
+        for _ in 0..8 {
+            let Ok((mut socket, _)) = listener.accept().await else {
+                return;
+            };
+            let mut buf = [0u8; 4096];
+            let _ = socket.read(&mut buf).await;
+            let answer = format!(
+                "{head}\r\ncontent-length: {}\r\nconnection: close\r\n\r\n{body}",
+                body.len()
+            );
+            let _ = socket.write_all(answer.as_bytes()).await;
+        }
+    });
+    format!("http://{addr}")
+}
+
+#[tokio::test]
+async fn only_a_problem_document_with_its_own_status_is_a_problem() {
+    let body = r#"{"type":"/problems/at-rest","title":"t","status":422,"detail":"d","reason":"at_rest","failed_margins":[]}"#;
+    let good = answering(
+        "HTTP/1.1 422 Unprocessable Entity\r\ncontent-type: application/problem+json",
+        body,
+    )
+    .await;
+    let e = Client::builder(good)
+        .build()
+        .unwrap()
+        .capture(&CaptureRequest::default())
+        .await
+        .unwrap_err();
+    assert_eq!(e.reason(), Some(Reason::AtRest), "{e:?}");
+    for head in [
+        // A 500 whose body says 422, and a problem sent as plain JSON.
+        "HTTP/1.1 500 Internal Server Error\r\ncontent-type: application/problem+json",
+        "HTTP/1.1 422 Unprocessable Entity\r\ncontent-type: application/json",
+    ] {
+        let base = answering(head, body).await;
+        let e = Client::builder(base)
+            .build()
+            .unwrap()
+            .capture(&CaptureRequest::default())
+            .await
+            .unwrap_err();
+        assert!(matches!(e, Error::Unexpected { .. }), "{head}: {e:?}");
+        assert_eq!(e.problem(), None);
+    }
+}
+
+#[tokio::test]
+async fn a_request_sends_only_what_differs_from_the_defaults() {
+    let request = ControlRequest {
+        nominal: human(),
+        measured_speed: Some(0.3),
+        ..ControlRequest::default()
+    };
+    assert_eq!(
+        serde_json::to_string(&request).unwrap(),
+        r#"{"nominal":{"human_speed_mps":1.3},"measured_speed":0.3}"#
+    );
+    let optimal = ControlRequest {
+        strategy: compass_gait::gait::Strategy::Optimal,
+        ..request
+    };
+    assert!(
+        serde_json::to_string(&optimal)
+            .unwrap()
+            .contains(r#""strategy":"optimal""#)
+    );
 }

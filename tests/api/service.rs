@@ -8,8 +8,11 @@ async fn healthz_and_readyz_answer_200() {
     let health = s.api.healthz().await.unwrap();
     assert_eq!(health.status, "ok");
     assert_eq!(health.version, env!("CARGO_PKG_VERSION"));
-    assert!(s.api.ready().await.unwrap());
-    // The client's `ready` is the status alone: the body is read raw.
+    let ready = s.api.readyz().await.unwrap();
+    assert_eq!(
+        (ready.status.as_ref(), ready.version.as_ref()),
+        ("ready", env!("CARGO_PKG_VERSION"))
+    );
     assert_eq!(s.get("/readyz").await.ok()["status"], "ready");
 }
 
