@@ -15,6 +15,7 @@ paths:
       tags:
       - operations
       summary: The home page.
+      description: 'A self-contained HTML page: what the service does, the four figures inline, a form that solves a steady gait through `POST /gait`, and curl examples.'
       operationId: index
       responses:
         '200':

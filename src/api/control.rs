@@ -3,10 +3,10 @@
 use axum::Json;
 use axum::extract::State;
 
-use super::AppState;
 use super::error::{ApiError, BodyErrors, count_failure};
 use super::extract::{ApiJson, JsonOnly};
 use super::input::{ControlInput, Measured};
+use super::state::AppState;
 use crate::gait;
 use crate::wire::{BatchEntry, BatchOut, ControlOut, ControlRequest, Problem, StepOut};
 

@@ -13,10 +13,10 @@ use serde::de::DeserializeOwned;
 use utoipa::ToSchema;
 
 use super::accept::Format;
-use super::blocking;
 use super::error::ApiError;
 use super::extract::ApiQuery;
 use super::input::{BasinInput, CurveInput};
+use super::state::blocking;
 use crate::gait::figures::{self, Basin, CaptureCurve, Controllers, FeasibleRegion};
 use crate::plot::{self, PlotError};
 use crate::wire::{

@@ -28,9 +28,9 @@ use tower_http::request_id::{
 use tower_http::trace::{DefaultOnResponse, TraceLayer};
 use tracing::Level;
 
-use super::AppState;
 use super::error::ApiError;
 use super::extract::BodyLimit;
+use super::state::AppState;
 use crate::config::Config;
 
 /// The request-id header, taken from the client when present, else generated.

@@ -10,7 +10,10 @@
 //! - [`input`]: validation, `TryFrom<Request> for Input`, once, at the border.
 //! - [`error`]: the one error type, its problem+json answer, the spec's error answers.
 //! - [`middleware`]: the layers around the routes.
-//! - [`openapi`]: the document; the only module that depends on the routes.
+//! - [`state`]: what every handler may use (the configuration, readiness, metrics) and
+//!   [`blocking`], which runs heavy work off the async runtime.
+//! - [`openapi`]: the document; with this file's router, the only module that depends on the
+//!   routes.
 //!
 //! A handler reads: extract, `Input::try_from`, call the solver, answer. Nothing here does
 //! physics.
@@ -31,50 +34,15 @@ pub mod page;
 pub mod plan;
 pub mod reachability;
 pub mod simulate;
+pub mod state;
 pub mod table;
-
-use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
 
 use axum::Router;
 use axum::routing::{get, post};
-use metrics_exporter_prometheus::PrometheusHandle;
 
-use crate::config::Config;
+pub use state::{AppState, Shared, blocking};
+
 use crate::gait::figures::{Basin, CaptureCurve, Controllers, FeasibleRegion};
-
-/// What every handler may need; cloned for every request, so one `Arc` for all of it.
-#[derive(Clone)]
-pub struct AppState(Arc<Shared>);
-
-/// The contents of [`AppState`].
-pub struct Shared {
-    /// The configuration.
-    pub config: Config,
-    /// Set once shutdown starts: readiness turns 503.
-    pub draining: Arc<AtomicBool>,
-    /// The Prometheus registry's handle.
-    pub metrics: PrometheusHandle,
-}
-
-impl AppState {
-    /// The state for this configuration, readiness flag and metrics registry.
-    #[must_use]
-    pub fn new(config: Config, draining: Arc<AtomicBool>, metrics: PrometheusHandle) -> Self {
-        AppState(Arc::new(Shared {
-            config,
-            draining,
-            metrics,
-        }))
-    }
-}
-
-impl std::ops::Deref for AppState {
-    type Target = Shared;
-    fn deref(&self) -> &Shared {
-        &self.0
-    }
-}
 
 /// The service: every route and the middleware around them.
 pub fn router(state: AppState) -> Router {
@@ -128,25 +96,4 @@ fn heavy_routes() -> Router<AppState> {
         get(figures::data::<CaptureCurve>),
         get(figures::drawing::<CaptureCurve>),
     )
-}
-
-/// Runs CPU-bound work (a grid, a table, a simulation) off the async runtime, so that it
-/// cannot stall other requests; rayon inside it uses the global pool.
-///
-/// # Errors
-/// [`error::ApiError::Internal`] when the work panics.
-pub async fn blocking<T: Send + 'static>(
-    work: impl FnOnce() -> Result<T, error::ApiError> + Send + 'static,
-) -> Result<T, error::ApiError> {
-    // Inside a heavy route, the work keeps a share of the request's concurrency permit until
-    // it is done, even if the request is abandoned first (see `middleware::shed_load`).
-    let permit = middleware::HEAVY_PERMIT.try_with(Arc::clone).ok();
-    let work = move || {
-        let _permit = permit;
-        work()
-    };
-    tokio::task::spawn_blocking(work).await.unwrap_or_else(|e| {
-        tracing::error!(error = %e, "blocking task failed");
-        Err(error::ApiError::Internal)
-    })
 }

@@ -7,7 +7,7 @@ use axum::extract::State;
 use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 
-use super::AppState;
+use super::state::AppState;
 use crate::wire::Health;
 
 /// The media type of the metrics (Prometheus text exposition format 0.0.4).

@@ -7,8 +7,8 @@ use std::sync::OnceLock;
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 
-use super::blocking;
 use super::error::ApiError;
+use super::state::blocking;
 use crate::gait::figures::Figure;
 use crate::plot;
 
@@ -32,7 +32,7 @@ pub fn render() -> Result<String, plot::PlotError> {
 }
 
 /// The home page.
-#[utoipa::path(get, path = "/", tag = "operations", responses(
+#[utoipa::path(get, path = "/", tag = "operations", description = "A self-contained HTML page: what the service does, the four figures inline, a form that solves a steady gait through `POST /gait`, and curl examples.", responses(
     (status = 200, description = "An HTML page: the service, its figures, a steady-gait form", body = String, content_type = "text/html; charset=utf-8"),
 ))]
 pub async fn index() -> Result<Response, ApiError> {

@@ -2,10 +2,10 @@
 
 use axum::Json;
 
-use super::blocking;
 use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::{ApiJson, JsonOnly};
 use super::input::PlanInput;
+use super::state::blocking;
 use crate::gait::plan::plan;
 use crate::wire::{PlanOut, PlanRequest};
 

@@ -3,11 +3,11 @@
 use axum::Json;
 use axum::extract::State;
 
-use super::AppState;
-use super::blocking;
 use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::{ApiJson, JsonOnly};
 use super::input::SimulateInput;
+use super::state::AppState;
+use super::state::blocking;
 use crate::gait::simulate::{simulate, trajectory};
 use crate::wire::{SimulateOut, SimulateRequest};
 

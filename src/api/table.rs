@@ -5,12 +5,12 @@ use axum::extract::State;
 use axum::http::header;
 use axum::response::{IntoResponse, Response};
 
-use super::AppState;
 use super::accept::Format;
-use super::blocking;
 use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::ApiJson;
 use super::input::TableInput;
+use super::state::AppState;
+use super::state::blocking;
 use crate::gait::table::control_table;
 use crate::wire::{TableOut, TableRequest, TableRow};
 
