@@ -80,6 +80,16 @@ pub struct Config {
     /// Log filter, in `tracing_subscriber::EnvFilter` syntax (e.g. `info`, `compass_gait=debug`).
     #[arg(long, env = "COMPASS_GAIT_LOG", default_value = "info")]
     pub log: String,
+    /// Most log lines waiting for the writer thread (at least 1). Logging never blocks a
+    /// request: when the queue is full (standard output is slow or stuck), a line is dropped
+    /// and counted in `compass_gait_log_lines_dropped_total`.
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_LOG_BUFFER_LINES",
+        default_value_t = 8192,
+        value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..)
+    )]
+    pub log_buffer_lines: usize,
     /// Largest request body, bytes (larger ones get 413).
     #[arg(long, env = "COMPASS_GAIT_BODY_LIMIT_BYTES", default_value_t = 256 * 1024)]
     pub body_limit_bytes: usize,
@@ -88,7 +98,8 @@ pub struct Config {
     #[arg(
         long,
         env = "COMPASS_GAIT_REQUEST_TIMEOUT_MS",
-        default_value_t = 10_000
+        default_value_t = 10_000,
+        value_parser = clap::value_parser!(u64).range(1..)
     )]
     pub request_timeout_ms: u64,
     /// How many heavy requests (tables, simulations, plans, figures) may run at once; more are
@@ -118,12 +129,14 @@ pub struct Config {
         default_value_t = 200_000
     )]
     pub max_trajectory_samples: usize,
-    /// Origins allowed by CORS, comma-separated; `*` for any. Empty (the default): CORS off.
+    /// Origins allowed by CORS, comma-separated, each `*` (any) or `scheme://host[:port]`.
+    /// Empty (the default): CORS off.
     #[arg(
         long,
         env = "COMPASS_GAIT_CORS_ORIGINS",
         value_delimiter = ',',
-        default_value = ""
+        default_value = "",
+        value_parser = parse_origin
     )]
     pub cors_origins: Vec<String>,
     /// On SIGTERM or Ctrl-C, how long in-flight requests may take to finish, milliseconds.
@@ -219,4 +232,56 @@ impl Config {
             .filter(|s| !s.is_empty())
             .collect()
     }
+}
+
+/// One entry of `--cors-origins`: empty (skipped), `*`, or an origin as a browser sends it in
+/// its `Origin` header (RFC 6454: `scheme://host[:port]`, no path, no user, no query),
+/// lower-cased as browsers send it. Anything else would never match a request and is refused
+/// at start rather than silently allowing nothing (or echoing garbage).
+fn parse_origin(raw: &str) -> Result<String, String> {
+    let origin = raw.trim();
+    if origin.is_empty() || origin == "*" {
+        return Ok(origin.to_owned());
+    }
+    let refuse = |why: &str| {
+        Err(format!(
+            "`{origin}` is not an origin ({why}); expected `*` or scheme://host[:port], e.g. https://app.example:8443"
+        ))
+    };
+    let Some((scheme, authority)) = origin.split_once("://") else {
+        return refuse("no scheme");
+    };
+    let mut chars = scheme.chars();
+    if !chars.next().is_some_and(|c| c.is_ascii_alphabetic())
+        || !chars.all(|c| c.is_ascii_alphanumeric() || "+-.".contains(c))
+    {
+        return refuse("a scheme is a letter, then letters, digits, `+`, `-` or `.`");
+    }
+    if authority.is_empty() {
+        return refuse("no host");
+    }
+    if authority.contains(['/', '?', '#']) {
+        return refuse("an origin has no path, query or fragment, not even a trailing `/`");
+    }
+    if authority.contains('@') {
+        return refuse("an origin has no user name");
+    }
+    if authority.parse::<axum::http::uri::Authority>().is_err() {
+        return refuse("not a valid host[:port]");
+    }
+    // The port, if any, follows the last `:` that is not inside an IPv6 literal's brackets.
+    let (host, port) = match authority.rfind(':') {
+        Some(i) if !authority[i..].contains(']') => (&authority[..i], Some(&authority[i + 1..])),
+        _ => (authority, None),
+    };
+    if host.is_empty() || host == "[]" {
+        return refuse("no host");
+    }
+    if port.is_some_and(|p| p.parse::<u16>().is_err()) {
+        return refuse("the port is not a number from 0 to 65535");
+    }
+    if axum::http::HeaderValue::from_str(origin).is_err() {
+        return refuse("not valid in a header");
+    }
+    Ok(origin.to_ascii_lowercase())
 }

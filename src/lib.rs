@@ -8,8 +8,9 @@
 //! - [`plot`]: the paper's figures drawn as SVG (plotters), from [`gait::figures`].
 //! - [`config`]: the command line and environment (`COMPASS_GAIT_*`).
 //! - [`server`]: the accept loop: hyper HTTP/1.1 connections with a header-read timeout, an
-//!   idle timeout and a connection cap, and graceful shutdown.
-//! - [`telemetry`]: logs and the metrics registry.
+//!   idle timeout, a write timeout by progress and a connection cap, and graceful shutdown.
+//! - [`telemetry`]: logs (through a bounded queue and a writer thread: never blocking) and the
+//!   metrics registry.
 //! - This file: [`app`] builds the service, [`run`] serves it on a listener until a shutdown
 //!   signal, [`serve`], [`healthcheck`] and [`write_figures`] are what the binary's
 //!   subcommands do.
@@ -25,7 +26,7 @@ use std::future::Future;
 use std::io;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use axum::Router;
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
@@ -61,6 +62,16 @@ pub async fn run(
     shutdown: impl Future<Output = ()> + Send + 'static,
 ) -> io::Result<()> {
     let limits = server::Limits::from_config(&config);
+    run_with(listener, config, limits, shutdown).await
+}
+
+/// [`run`] under these connection limits.
+async fn run_with(
+    listener: TcpListener,
+    config: Config,
+    limits: server::Limits,
+    shutdown: impl Future<Output = ()> + Send + 'static,
+) -> io::Result<()> {
     let state = state(config);
     let draining = state.draining.clone();
     let signal = async move {
@@ -94,17 +105,42 @@ pub async fn shutdown_signal() {
     }
 }
 
-/// `compass-gait serve`: logs, bind, serve until SIGTERM or Ctrl-C.
+/// The end of the shutdown grace period kept for writing out the last log lines: a tenth of
+/// it, at most this long. (On a working standard output that takes microseconds; on a stuck
+/// one nothing helps, and the process exits anyway.)
+const LOG_FLUSH_RESERVE: Duration = Duration::from_millis(250);
+
+/// `compass-gait serve`: logs, bind, serve until SIGTERM or Ctrl-C, write out the logs. From
+/// the signal to the return takes at most the grace period, whatever standard output does.
 ///
 /// # Errors
 /// A bad log filter, or an address that cannot be bound.
 pub async fn serve(config: Config) -> Result<(), Box<dyn std::error::Error>> {
-    telemetry::init_logs(config.log_format, &config.log)?;
-    let listener = TcpListener::bind(&config.addr).await?;
-    tracing::info!(addr = %listener.local_addr()?, version = env!("CARGO_PKG_VERSION"), "listening");
-    run(listener, config, shutdown_signal()).await?;
-    tracing::info!("stopped");
-    Ok(())
+    telemetry::init_logs(config.log_format, &config.log, config.log_buffer_lines)?;
+    let grace = config.shutdown_grace();
+    let stopping = Arc::new(std::sync::OnceLock::new());
+    let result = async {
+        let listener = TcpListener::bind(&config.addr).await?;
+        tracing::info!(addr = %listener.local_addr()?, version = env!("CARGO_PKG_VERSION"), "listening");
+        let mut limits = server::Limits::from_config(&config);
+        limits.shutdown_grace = grace.saturating_sub((grace / 10).min(LOG_FLUSH_RESERVE));
+        let signalled = stopping.clone();
+        let signal = async move {
+            shutdown_signal().await;
+            let _ = signalled.set(Instant::now());
+        };
+        run_with(listener, config, limits, signal).await?;
+        tracing::info!("stopped");
+        Ok::<(), Box<dyn std::error::Error>>(())
+    }
+    .await;
+    // Whatever is left of the grace period after the signal (a failed start: up to a second).
+    let deadline = stopping.get().map_or_else(
+        || Instant::now() + grace.min(Duration::from_secs(1)),
+        |t| *t + grace,
+    );
+    telemetry::flush_logs(deadline.saturating_duration_since(Instant::now()));
+    result
 }
 
 /// `compass-gait figures DIR`: writes the paper's four figures as `DIR/{name}.svg` (creating

@@ -1,5 +1,6 @@
 //! The `compass-gait` binary: parse the command line and dispatch. Everything else is in the library.
 
+use std::io::{self, Write};
 use std::process::ExitCode;
 
 use clap::Parser;
@@ -7,7 +8,7 @@ use compass_gait::config::{Cli, Command};
 
 fn main() -> ExitCode {
     let Ok(runtime) = tokio::runtime::Runtime::new() else {
-        eprintln!("compass-gait: cannot start the async runtime");
+        complain("cannot start the async runtime");
         return ExitCode::FAILURE;
     };
     let code = runtime.block_on(run(Cli::parse()));
@@ -22,7 +23,7 @@ async fn run(cli: Cli) -> ExitCode {
         Command::Serve(config) => match compass_gait::serve(config).await {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
-                eprintln!("compass-gait: {e}");
+                complain(&e.to_string());
                 ExitCode::FAILURE
             }
         },
@@ -33,19 +34,36 @@ async fn run(cli: Cli) -> ExitCode {
                 ExitCode::FAILURE
             }
         }
-        Command::Openapi => {
-            print!("{}", compass_gait::api::docs::openapi_yaml());
-            ExitCode::SUCCESS
-        }
+        Command::Openapi => print(compass_gait::api::docs::openapi_yaml().as_bytes()),
         Command::Figures(args) => match compass_gait::write_figures(&args.dir) {
             Ok(paths) => {
-                paths.iter().for_each(|p| println!("{}", p.display()));
-                ExitCode::SUCCESS
+                let list: String = paths.iter().map(|p| format!("{}\n", p.display())).collect();
+                print(list.as_bytes())
             }
             Err(e) => {
-                eprintln!("compass-gait: {e}");
+                complain(&e.to_string());
                 ExitCode::FAILURE
             }
         },
     }
+}
+
+/// Writes `out` to standard output. A reader that went away (`| head -c1`: `EPIPE`) is not a
+/// failure of this program; any other failure (`>/dev/full`) is said in one line on stderr.
+/// `print!` would panic instead.
+fn print(out: &[u8]) -> ExitCode {
+    let mut stdout = io::stdout().lock();
+    match stdout.write_all(out).and_then(|()| stdout.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            complain(&format!("cannot write to standard output: {e}"));
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// One line on stderr, if stderr takes it (`eprintln!` would panic when it does not).
+fn complain(message: &str) {
+    let _ = writeln!(io::stderr(), "compass-gait: {message}");
 }

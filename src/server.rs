@@ -7,8 +7,9 @@
 //!   A client that stalls in its body is answered 408 at the request timeout
 //!   ([`crate::api::middleware::wrap`]).
 //! - A write that a client does not take (it stopped reading, its receive window is shut)
-//!   waits at most [`Limits::write_timeout`]; then the connection is closed. Any progress
-//!   resets the wait, so a slow reader is served.
+//!   waits at most [`Limits::write_timeout`]; then the connection is closed. Any byte the
+//!   client takes resets the wait, so a slow reader is served (`WriteTimeout` says how that
+//!   is seen).
 //! - At most [`Limits::max_connections`] connections are open at once: at the cap the loop
 //!   stops accepting (new clients wait in the kernel's backlog) until one closes.
 //! - On shutdown the listener is closed (new connections are refused), idle connections are
@@ -27,10 +28,11 @@ use hyper::server::conn::http1;
 use hyper_util::rt::{TokioIo, TokioTimer};
 use hyper_util::server::graceful::GracefulShutdown;
 use hyper_util::service::TowerToHyperService;
+use socket2::SockRef;
 use tokio::io::{AsyncRead, AsyncWrite, ReadBuf};
-use tokio::net::TcpListener;
+use tokio::net::{TcpListener, TcpStream};
 use tokio::sync::Semaphore;
-use tokio::time::Sleep;
+use tokio::time::{Instant, Sleep};
 
 use crate::config::Config;
 
@@ -151,46 +153,89 @@ fn is_connection_error(e: &io::Error) -> bool {
     )
 }
 
+/// How often a stalled write looks at the socket itself for progress the kernel did not
+/// report: a quarter of the write timeout, within these bounds.
+const PROBE_MIN: Duration = Duration::from_millis(10);
+const PROBE_MAX: Duration = Duration::from_millis(2500);
+
 /// A connection whose writes fail with `TimedOut` once one has made no progress for `limit`
 /// (the peer stopped reading); reads pass through.
-struct WriteTimeout<T> {
-    inner: T,
+///
+/// Progress is any byte the kernel takes. Tokio learns that the socket is writable again only
+/// when the kernel wakes the writer, which it does once about a third of the send buffer (up
+/// to 4 MB) has drained: a steady reader slower than that third per `limit` would look stalled
+/// while it reads. So while a write is stalled, every quarter of `limit` the socket is offered
+/// the bytes directly (a non-blocking `send`, past tokio's readiness): if it takes any, that
+/// is progress and the write goes on; if it takes none for `limit`, the client has stopped.
+struct WriteTimeout {
+    inner: TcpStream,
     limit: Duration,
-    /// Armed when a write first finds the socket full; cleared by any progress.
-    stalled: Option<Pin<Box<Sleep>>>,
+    probe_every: Duration,
+    /// Set while a write is stalled: since when, and the timer of the next look.
+    stalled: Option<Stall>,
 }
 
-impl<T> WriteTimeout<T> {
-    fn new(inner: T, limit: Duration) -> Self {
+struct Stall {
+    since: Instant,
+    timer: Pin<Box<Sleep>>,
+}
+
+impl WriteTimeout {
+    fn new(inner: TcpStream, limit: Duration) -> Self {
         WriteTimeout {
             inner,
             limit,
+            probe_every: (limit / 4).clamp(PROBE_MIN, PROBE_MAX),
             stalled: None,
         }
     }
 
-    /// The outcome of a write-side poll: progress disarms the timer; no progress arms it, and
-    /// past the limit it is an error.
-    fn watch<R>(&mut self, cx: &mut Context<'_>, poll: Poll<io::Result<R>>) -> Poll<io::Result<R>> {
+    /// The outcome of a write: progress ends a stall; no progress starts one (or goes on with
+    /// it), looking at the socket with `probe` at each tick, and past the limit it is an error.
+    fn watch(
+        &mut self,
+        cx: &mut Context<'_>,
+        poll: Poll<io::Result<usize>>,
+        probe: impl Fn(SockRef<'_>) -> io::Result<usize>,
+    ) -> Poll<io::Result<usize>> {
         if poll.is_ready() {
             self.stalled = None;
             return poll;
         }
-        let limit = self.limit;
-        let timer = self
-            .stalled
-            .get_or_insert_with(|| Box::pin(tokio::time::sleep(limit)));
-        match timer.as_mut().poll(cx) {
-            Poll::Ready(()) => Poll::Ready(Err(io::Error::new(
-                io::ErrorKind::TimedOut,
-                "the client took no bytes of the answer within the write timeout",
-            ))),
-            Poll::Pending => Poll::Pending,
+        let (limit, every) = (self.limit, self.probe_every);
+        let stall = self.stalled.get_or_insert_with(|| {
+            let now = Instant::now();
+            Stall {
+                since: now,
+                timer: Box::pin(tokio::time::sleep_until(now + every.min(limit))),
+            }
+        });
+        while stall.timer.as_mut().poll(cx).is_ready() {
+            match probe(SockRef::from(&self.inner)) {
+                Ok(n) => {
+                    self.stalled = None;
+                    return Poll::Ready(Ok(n));
+                }
+                Err(e) if e.kind() == io::ErrorKind::WouldBlock => {}
+                Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+                Err(e) => return Poll::Ready(Err(e)),
+            }
+            let now = Instant::now();
+            let give_up = stall.since + limit;
+            if now >= give_up {
+                return Poll::Ready(Err(io::Error::new(
+                    io::ErrorKind::TimedOut,
+                    "the client took no bytes of the answer within the write timeout",
+                )));
+            }
+            let next = (now + every).min(give_up);
+            stall.timer.as_mut().reset(next);
         }
+        Poll::Pending
     }
 }
 
-impl<T: AsyncRead + Unpin> AsyncRead for WriteTimeout<T> {
+impl AsyncRead for WriteTimeout {
     fn poll_read(
         mut self: Pin<&mut Self>,
         cx: &mut Context<'_>,
@@ -200,14 +245,14 @@ impl<T: AsyncRead + Unpin> AsyncRead for WriteTimeout<T> {
     }
 }
 
-impl<T: AsyncWrite + Unpin> AsyncWrite for WriteTimeout<T> {
+impl AsyncWrite for WriteTimeout {
     fn poll_write(
         mut self: Pin<&mut Self>,
         cx: &mut Context<'_>,
         buf: &[u8],
     ) -> Poll<io::Result<usize>> {
         let poll = Pin::new(&mut self.inner).poll_write(cx, buf);
-        self.watch(cx, poll)
+        self.watch(cx, poll, |socket| socket.send(buf))
     }
 
     fn poll_write_vectored(
@@ -216,20 +261,19 @@ impl<T: AsyncWrite + Unpin> AsyncWrite for WriteTimeout<T> {
         bufs: &[io::IoSlice<'_>],
     ) -> Poll<io::Result<usize>> {
         let poll = Pin::new(&mut self.inner).poll_write_vectored(cx, bufs);
-        self.watch(cx, poll)
+        self.watch(cx, poll, |socket| socket.send_vectored(bufs))
     }
 
     fn is_write_vectored(&self) -> bool {
         self.inner.is_write_vectored()
     }
 
+    // A TCP stream's flush and shutdown do not wait on the peer.
     fn poll_flush(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
-        let poll = Pin::new(&mut self.inner).poll_flush(cx);
-        self.watch(cx, poll)
+        Pin::new(&mut self.inner).poll_flush(cx)
     }
 
     fn poll_shutdown(mut self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<io::Result<()>> {
-        let poll = Pin::new(&mut self.inner).poll_shutdown(cx);
-        self.watch(cx, poll)
+        Pin::new(&mut self.inner).poll_shutdown(cx)
     }
 }

@@ -1,10 +1,23 @@
 //! Logs (tracing, text or JSON) and the Prometheus metrics registry.
+//!
+//! Logging never blocks a request, whatever standard output does. A request's thread formats
+//! its line and puts it on a bounded queue (`tracing-appender`'s lossy non-blocking writer);
+//! one writer thread takes lines off the queue and writes them to standard output in batches
+//! (one `write` per batch, not per line). When standard output is slow or stuck (a pipe nobody
+//! drains) the writer thread waits, the queue fills, and further lines are dropped and counted
+//! in `compass_gait_log_lines_dropped_total{reason="buffer_full"}`; lines the writer thread
+//! cannot write (`EPIPE`, `ENOSPC`, a closed descriptor) are counted with
+//! `reason="write_failed"`. Nothing in logging panics or prints on its own failures.
 
-use std::io::IsTerminal;
-use std::sync::OnceLock;
+use std::io::{self, IsTerminal, Write};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, OnceLock};
+use std::time::Duration;
 
 use metrics_exporter_prometheus::{Matcher, PrometheusBuilder, PrometheusHandle};
+use tracing_appender::non_blocking::{ErrorCounter, NonBlocking, NonBlockingBuilder, WorkerGuard};
 use tracing_subscriber::EnvFilter;
+use tracing_subscriber::fmt::MakeWriter;
 
 use crate::config::LogFormat;
 
@@ -13,34 +26,250 @@ const LATENCY_BUCKETS: [f64; 13] = [
     1e-5, 2.5e-5, 5e-5, 1e-4, 2.5e-4, 5e-4, 1e-3, 2.5e-3, 1e-2, 5e-2, 0.25, 1.0, 10.0,
 ];
 
-/// Installs the global log subscriber. Safe to call more than once (later calls do nothing).
+/// The counter of log lines lost, by `reason`: `buffer_full` (the queue was full: standard
+/// output too slow or stuck) or `write_failed` (the write to standard output failed).
+pub const LOG_LINES_DROPPED: &str = "compass_gait_log_lines_dropped_total";
+
+/// What the writer thread gathers before one `write` to standard output.
+const OUTPUT_BATCH_BYTES: usize = 64 * 1024;
+
+/// The guard of the process's log writer thread, once logs are installed.
+static LOG_GUARD: OnceLock<Mutex<Option<WorkerGuard>>> = OnceLock::new();
+
+/// Installs the global log subscriber: `format` lines, filtered by `filter`, to standard
+/// output through a queue of at most `buffer_lines` lines. Safe to call more than once (later
+/// calls do nothing). The writer thread lives as long as the process; [`flush_logs`] writes out
+/// what is queued, within a time bound.
 ///
 /// # Errors
 /// When `filter` is not a valid `EnvFilter` directive.
 pub fn init_logs(
     format: LogFormat,
     filter: &str,
+    buffer_lines: usize,
 ) -> Result<(), tracing_subscriber::filter::ParseError> {
     let filter = EnvFilter::try_new(filter)?;
+    if LOG_GUARD.get().is_some() {
+        return Ok(());
+    }
+    // Colour only for a person at a terminal: a container's log collector, a file or a pipe
+    // gets plain text, and a non-empty `NO_COLOR` turns colour off everywhere.
+    let ansi =
+        io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty());
+    let (writer, guard) = log_writer(Output::stdout(), buffer_lines);
+    let guard = Mutex::new(Some(guard));
+    if LOG_GUARD.set(guard).is_err() {
+        return Ok(()); // another thread won the race; its subscriber stands
+    }
+    // An error here only means a subscriber is already installed (tests, a second call).
+    let _ = tracing::subscriber::set_global_default(log_subscriber(format, filter, writer, ansi));
+    Ok(())
+}
+
+/// The service's log subscriber: `format` lines filtered by `filter`, written with `writer`
+/// (the binary's is [`log_writer`]'s; the layer benchmarks install the same subscriber per
+/// thread).
+pub fn log_subscriber<W>(
+    format: LogFormat,
+    filter: EnvFilter,
+    writer: W,
+    ansi: bool,
+) -> Box<dyn tracing::Subscriber + Send + Sync>
+where
+    W: for<'a> MakeWriter<'a> + Send + Sync + 'static,
+{
     let builder = tracing_subscriber::fmt()
         .with_env_filter(filter)
         .with_target(false)
-        // Colour only for a person at a terminal: a container's log collector, a file or a pipe
-        // gets plain text, and a non-empty `NO_COLOR` turns colour off everywhere.
-        .with_ansi(
-            std::io::stdout().is_terminal()
-                && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()),
-        );
-    // An error here only means a subscriber is already installed (tests, a second call).
-    let _ = match format {
-        LogFormat::Text => builder.try_init(),
-        LogFormat::Json => builder
-            .json()
-            .flatten_event(true)
-            .with_current_span(true)
-            .try_init(),
+        .with_ansi(ansi)
+        // The fmt layer's own complaint about a failed write goes to stderr with `eprintln!`,
+        // which panics when stderr is unwritable too. Lost lines are counted instead.
+        .log_internal_errors(false)
+        .with_writer(writer);
+    match format {
+        LogFormat::Text => Box::new(builder.finish()),
+        LogFormat::Json => Box::new(
+            builder
+                .json()
+                .flatten_event(true)
+                .with_current_span(true)
+                .finish(),
+        ),
+    }
+}
+
+/// Writes out the queued log lines and stops the writer thread, waiting at most `within`
+/// (the writer may be stuck on a standard output nobody reads: then the lines are lost, and
+/// the caller goes on). Returns whether everything was written in time. Lines logged after
+/// this are dropped (and counted).
+pub fn flush_logs(within: Duration) -> bool {
+    let Some(guard) = LOG_GUARD
+        .get()
+        .and_then(|g| g.lock().ok().and_then(|mut g| g.take()))
+    else {
+        return true;
     };
-    Ok(())
+    // Dropping the guard waits for the writer thread (up to 1.1 s, and then it may print to a
+    // stuck stdout): on a thread of its own, so that this wait is bounded by `within`.
+    let (done, flushed) = std::sync::mpsc::channel();
+    let flusher = std::thread::Builder::new()
+        .name("compass-gait-log-flush".to_owned())
+        .spawn(move || {
+            drop(guard);
+            let _ = done.send(());
+        });
+    flusher.is_ok() && flushed.recv_timeout(within).is_ok()
+}
+
+/// A log writer for the subscriber (lines go through a bounded queue of `buffer_lines` to a
+/// thread that writes them to `output`) and the guard of that thread. Lines that find the queue
+/// full are dropped and counted in [`LOG_LINES_DROPPED`].
+pub fn log_writer<T: Write + Send + 'static>(
+    output: T,
+    buffer_lines: usize,
+) -> (LogWriter, WorkerGuard) {
+    // The counters live in the Prometheus registry: install it first.
+    let _ = metrics();
+    let (queue, guard) = NonBlockingBuilder::default()
+        .lossy(true)
+        .buffered_lines_limit(buffer_lines.max(1))
+        .thread_name("compass-gait-log")
+        .finish(output);
+    let drops = Drops {
+        full: queue.error_counter(),
+        reported: AtomicUsize::new(0),
+        counter: metrics::counter!(LOG_LINES_DROPPED, "reason" => "buffer_full"),
+    };
+    (
+        LogWriter {
+            queue,
+            drops: Arc::new(drops),
+        },
+        guard,
+    )
+}
+
+/// The subscriber's writer: each line onto the log queue, never waiting.
+#[derive(Clone)]
+pub struct LogWriter {
+    queue: NonBlocking,
+    drops: Arc<Drops>,
+}
+
+/// How many lines the queue has dropped, and how many of those the metric has counted.
+struct Drops {
+    full: ErrorCounter,
+    reported: AtomicUsize,
+    counter: metrics::Counter,
+}
+
+impl Drops {
+    /// Counts in the metric the lines dropped since it was last brought up to date.
+    fn report(&self) {
+        let dropped = self.full.dropped_lines();
+        if dropped != self.reported.load(Ordering::Relaxed) {
+            let before = self.reported.fetch_max(dropped, Ordering::Relaxed);
+            if dropped > before {
+                self.counter.increment((dropped - before) as u64);
+            }
+        }
+    }
+}
+
+/// One line's writer (tracing-subscriber writes each formatted line with one `write_all`).
+pub struct LogLine<'a> {
+    queue: NonBlocking,
+    drops: &'a Drops,
+}
+
+impl<'a> MakeWriter<'a> for LogWriter {
+    type Writer = LogLine<'a>;
+
+    fn make_writer(&'a self) -> LogLine<'a> {
+        LogLine {
+            queue: self.queue.clone(),
+            drops: &self.drops,
+        }
+    }
+}
+
+impl Write for LogLine<'_> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        // Lossy: never blocks, never fails; a full queue drops the line and counts it.
+        let written = self.queue.write(buf);
+        self.drops.report();
+        written
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+/// Where the writer thread puts lines: standard output (its own descriptor, a duplicate of
+/// fd 1, so that nothing waits on `std::io::stdout()`'s lock while this thread is stuck in a
+/// write), in batches. Never returns an error: lines it cannot write are counted.
+pub struct Output {
+    file: Option<std::fs::File>,
+    batch: Vec<u8>,
+    failed: metrics::Counter,
+}
+
+impl Output {
+    /// Standard output (or nothing, counted as failed writes, if it cannot be duplicated).
+    #[must_use]
+    pub fn stdout() -> Self {
+        use std::os::fd::AsFd;
+        let file = io::stdout()
+            .as_fd()
+            .try_clone_to_owned()
+            .ok()
+            .map(std::fs::File::from);
+        let _ = metrics();
+        Output {
+            file,
+            batch: Vec::with_capacity(OUTPUT_BATCH_BYTES),
+            failed: metrics::counter!(LOG_LINES_DROPPED, "reason" => "write_failed"),
+        }
+    }
+
+    /// Writes the batch out; what cannot be written is counted and discarded.
+    fn write_batch(&mut self) {
+        let mut rest = &self.batch[..];
+        if let Some(file) = self.file.as_mut() {
+            while !rest.is_empty() {
+                match file.write(rest) {
+                    Ok(0) => break,
+                    Ok(n) => rest = &rest[n..],
+                    Err(e) if e.kind() == io::ErrorKind::Interrupted => {}
+                    Err(_) => break,
+                }
+            }
+        }
+        if !rest.is_empty() {
+            let lines = rest.iter().filter(|&&b| b == b'\n').count().max(1);
+            self.failed.increment(lines as u64);
+        }
+        self.batch.clear();
+    }
+}
+
+impl Write for Output {
+    fn write(&mut self, line: &[u8]) -> io::Result<usize> {
+        if self.batch.len() + line.len() > OUTPUT_BATCH_BYTES && !self.batch.is_empty() {
+            self.write_batch();
+        }
+        self.batch.extend_from_slice(line);
+        Ok(line.len())
+    }
+
+    /// The writer thread flushes whenever the queue is empty: a line waits for no timer.
+    fn flush(&mut self) -> io::Result<()> {
+        if !self.batch.is_empty() {
+            self.write_batch();
+        }
+        Ok(())
+    }
 }
 
 /// The process-wide Prometheus registry, installed as the `metrics` recorder on first use.
@@ -58,6 +287,10 @@ pub fn metrics() -> PrometheusHandle {
             let handle = recorder.handle();
             // Fails only if another recorder was installed first; the handle still renders ours.
             let _ = metrics::set_global_recorder(recorder);
+            // Present from the start, at 0, so that an alert can watch it.
+            for reason in ["buffer_full", "write_failed"] {
+                metrics::counter!(LOG_LINES_DROPPED, "reason" => reason).increment(0);
+            }
             handle
         })
         .clone()

@@ -321,3 +321,230 @@ fn every_setting_of_the_binary_is_in_the_readme_with_its_variable_and_default() 
     }
     assert!(checked >= 12, "only {checked} settings found");
 }
+
+/// A free port on 127.0.0.1 (bound, then released for the binary to take).
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .expect("a free port")
+        .port()
+}
+
+/// `GET path` on `addr` with a fresh connection: the status code, or None (no answer in 5 s).
+async fn status_of(addr: &str, path: &str) -> Option<u16> {
+    let exchange = async {
+        let mut tcp = TcpStream::connect(addr).await.ok()?;
+        let request = format!("GET {path} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+        tcp.write_all(request.as_bytes()).await.ok()?;
+        let mut head = [0u8; 12];
+        tcp.read_exact(&mut head).await.ok()?;
+        std::str::from_utf8(&head[9..12]).ok()?.parse().ok()
+    };
+    tokio::time::timeout(Duration::from_secs(5), exchange)
+        .await
+        .ok()
+        .flatten()
+}
+
+/// Waits (at most 10 s) until the server at `addr` answers `/healthz`.
+async fn wait_until_up(addr: &str, child: &mut Child) {
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while Instant::now() < deadline {
+        if let Some(status) = child.try_wait().expect("try_wait") {
+            panic!("the server exited at start: {status}");
+        }
+        if status_of(addr, "/healthz").await == Some(200) {
+            return;
+        }
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    panic!("the server at {addr} did not come up within 10 s");
+}
+
+/// Waits at most `limit` for `child` to exit.
+fn wait_for_exit(child: &mut Child, limit: Duration) -> Option<ExitStatus> {
+    let deadline = Instant::now() + limit;
+    while Instant::now() < deadline {
+        if let Some(status) = child.try_wait().expect("try_wait") {
+            return Some(status);
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    None
+}
+
+#[tokio::test]
+async fn with_stdout_a_pipe_nobody_drains_the_server_keeps_answering_and_stops_within_the_grace() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_compass-gait"))
+        .args(["--addr", "127.0.0.1:0", "--log-format", "json"])
+        .args(["--log-buffer-lines", "64", "--shutdown-grace-ms", "1500"])
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn compass-gait");
+    // Read up to the `listening` line, then never again: the pipe fills (64 KiB), and every
+    // write the server makes to it would block.
+    let mut stdout = BufReader::new(child.stdout.take().expect("stdout"));
+    let addr = {
+        let mut line = String::new();
+        loop {
+            line.clear();
+            assert!(
+                stdout.read_line(&mut line).expect("read") > 0,
+                "no listening line"
+            );
+            if let Ok(v) = serde_json::from_str::<Value>(&line)
+                && v["message"] == "listening"
+            {
+                break v["addr"].as_str().expect("addr").to_owned();
+            }
+        }
+    };
+    let client = reqwest::Client::builder()
+        .timeout(Duration::from_secs(5))
+        .build()
+        .expect("client");
+    // Far more lines than the pipe and the log buffer hold (the old synchronous logging
+    // stopped answering after about 370).
+    for i in 0..1500 {
+        let r = client
+            .get(format!("http://{addr}/healthz"))
+            .send()
+            .await
+            .unwrap_or_else(|e| panic!("request {i} failed with stdout blocked: {e}"));
+        assert_eq!(r.status(), 200, "request {i}");
+    }
+    let metrics = client
+        .get(format!("http://{addr}/metrics"))
+        .send()
+        .await
+        .expect("metrics")
+        .text()
+        .await
+        .expect("body");
+    let dropped: f64 = metrics
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("compass_gait_log_lines_dropped_total{reason=\"buffer_full\"} ")
+        })
+        .unwrap_or_else(|| panic!("no dropped-lines counter in\n{metrics}"))
+        .trim()
+        .parse()
+        .expect("a number");
+    assert!(dropped >= 1000.0, "only {dropped} lines counted as dropped");
+
+    let started = Instant::now();
+    let kill = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .expect("kill");
+    assert!(kill.success());
+    let status = wait_for_exit(&mut child, Duration::from_secs(5))
+        .expect("the server did not stop on SIGTERM with its stdout blocked");
+    assert!(
+        started.elapsed() < Duration::from_millis(1500) + Duration::from_secs(1),
+        "stopping took {:?}, past the grace",
+        started.elapsed()
+    );
+    assert!(status.success(), "exit status {status}");
+    drop(stdout);
+}
+
+#[tokio::test]
+async fn with_stdout_and_stderr_unwritable_or_closed_the_server_serves_and_exits_0() {
+    for case in ["/dev/full", "a closed pipe", "closed descriptors"] {
+        let port = free_port();
+        let addr = format!("127.0.0.1:{port}");
+        let binary = env!("CARGO_BIN_EXE_compass-gait");
+        let args = ["--addr", addr.as_str(), "--log-format", "text"];
+        let mut command = if case == "closed descriptors" {
+            // The shell closes 1 and 2 before the binary starts.
+            let mut c = Command::new("sh");
+            c.arg("-c")
+                .arg(r#"exec "$0" "$@" >&- 2>&-"#)
+                .arg(binary)
+                .args(args);
+            c
+        } else {
+            let mut c = Command::new(binary);
+            c.args(args);
+            c
+        };
+        command.stdin(Stdio::null());
+        match case {
+            "/dev/full" => {
+                let full = || {
+                    std::fs::OpenOptions::new()
+                        .write(true)
+                        .open("/dev/full")
+                        .expect("/dev/full")
+                };
+                command.stdout(full()).stderr(full());
+            }
+            "a closed pipe" => {
+                command.stdout(Stdio::piped()).stderr(Stdio::piped());
+            }
+            _ => {}
+        }
+        let mut child = command.spawn().expect("spawn");
+        // Nobody will ever read these: every write gets EPIPE.
+        drop(child.stdout.take());
+        drop(child.stderr.take());
+        wait_until_up(&addr, &mut child).await;
+        for _ in 0..50 {
+            assert_eq!(status_of(&addr, "/healthz").await, Some(200), "{case}");
+        }
+        assert_eq!(
+            status_of(&addr, "/no/such/route").await,
+            Some(404),
+            "{case}"
+        );
+        let kill = Command::new("kill")
+            .args(["-TERM", &child.id().to_string()])
+            .status()
+            .expect("kill");
+        assert!(kill.success());
+        let status = wait_for_exit(&mut child, Duration::from_secs(12))
+            .unwrap_or_else(|| panic!("{case}: no exit on SIGTERM"));
+        assert!(status.success(), "{case}: exit status {status}");
+    }
+}
+
+#[test]
+fn openapi_into_a_closed_pipe_or_a_full_disk_exits_quietly_without_a_panic() {
+    use std::io::Read;
+    // `compass-gait openapi | head -c1`: the reader goes away after one byte.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_compass-gait"))
+        .arg("openapi")
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn");
+    let mut stdout = child.stdout.take().expect("stdout");
+    let mut first = [0u8; 1];
+    stdout.read_exact(&mut first).expect("one byte");
+    drop(stdout);
+    let output = child.wait_with_output().expect("wait");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{}: {stderr}", output.status);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+
+    // `compass-gait openapi >/dev/full`: a failure, said in one line, no backtrace.
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full");
+    let output = Command::new(env!("CARGO_BIN_EXE_compass-gait"))
+        .arg("openapi")
+        .stdout(full)
+        .output()
+        .expect("run");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        !stderr.contains("panicked") && !stderr.contains("backtrace"),
+        "{stderr}"
+    );
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+}

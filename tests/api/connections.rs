@@ -388,3 +388,145 @@ async fn clients_stalling_in_their_bodies_hold_no_share_of_the_heavy_routes() {
     big.post("/simulate", &huge).await.problem(413);
     drop(stalled);
 }
+
+#[tokio::test]
+async fn a_steady_slow_reader_of_a_large_answer_is_not_cut_off_by_the_write_timeout() {
+    // The kernel wakes a stalled writer only once about a third of its send buffer (up to
+    // 4 MB) has drained. A reader that takes bytes all the time, but less than that third per
+    // write timeout, is still making progress and must get its whole answer (6 MB here).
+    let s = Server::with_args(&["--write-timeout-ms", "200"]).await;
+    let mut slow = connect(&s).await;
+    slow.write_all(
+        b"GET /figures/basin?grid=true&resolution=370 HTTP/1.1\r\nHost: x\r\nAccept: text/csv\r\nConnection: close\r\n\r\n",
+    )
+    .await
+    .expect("write");
+    // 48 KiB every 30 ms: about 1.6 MB/s, a third of a 4 MB buffer in 0.8 s, four write
+    // timeouts.
+    let mut data = Vec::new();
+    let mut buf = vec![0u8; 48 * 1024];
+    let read = async {
+        loop {
+            match slow.read(&mut buf).await {
+                Ok(0) | Err(_) => break,
+                Ok(n) => data.extend_from_slice(&buf[..n]),
+            }
+            tokio::time::sleep(Duration::from_millis(30)).await;
+        }
+    };
+    tokio::time::timeout(Duration::from_secs(30), read)
+        .await
+        .expect("the slow read did not finish in 30 s");
+    let end = data
+        .windows(4)
+        .position(|w| w == b"\r\n\r\n")
+        .expect("a head");
+    let head = String::from_utf8_lossy(&data[..end]);
+    assert!(head.starts_with("HTTP/1.1 200"), "{head}");
+    let length: usize = head
+        .lines()
+        .find_map(|l| {
+            let (name, value) = l.split_once(':')?;
+            name.eq_ignore_ascii_case("content-length")
+                .then(|| value.trim().parse().ok())?
+        })
+        .expect("content-length");
+    assert!(length > 5_000_000, "a smaller answer than meant: {length}");
+    assert_eq!(data.len() - end - 4, length, "the answer was cut short");
+}
+
+#[tokio::test]
+async fn a_declared_content_length_over_the_body_limit_is_413_problem_json_at_once() {
+    let s = Server::with_args(&["--body-limit-bytes", "1024"]).await;
+    for path in ["/gait", "/simulate"] {
+        let mut tcp = connect(&s).await;
+        let head = format!(
+            "POST {path} HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 10000000\r\n\r\n{{\"step"
+        );
+        tcp.write_all(head.as_bytes()).await.expect("write head");
+        let started = Instant::now();
+        // The default request timeout is 10 s: the answer must come well before it.
+        let (head, body) = read_response(&mut tcp, SLACK).await;
+        assert!(
+            started.elapsed() < SLACK,
+            "{path} took {:?}",
+            started.elapsed()
+        );
+        assert!(head.starts_with("HTTP/1.1 413"), "{path}: {head}");
+        assert!(
+            head.to_ascii_lowercase()
+                .contains("content-type: application/problem+json"),
+            "{head}"
+        );
+        let problem: Value = serde_json::from_str(&body).expect("a JSON body");
+        assert_eq!(problem["type"], "/problems/payload-too-large", "{problem}");
+        assert_eq!(problem["status"], 413);
+        // The body is not read: the server closes the connection instead.
+        assert!(
+            read_until_closed(&mut tcp, SLACK).await.is_some(),
+            "the connection stayed open"
+        );
+    }
+    // A declared length within the limit is read and answered as ever.
+    s.post(
+        "/gait",
+        &serde_json::json!({"step_length": 0.73, "speed": 0.41}),
+    )
+    .await
+    .ok();
+}
+
+#[tokio::test]
+async fn a_uri_too_long_is_414_and_headers_too_large_are_431_problem_json() {
+    let s = Server::start().await;
+    let long_uri = format!("/figures/basin?resolution=10&x={}", "a".repeat(9000));
+    let a = s.get(&long_uri).await;
+    let p = a.problem(414);
+    assert_eq!(p["type"], "/problems/uri-too-long", "{}", a.text);
+
+    let r = s
+        .client
+        .get(format!("{}/healthz", s.base))
+        .header("x-padding", "b".repeat(40 * 1024))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.status(), 431);
+    assert_eq!(r.headers()["content-type"], "application/problem+json");
+    let body: Value = r.json().await.expect("json");
+    assert_eq!(body["type"], "/problems/headers-too-large", "{body}");
+    assert_eq!(body["status"], 431);
+
+    // Just under both limits, the request is served.
+    s.get(&format!("/healthz?x={}", "a".repeat(8000)))
+        .await
+        .ok();
+}
+
+#[tokio::test]
+async fn a_malformed_request_line_gets_the_http_librarys_bare_400_and_the_connection_closes() {
+    // hyper answers a head it cannot parse itself, before any of the service's code runs: an
+    // empty 400 (the README says so). This pins that behaviour.
+    let s = Server::start().await;
+    let mut tcp = connect(&s).await;
+    tcp.write_all(b"GET /healthz HTTP/1.1 extra\r\nHost: x\r\n\r\n")
+        .await
+        .expect("write");
+    let sent = read_until_closed(&mut tcp, SLACK)
+        .await
+        .expect("the connection stayed open");
+    let sent = String::from_utf8_lossy(&sent);
+    assert!(sent.starts_with("HTTP/1.1 400"), "{sent}");
+    assert!(
+        sent.to_ascii_lowercase().contains("content-length: 0"),
+        "{sent}"
+    );
+    s.get("/healthz").await.ok();
+}
+
+#[test]
+fn a_request_timeout_of_zero_is_refused_like_the_other_timeouts() {
+    assert!(Config::from_args(&["--request-timeout-ms", "0"]).is_err());
+    let c = Config::from_args(&["--request-timeout-ms", "1"]).expect("valid");
+    assert_eq!(c.request_timeout_ms, 1);
+}

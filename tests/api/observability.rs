@@ -270,3 +270,38 @@ async fn no_error_body_names_anything_internal() {
         }
     }
 }
+
+#[test]
+fn a_cors_origin_that_is_not_an_origin_is_refused_at_start() {
+    use compass_gait::config::Config;
+    for bad in [
+        "not a url",
+        "https://a.example/",
+        "https://a.example/path",
+        "a.example",
+        "https://",
+        "https://user@a.example",
+        "https://a.example:99999",
+        "https://a.example?x=1",
+        "https://a.example, ftp//b",
+    ] {
+        assert!(
+            Config::from_args(&["--cors-origins", bad]).is_err(),
+            "{bad:?} was accepted"
+        );
+    }
+    for good in [
+        "*",
+        "https://a.example",
+        "http://127.0.0.1:8080",
+        "https://a.example, https://b.example:8443",
+        "",
+    ] {
+        let c = Config::from_args(&["--cors-origins", good])
+            .unwrap_or_else(|e| panic!("{good:?} was refused: {e}"));
+        assert_eq!(
+            c.cors_origins().len(),
+            good.split(',').filter(|o| !o.trim().is_empty()).count()
+        );
+    }
+}

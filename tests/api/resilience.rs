@@ -298,3 +298,63 @@ async fn readiness_turns_503_once_shutdown_starts_while_liveness_stays_200() {
     assert_eq!(get("/readyz").await, 503);
     assert_eq!(get("/healthz").await, 200);
 }
+
+/// A log sink for one test: what the service logs on this thread, as JSON lines.
+#[derive(Clone, Default)]
+struct Captured(Arc<std::sync::Mutex<Vec<u8>>>);
+
+impl std::io::Write for Captured {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.0.lock().expect("lock").extend_from_slice(buf);
+        Ok(buf.len())
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+impl Captured {
+    fn lines(&self) -> Vec<Value> {
+        let bytes = self.0.lock().expect("lock").clone();
+        String::from_utf8(bytes)
+            .expect("utf-8 logs")
+            .lines()
+            .map(|l| serde_json::from_str(l).expect("a JSON log line"))
+            .collect()
+    }
+}
+
+// On the test's own thread (a current-thread runtime), so that a thread-local subscriber sees
+// every request's span and events.
+#[tokio::test(flavor = "current_thread")]
+async fn a_shed_request_is_logged_once_and_not_as_an_error() {
+    let logs = Captured::default();
+    let writer = logs.clone();
+    let subscriber = tracing_subscriber::fmt()
+        .json()
+        .flatten_event(true)
+        .with_max_level(tracing::Level::INFO)
+        .with_writer(move || writer.clone())
+        .finish();
+    let _guard = tracing::subscriber::set_default(subscriber);
+
+    let router = test_router(&["--heavy-concurrency", "1"], Arc::default());
+    let (base, _stop) = serve(router).await;
+    let c = client();
+    let url = format!("{base}/slow");
+    let (a, b, d, e) = tokio::join!(
+        fetch(&c, &url),
+        fetch(&c, &url),
+        fetch(&c, &url),
+        fetch(&c, &url)
+    );
+    let answers = [a, b, d, e];
+    let shed = answers.iter().filter(|a| a.0 == 503).count();
+    assert!(shed >= 1, "nothing was shed: {answers:?}");
+
+    let lines = logs.lines();
+    let errors: Vec<&Value> = lines.iter().filter(|l| l["level"] == "ERROR").collect();
+    assert!(errors.is_empty(), "shedding logged errors: {errors:#?}");
+    let logged_503 = lines.iter().filter(|l| l["status"] == 503).count();
+    assert_eq!(logged_503, shed, "{lines:#?}");
+}
