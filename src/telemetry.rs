@@ -30,6 +30,12 @@ const LATENCY_BUCKETS: [f64; 13] = [
 /// output too slow or stuck) or `write_failed` (the write to standard output failed).
 pub const LOG_LINES_DROPPED: &str = "compass_gait_log_lines_dropped_total";
 
+/// How often the metrics registry drains its histograms' samples when nobody scrapes it.
+const METRICS_UPKEEP_EVERY: Duration = Duration::from_secs(5);
+
+/// The name of the thread that does it.
+pub const METRICS_UPKEEP_THREAD: &str = "metrics-upkeep";
+
 /// What the writer thread gathers before one `write` to standard output.
 const OUTPUT_BATCH_BYTES: usize = 64 * 1024;
 
@@ -291,6 +297,19 @@ pub fn metrics() -> PrometheusHandle {
             for reason in ["buffer_full", "write_failed"] {
                 metrics::counter!(LOG_LINES_DROPPED, "reason" => reason).increment(0);
             }
+            // A histogram keeps every sample until it is drained into its buckets, which
+            // `render` (a scrape) does, and otherwise nothing: with nobody scraping, memory
+            // would grow by about 8 bytes a request. The exporter's own `install` runs this
+            // upkeep on a timer; `build_recorder` leaves it to us.
+            let upkeep = handle.clone();
+            let _ = std::thread::Builder::new()
+                .name(METRICS_UPKEEP_THREAD.to_owned())
+                .spawn(move || {
+                    loop {
+                        std::thread::sleep(METRICS_UPKEEP_EVERY);
+                        upkeep.run_upkeep();
+                    }
+                });
             handle
         })
         .clone()

@@ -305,3 +305,21 @@ fn a_cors_origin_that_is_not_an_origin_is_refused_at_start() {
         );
     }
 }
+
+#[test]
+fn the_metrics_registry_drains_its_histograms_without_a_scrape() {
+    // Histogram samples pile up until drained (about 8 bytes a request): with nobody scraping
+    // `/metrics`, only the registry's upkeep thread keeps that memory bounded.
+    let _ = compass_gait::telemetry::metrics();
+    let names: Vec<String> = std::fs::read_dir("/proc/self/task")
+        .expect("/proc/self/task")
+        .filter_map(|t| std::fs::read_to_string(t.ok()?.path().join("comm")).ok())
+        .map(|n| n.trim().to_owned())
+        .collect();
+    assert!(
+        names
+            .iter()
+            .any(|n| n == compass_gait::telemetry::METRICS_UPKEEP_THREAD),
+        "no upkeep thread among {names:?}"
+    );
+}

@@ -358,3 +358,61 @@ async fn a_shed_request_is_logged_once_and_not_as_an_error() {
     let logged_503 = lines.iter().filter(|l| l["status"] == 503).count();
     assert_eq!(logged_503, shed, "{lines:#?}");
 }
+
+/// `compass_gait_http_requests_abandoned_total` of GET `route`, from the process's registry.
+fn abandoned(route: &str) -> f64 {
+    let text = compass_gait::telemetry::metrics().render();
+    let labels = format!("method=\"GET\",route=\"{route}\"");
+    text.lines()
+        .find_map(|l| {
+            let rest = l.strip_prefix("compass_gait_http_requests_abandoned_total{")?;
+            let (set, value) = rest.split_once("} ")?;
+            (set == labels).then(|| value.trim().parse().ok())?
+        })
+        .unwrap_or(0.0)
+}
+
+#[tokio::test(flavor = "current_thread")]
+async fn a_request_its_client_abandons_is_logged_and_counted_as_abandoned() {
+    let logs = Captured::default();
+    let writer = logs.clone();
+    let subscriber = tracing_subscriber::fmt()
+        .json()
+        .flatten_event(true)
+        .with_max_level(tracing::Level::INFO)
+        .with_writer(move || writer.clone())
+        .finish();
+    let _guard = tracing::subscriber::set_default(subscriber);
+
+    let router = test_router(&[], Arc::default());
+    let (base, _stop) = serve(router).await;
+    let before = abandoned("/hang");
+    let impatient = reqwest::Client::builder()
+        .timeout(Duration::from_millis(300))
+        .build()
+        .expect("client");
+    assert!(impatient.get(format!("{base}/hang")).send().await.is_err());
+
+    // The server sees the connection close and drops the request's work.
+    let deadline = Instant::now() + Duration::from_secs(5);
+    while abandoned("/hang") < before + 1.0 && Instant::now() < deadline {
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    assert!(
+        abandoned("/hang") >= before + 1.0,
+        "not counted as abandoned"
+    );
+    let lines = logs.lines();
+    let line = lines
+        .iter()
+        .find(|l| l["message"] == "abandoned before its answer")
+        .unwrap_or_else(|| panic!("no abandoned line in {lines:#?}"));
+    assert_eq!(line["span"]["uri"], "/hang", "{line}");
+    assert!(line["latency"].is_string(), "{line}");
+    assert!(
+        !lines
+            .iter()
+            .any(|l| l["status"].is_number() && l["span"]["uri"] == "/hang"),
+        "an abandoned request was logged as answered: {lines:#?}"
+    );
+}

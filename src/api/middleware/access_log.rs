@@ -62,7 +62,11 @@ where
             uri = %Bounded(req.uri()),
             request_id = id,
         );
-        let started = (!span.is_disabled()).then(Instant::now);
+        // Timed when there is a line to write (the span can be off while its line is on, as
+        // with `--log warn,tower_http=info`).
+        let logged = !span.is_disabled()
+            || tracing::enabled!(target: "tower_http::trace::on_response", tracing::Level::INFO);
+        let started = logged.then(Instant::now);
         let future = {
             let _entered = span.enter();
             // The same target as the access log always had (tower-http's), so that existing
@@ -79,12 +83,29 @@ where
 }
 
 pin_project! {
-    /// Runs the request inside its span, and logs its end.
+    /// Runs the request inside its span, and logs its end: its answer, or that it was
+    /// abandoned (dropped before it answered: the client went away, or the server stopped).
     pub struct AccessLogFuture<F> {
         #[pin]
         future: F,
         span: tracing::Span,
+        // Set while the request is logged and has not answered yet.
         started: Option<Instant>,
+    }
+
+    impl<F> PinnedDrop for AccessLogFuture<F> {
+        fn drop(this: Pin<&mut Self>) {
+            let this = this.project();
+            if let Some(started) = this.started.take() {
+                this.span.in_scope(|| {
+                    tracing::info!(
+                        target: "tower_http::trace::on_response",
+                        latency = %Micros(started.elapsed()),
+                        "abandoned before its answer"
+                    );
+                });
+            }
+        }
     }
 }
 
@@ -95,7 +116,7 @@ impl<F: Future<Output = Result<Response, Infallible>>> Future for AccessLogFutur
         let this = self.project();
         let _entered = this.span.enter();
         let Ok(response) = std::task::ready!(this.future.poll(cx));
-        if let Some(started) = this.started {
+        if let Some(started) = this.started.take() {
             tracing::info!(
                 target: "tower_http::trace::on_response",
                 latency = %Micros(started.elapsed()),

@@ -16,6 +16,7 @@ use tower::{Layer, Service};
 /// The metric names.
 const REQUESTS_TOTAL: &str = "compass_gait_http_requests_total";
 const REQUEST_DURATION: &str = "compass_gait_http_request_duration_seconds";
+const REQUESTS_ABANDONED: &str = "compass_gait_http_requests_abandoned_total";
 
 /// The methods with a label of their own (any other is `other`).
 const METHODS: [&str; 8] = [
@@ -44,7 +45,9 @@ const STATUSES: [(u16, &str); 15] = [
 
 /// The metrics layer: counts every request and records its latency in
 /// `compass_gait_http_requests_total` and `compass_gait_http_request_duration_seconds`, by
-/// method, route template (`unmatched` for unknown paths) and status.
+/// method, route template (`unmatched` for unknown paths) and status; a request dropped before
+/// it answered (its client went away) is counted in
+/// `compass_gait_http_requests_abandoned_total`, by method and route.
 #[derive(Clone, Copy)]
 pub struct RecordMetrics;
 
@@ -79,6 +82,7 @@ struct RouteSeries {
     /// The route template this service serves, learnt from its first request.
     route: OnceLock<Box<str>>,
     handles: Box<[OnceLock<Series>]>,
+    abandoned: [OnceLock<metrics::Counter>; METHODS.len()],
 }
 
 impl Default for RouteSeries {
@@ -88,6 +92,7 @@ impl Default for RouteSeries {
             handles: (0..METHODS.len() * STATUSES.len())
                 .map(|_| OnceLock::new())
                 .collect(),
+            abandoned: Default::default(),
         }
     }
 }
@@ -153,12 +158,14 @@ where
             method,
             route,
             started: Instant::now(),
+            done: false,
         }
     }
 }
 
 pin_project! {
-    /// Records the request in its series once the response is there.
+    /// Records the request in its series once the response is there, or as abandoned when it
+    /// is dropped before (the client went away, or the server stopped).
     pub struct MetricsFuture<F> {
         #[pin]
         future: F,
@@ -166,7 +173,36 @@ pin_project! {
         method: usize,
         route: Option<String>,
         started: Instant,
+        done: bool,
     }
+
+    impl<F> PinnedDrop for MetricsFuture<F> {
+        fn drop(this: Pin<&mut Self>) {
+            let this = this.project();
+            if *this.done {
+                return;
+            }
+            let method = METHODS[*this.method];
+            match this.route.as_deref() {
+                None => {
+                    let route = this.series.route.get().map_or("unmatched", |r| r);
+                    this.series.abandoned[*this.method]
+                        .get_or_init(|| abandoned_counter(method, route))
+                        .increment(1);
+                }
+                Some(route) => abandoned_counter(method, route).increment(1),
+            }
+        }
+    }
+}
+
+/// The counter of requests of (method, route) dropped before they answered.
+fn abandoned_counter(method: &'static str, route: &str) -> metrics::Counter {
+    metrics::counter!(
+        REQUESTS_ABANDONED,
+        "method" => method,
+        "route" => route.to_owned()
+    )
 }
 
 impl<F: Future<Output = Result<Response, Infallible>>> Future for MetricsFuture<F> {
@@ -175,6 +211,7 @@ impl<F: Future<Output = Result<Response, Infallible>>> Future for MetricsFuture<
     fn poll(self: Pin<&mut Self>, cx: &mut Context<'_>) -> Poll<Self::Output> {
         let this = self.project();
         let Ok(response) = std::task::ready!(this.future.poll(cx));
+        *this.done = true;
         let latency = this.started.elapsed();
         let code = response.status().as_u16();
         let method = METHODS[*this.method];
