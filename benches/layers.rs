@@ -1,0 +1,440 @@
+//! What each layer of the service costs, in process: a bare axum router with `GET /healthz`
+//! ("ok") and `POST /echo` (a JSON body parsed into a `serde_json::Value` and answered back),
+//! driven with `oneshot` (no socket), with the service's own layers added one at a time, in
+//! the order `api::middleware::wrap` stacks them (innermost first). Each row's cost over the
+//! row before is that layer's. The layers are the production constructors
+//! (`compass_gait::api::middleware::*`), not copies.
+//!
+//! - `stack/…`: the layers added one at a time, without a log subscriber, then the whole stack
+//!   with the service's own subscriber (`telemetry::log_subscriber`, writing through
+//!   `telemetry::log_writer` to a sink) at `--log warn`, `info` text and `info` JSON, then
+//!   with CORS configured, for requests without and with `Origin`.
+//! - `json/…`: what the JSON costs: `POST` of the same body to a handler that takes it as bytes
+//!   and answers "ok", against the echo.
+//! - `replaced/…`: the off-the-shelf layers the service used before (tower-http's trace,
+//!   request-id and catch-panic layers, `axum::middleware::from_fn` for metrics and the
+//!   timeout, axum's `DefaultBodyLimit` and an `Extension`), each alone on the bare router,
+//!   against ours alone: why each was rewritten.
+//!
+//! The writer thread's own time (formatting happens on the request's thread, writing on the
+//! log thread) is not in these figures; under load it is (bench/load.sh).
+//!
+//! `cargo bench --bench layers`, then `bench/criterion_summary.py layers`.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use axum::body::{Body, Bytes, HttpBody};
+use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
+use axum::http::HeaderValue;
+use axum::middleware::{Next, from_fn, from_fn_with_state};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use axum::{Json, Router};
+use compass_gait::api::error::ApiError;
+use compass_gait::api::json::BodyLimit;
+use compass_gait::api::middleware::{self as mw, REQUEST_ID};
+use compass_gait::config::LogFormat;
+use compass_gait::telemetry;
+use criterion::{
+    BenchmarkGroup, Criterion, criterion_group, criterion_main, measurement::WallTime,
+};
+use serde_json::Value;
+use tower::ServiceExt;
+use tracing_subscriber::EnvFilter;
+
+const BODY: &str = r#"{"step_length": 0.73, "speed": 0.41}"#;
+const LIMIT: usize = 256 * 1024;
+const TIMEOUT: Duration = Duration::from_secs(10);
+
+/// The bare routes.
+fn routes() -> Router {
+    mw::fallbacks(
+        Router::new()
+            .route("/healthz", get(|| async { "ok" }))
+            .route("/echo", post(|Json(v): Json<Value>| async { Json(v) }))
+            .route("/sink", post(|_body: Bytes| async { "ok" })),
+    )
+}
+
+fn healthz() -> Request {
+    Request::get("/healthz").body(Body::empty()).unwrap()
+}
+
+fn post_to(path: &str) -> Request {
+    Request::post(path)
+        .header("content-type", "application/json")
+        .body(Body::from(BODY))
+        .unwrap()
+}
+
+fn with_origin(mut req: Request) -> Request {
+    req.headers_mut().insert(
+        "origin",
+        HeaderValue::from_static("https://allowed.example"),
+    );
+    req
+}
+
+/// Times `router` answering `make()` requests.
+fn run(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    rt: &tokio::runtime::Runtime,
+    name: &str,
+    router: &Router,
+    make: fn() -> Request,
+) {
+    group.bench_function(name, |b| {
+        b.iter(|| {
+            let response = rt.block_on(router.clone().oneshot(make())).unwrap();
+            assert!(
+                response.status().is_success(),
+                "{name}: {}",
+                response.status()
+            );
+            response
+        })
+    });
+}
+
+/// The service's log subscriber at `filter`, writing through the service's queue to a sink.
+fn subscriber(format: LogFormat, filter: &str) -> impl tracing::Subscriber + Send + Sync {
+    let (writer, guard) = telemetry::log_writer(std::io::sink(), 8192);
+    // The writer thread must outlive the benchmark.
+    std::mem::forget(guard);
+    telemetry::log_subscriber(format, EnvFilter::new(filter), writer, false)
+}
+
+fn stack(c: &mut Criterion) {
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let _ = telemetry::metrics();
+
+    // Innermost first, as `wrap` stacks them; each adds one layer.
+    let bare = routes();
+    let timeout = bare.clone().layer(mw::request_timeout(TIMEOUT));
+    let admission = timeout.clone().layer(mw::admission(LIMIT));
+    let panic = admission.clone().layer(mw::catch_panic());
+    let metrics = panic.clone().layer(mw::record_metrics());
+    let log = metrics.clone().layer(mw::access_log());
+    let full = log.clone().layer(mw::request_ids());
+    let cors = full
+        .clone()
+        .layer(mw::cors(&["https://allowed.example"]).unwrap());
+    let steps: [(&str, &Router); 7] = [
+        ("1 bare", &bare),
+        ("2 +request timeout", &timeout),
+        ("3 +admission (head, body limits)", &admission),
+        ("4 +catch-panic", &panic),
+        ("5 +metrics", &metrics),
+        ("6 +span and access log, no subscriber", &log),
+        ("7 +request id (the whole stack)", &full),
+    ];
+
+    let mut group = c.benchmark_group("stack");
+    group
+        .measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_secs(1));
+    for (name, router) in steps {
+        run(&mut group, &rt, &format!("healthz/{name}"), router, healthz);
+        run(&mut group, &rt, &format!("echo/{name}"), router, || {
+            post_to("/echo")
+        });
+    }
+    for (name, format, filter) in [
+        ("8 whole stack, --log warn", LogFormat::Text, "warn"),
+        ("9 whole stack, info text", LogFormat::Text, "info"),
+        ("10 whole stack, info json", LogFormat::Json, "info"),
+    ] {
+        tracing::subscriber::with_default(subscriber(format, filter), || {
+            run(&mut group, &rt, &format!("healthz/{name}"), &full, healthz);
+            run(&mut group, &rt, &format!("echo/{name}"), &full, || {
+                post_to("/echo")
+            });
+        });
+    }
+    run(
+        &mut group,
+        &rt,
+        "healthz/11 +CORS, no Origin",
+        &cors,
+        healthz,
+    );
+    run(
+        &mut group,
+        &rt,
+        "healthz/12 +CORS, with Origin",
+        &cors,
+        || with_origin(healthz()),
+    );
+    group.finish();
+
+    let mut group = c.benchmark_group("json");
+    group
+        .measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_secs(1));
+    run(&mut group, &rt, "POST body as bytes", &bare, || {
+        post_to("/sink")
+    });
+    run(
+        &mut group,
+        &rt,
+        "POST body parsed and echoed",
+        &bare,
+        || post_to("/echo"),
+    );
+    group.finish();
+}
+
+fn replaced(c: &mut Criterion) {
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let _ = telemetry::metrics();
+    let bare = routes();
+    let pairs: [(&str, Router, Router); 6] = [
+        (
+            "request id",
+            bare.clone().layer(mw::request_ids()),
+            old::request_ids(bare.clone()),
+        ),
+        (
+            "span and access log",
+            bare.clone().layer(mw::access_log()),
+            old::trace(bare.clone()),
+        ),
+        (
+            "metrics",
+            bare.clone().layer(mw::record_metrics()),
+            bare.clone().layer(from_fn(old::record_metrics)),
+        ),
+        (
+            "catch-panic",
+            bare.clone().layer(mw::catch_panic()),
+            bare.clone()
+                .layer(tower_http::catch_panic::CatchPanicLayer::new()),
+        ),
+        (
+            "body limit",
+            bare.clone().layer(mw::admission(LIMIT)),
+            bare.clone()
+                .layer(DefaultBodyLimit::max(LIMIT))
+                .layer(axum::Extension(BodyLimit(LIMIT))),
+        ),
+        (
+            "request timeout",
+            bare.clone().layer(mw::request_timeout(TIMEOUT)),
+            bare.clone()
+                .layer(from_fn_with_state(TIMEOUT, old::timeout)),
+        ),
+    ];
+    let mut group = c.benchmark_group("replaced");
+    group
+        .measurement_time(Duration::from_secs(3))
+        .warm_up_time(Duration::from_secs(1));
+    run(&mut group, &rt, "healthz/bare", &bare, healthz);
+    for (name, ours, theirs) in &pairs {
+        run(
+            &mut group,
+            &rt,
+            &format!("healthz/{name}, ours"),
+            ours,
+            healthz,
+        );
+        run(
+            &mut group,
+            &rt,
+            &format!("healthz/{name}, replaced"),
+            theirs,
+            healthz,
+        );
+    }
+    // With an info subscriber the trace layers do their real work.
+    tracing::subscriber::with_default(subscriber(LogFormat::Text, "info"), || {
+        let (_, ours, theirs) = &pairs[1];
+        run(
+            &mut group,
+            &rt,
+            "healthz/span and access log, info, ours",
+            ours,
+            healthz,
+        );
+        run(
+            &mut group,
+            &rt,
+            "healthz/span and access log, info, replaced",
+            theirs,
+            healthz,
+        );
+    });
+    let cors_ours = bare
+        .clone()
+        .layer(mw::cors(&["https://allowed.example"]).unwrap());
+    let cors_theirs = bare.clone().layer(
+        tower_http::cors::CorsLayer::new()
+            .allow_origin([HeaderValue::from_static("https://allowed.example")])
+            .allow_methods([axum::http::Method::GET, axum::http::Method::POST]),
+    );
+    run(
+        &mut group,
+        &rt,
+        "healthz/CORS no Origin, ours",
+        &cors_ours,
+        healthz,
+    );
+    run(
+        &mut group,
+        &rt,
+        "healthz/CORS no Origin, replaced",
+        &cors_theirs,
+        healthz,
+    );
+    group.finish();
+}
+
+/// The layers the service used before this round, as they were (for `replaced/…` only).
+mod old {
+    use super::*;
+    use tower_http::request_id::{
+        MakeRequestId, PropagateRequestIdLayer, RequestId, SetRequestIdLayer,
+    };
+    use tower_http::trace::{DefaultOnResponse, TraceLayer};
+
+    #[derive(Clone, Default)]
+    struct Counted(Arc<std::sync::atomic::AtomicU64>);
+
+    impl MakeRequestId for Counted {
+        fn make_request_id<B>(&mut self, _: &axum::http::Request<B>) -> Option<RequestId> {
+            let n = self.0.fetch_add(1, Ordering::Relaxed);
+            let p = 0x1234_5678_9abc_def0_u64;
+            let id = format!(
+                "{:08x}-{:04x}-{:04x}-{:04x}-{:012x}",
+                p >> 32,
+                (p >> 16) & 0xffff,
+                p & 0xffff,
+                (n >> 48) & 0xffff,
+                n & 0xffff_ffff_ffff
+            );
+            HeaderValue::from_str(&id).ok().map(RequestId::new)
+        }
+    }
+
+    pub fn request_ids(routes: Router) -> Router {
+        routes
+            .layer(PropagateRequestIdLayer::new(REQUEST_ID))
+            .layer(SetRequestIdLayer::new(REQUEST_ID, Counted::default()))
+            .layer(tower::util::MapRequestLayer::new(|mut req: Request| {
+                let keep = req
+                    .headers()
+                    .get(&REQUEST_ID)
+                    .is_none_or(|v| v.len() <= 128);
+                if !keep {
+                    req.headers_mut().remove(&REQUEST_ID);
+                }
+                req
+            }))
+    }
+
+    pub fn trace(routes: Router) -> Router {
+        routes.layer(
+            TraceLayer::new_for_http()
+                .make_span_with(|req: &Request| {
+                    let id = req
+                        .extensions()
+                        .get::<RequestId>()
+                        .and_then(|id| id.header_value().to_str().ok());
+                    tracing::info_span!(
+                        "request",
+                        method = %req.method(),
+                        uri = %req.uri(),
+                        request_id = id.unwrap_or("-"),
+                    )
+                })
+                .on_response(
+                    DefaultOnResponse::new()
+                        .level(tracing::Level::INFO)
+                        .latency_unit(tower_http::LatencyUnit::Micros),
+                ),
+        )
+    }
+
+    pub async fn record_metrics(req: Request, next: Next) -> Response {
+        let start = Instant::now();
+        let route = req
+            .extensions()
+            .get::<MatchedPath>()
+            .map_or("unmatched", MatchedPath::as_str)
+            .to_owned();
+        let method = match *req.method() {
+            axum::http::Method::GET => "GET",
+            axum::http::Method::POST => "POST",
+            _ => "other",
+        };
+        let response = next.run(req).await;
+        let status = match response.status().as_u16() {
+            200 => "200",
+            404 => "404",
+            _ => "other",
+        };
+        let labels = vec![
+            metrics::Label::from_static_parts("method", method),
+            metrics::Label::new("route", route),
+            metrics::Label::new("status", metrics::SharedString::from(status)),
+        ];
+        metrics::counter!("compass_gait_http_requests_total", labels.clone()).increment(1);
+        metrics::histogram!("compass_gait_http_request_duration_seconds", labels)
+            .record(start.elapsed().as_secs_f64());
+        response
+    }
+
+    struct Watched {
+        inner: Body,
+        waiting: Arc<AtomicBool>,
+    }
+
+    impl HttpBody for Watched {
+        type Data = Bytes;
+        type Error = axum::Error;
+        fn poll_frame(
+            mut self: std::pin::Pin<&mut Self>,
+            cx: &mut std::task::Context<'_>,
+        ) -> std::task::Poll<Option<Result<http_body::Frame<Bytes>, axum::Error>>> {
+            let poll = std::pin::Pin::new(&mut self.inner).poll_frame(cx);
+            self.waiting.store(poll.is_pending(), Ordering::Relaxed);
+            poll
+        }
+        fn is_end_stream(&self) -> bool {
+            self.inner.is_end_stream()
+        }
+    }
+
+    pub async fn timeout(State(limit): State<Duration>, req: Request, next: Next) -> Response {
+        let (req, waiting) = if req.body().is_end_stream() {
+            (req, None)
+        } else {
+            let waiting = Arc::new(AtomicBool::new(false));
+            let watched = waiting.clone();
+            let req = req.map(|inner| {
+                Body::new(Watched {
+                    inner,
+                    waiting: watched,
+                })
+            });
+            (req, Some(waiting))
+        };
+        match tokio::time::timeout(limit, next.run(req)).await {
+            Ok(response) => response,
+            Err(_) if waiting.is_some_and(|w| w.load(Ordering::Relaxed)) => {
+                ApiError::RequestTimeout.into_response()
+            }
+            Err(_) => ApiError::Timeout.into_response(),
+        }
+    }
+}
+
+criterion_group!(benches, stack, replaced);
+criterion_main!(benches);
