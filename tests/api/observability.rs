@@ -323,3 +323,35 @@ fn the_metrics_registry_drains_its_histograms_without_a_scrape() {
         "no upkeep thread among {names:?}"
     );
 }
+
+#[tokio::test]
+async fn with_cors_on_an_answer_without_origin_carries_what_the_cors_layer_always_added() {
+    // Requests without `Origin` skip tower-http's CORS layer; their answers must still carry
+    // what it put on every answer: `Vary: origin` for a list of origins (caches must not hand
+    // a non-CORS answer to a browser), `*` as allowed origin for any, the exposed headers.
+    let listed = Server::with_args(&["--cors-origins", "https://a.example"]).await;
+    let r = listed
+        .client
+        .get(format!("{}/healthz", listed.base))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.status(), 200);
+    assert_eq!(r.headers()["vary"], "origin");
+    let exposed = r.headers()["access-control-expose-headers"]
+        .to_str()
+        .expect("ascii")
+        .to_owned();
+    assert!(exposed.contains("x-request-id"), "{exposed}");
+    assert!(r.headers().get("access-control-allow-origin").is_none());
+
+    let any = Server::with_args(&["--cors-origins", "*"]).await;
+    let r = any
+        .client
+        .get(format!("{}/healthz", any.base))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.headers()["access-control-allow-origin"], "*");
+    assert!(r.headers().get("vary").is_none());
+}
