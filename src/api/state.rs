@@ -6,8 +6,8 @@ use std::sync::atomic::AtomicBool;
 use metrics_exporter_prometheus::PrometheusHandle;
 
 use super::error::ApiError;
-use super::middleware;
 use crate::config::Config;
+use tokio::sync::OwnedSemaphorePermit;
 
 /// What every handler may need; cloned for every request, so one `Arc` for all of it.
 #[derive(Clone)]
@@ -42,6 +42,12 @@ impl std::ops::Deref for AppState {
     }
 }
 
+tokio::task_local! {
+    /// The heavy-group permit of the request being handled (the heavy routes' load shedding
+    /// sets it), for [`blocking`].
+    pub(super) static HEAVY_PERMIT: Arc<OwnedSemaphorePermit>;
+}
+
 /// Runs CPU-bound work (a grid, a table, a simulation) off the async runtime, so that it
 /// cannot stall other requests; rayon inside it uses the global pool.
 ///
@@ -52,7 +58,7 @@ pub async fn blocking<T: Send + 'static>(
 ) -> Result<T, ApiError> {
     // Inside a heavy route, the work keeps a share of the request's concurrency permit until
     // it is done, even if the request is abandoned first (see `middleware::shed_load`).
-    let permit = middleware::HEAVY_PERMIT.try_with(Arc::clone).ok();
+    let permit = HEAVY_PERMIT.try_with(Arc::clone).ok();
     let work = move || {
         let _permit = permit;
         work()

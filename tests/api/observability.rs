@@ -270,3 +270,88 @@ async fn no_error_body_names_anything_internal() {
         }
     }
 }
+
+#[test]
+fn a_cors_origin_that_is_not_an_origin_is_refused_at_start() {
+    use compass_gait::config::Config;
+    for bad in [
+        "not a url",
+        "https://a.example/",
+        "https://a.example/path",
+        "a.example",
+        "https://",
+        "https://user@a.example",
+        "https://a.example:99999",
+        "https://a.example?x=1",
+        "https://a.example, ftp//b",
+    ] {
+        assert!(
+            Config::from_args(&["--cors-origins", bad]).is_err(),
+            "{bad:?} was accepted"
+        );
+    }
+    for good in [
+        "*",
+        "https://a.example",
+        "http://127.0.0.1:8080",
+        "https://a.example, https://b.example:8443",
+        "",
+    ] {
+        let c = Config::from_args(&["--cors-origins", good])
+            .unwrap_or_else(|e| panic!("{good:?} was refused: {e}"));
+        assert_eq!(
+            c.cors_origins().len(),
+            good.split(',').filter(|o| !o.trim().is_empty()).count()
+        );
+    }
+}
+
+#[test]
+fn the_metrics_registry_drains_its_histograms_without_a_scrape() {
+    // Histogram samples pile up until drained (about 8 bytes a request): with nobody scraping
+    // `/metrics`, only the registry's upkeep thread keeps that memory bounded.
+    let _ = compass_gait::telemetry::metrics();
+    let names: Vec<String> = std::fs::read_dir("/proc/self/task")
+        .expect("/proc/self/task")
+        .filter_map(|t| std::fs::read_to_string(t.ok()?.path().join("comm")).ok())
+        .map(|n| n.trim().to_owned())
+        .collect();
+    assert!(
+        names
+            .iter()
+            .any(|n| n == compass_gait::telemetry::METRICS_UPKEEP_THREAD),
+        "no upkeep thread among {names:?}"
+    );
+}
+
+#[tokio::test]
+async fn with_cors_on_an_answer_without_origin_carries_what_the_cors_layer_always_added() {
+    // Requests without `Origin` skip tower-http's CORS layer; their answers must still carry
+    // what it put on every answer: `Vary: origin` for a list of origins (caches must not hand
+    // a non-CORS answer to a browser), `*` as allowed origin for any, the exposed headers.
+    let listed = Server::with_args(&["--cors-origins", "https://a.example"]).await;
+    let r = listed
+        .client
+        .get(format!("{}/healthz", listed.base))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.status(), 200);
+    assert_eq!(r.headers()["vary"], "origin");
+    let exposed = r.headers()["access-control-expose-headers"]
+        .to_str()
+        .expect("ascii")
+        .to_owned();
+    assert!(exposed.contains("x-request-id"), "{exposed}");
+    assert!(r.headers().get("access-control-allow-origin").is_none());
+
+    let any = Server::with_args(&["--cors-origins", "*"]).await;
+    let r = any
+        .client
+        .get(format!("{}/healthz", any.base))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.headers()["access-control-allow-origin"], "*");
+    assert!(r.headers().get("vary").is_none());
+}
