@@ -34,10 +34,13 @@ pub fn init_logs(
     // An error here only means a subscriber is already installed (tests, a second call).
     let _ = match format {
         LogFormat::Text => builder.try_init(),
+        // The request's span once, under `span` (`span.request_id`): not again in `spans`,
+        // the list of every span the event is in, which here is the same one.
         LogFormat::Json => builder
             .json()
             .flatten_event(true)
             .with_current_span(true)
+            .with_span_list(false)
             .try_init(),
     };
     Ok(())

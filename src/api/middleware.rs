@@ -25,8 +25,8 @@ use tower_http::cors::{AllowOrigin, CorsLayer};
 use tower_http::request_id::{
     MakeRequestId, PropagateRequestIdLayer, RequestId, SetRequestIdLayer,
 };
-use tower_http::trace::{DefaultOnResponse, TraceLayer};
-use tracing::Level;
+use tower_http::trace::{DefaultOnResponse, OnResponse, TraceLayer};
+use tracing::{Level, Span};
 
 use super::AppState;
 use super::error::ApiError;
@@ -59,19 +59,28 @@ pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
                     let id = req
                         .extensions()
                         .get::<RequestId>()
-                        .and_then(|id| id.header_value().to_str().ok());
-                    tracing::info_span!(
-                        "request",
-                        method = %req.method(),
-                        uri = %req.uri(),
-                        request_id = id.unwrap_or("-"),
-                    )
+                        .and_then(|id| id.header_value().to_str().ok())
+                        .unwrap_or("-");
+                    let (method, uri) = (req.method(), req.uri());
+                    // Health checks come every few seconds from every prober: DEBUG, not INFO.
+                    if matches!(uri.path(), "/healthz" | "/readyz") {
+                        tracing::debug_span!("request", %method, %uri, request_id = id)
+                    } else {
+                        tracing::info_span!("request", %method, %uri, request_id = id)
+                    }
                 })
-                .on_response(
+                .on_response(|res: &Response, latency: Duration, span: &Span| {
+                    // The access line at its span's level; DEBUG too when the filter turned
+                    // the span off (a health check's, at the default `info`).
+                    let level = match span.metadata() {
+                        Some(span) if *span.level() == Level::INFO => Level::INFO,
+                        _ => Level::DEBUG,
+                    };
                     DefaultOnResponse::new()
-                        .level(Level::INFO)
-                        .latency_unit(tower_http::LatencyUnit::Micros),
-                ),
+                        .level(level)
+                        .latency_unit(tower_http::LatencyUnit::Micros)
+                        .on_response(res, latency, span);
+                }),
         )
         .layer(SetRequestIdLayer::new(REQUEST_ID, CountedRequestId::new()))
         // A plain closure wrapper (no boxing, unlike `axum::middleware::map_request`).

@@ -11,17 +11,17 @@ use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::TcpStream;
 
 /// The binary, serving on an ephemeral port; killed if a test leaves it running.
-struct Binary {
+pub(crate) struct Binary {
     child: Child,
     lines: Receiver<String>,
     /// Every stdout line read so far.
-    seen: Vec<String>,
-    addr: String,
+    pub(crate) seen: Vec<String>,
+    pub(crate) addr: String,
 }
 
 impl Binary {
     /// Starts `compass-gait --addr 127.0.0.1:0 ARGS` and waits for its `listening` line.
-    fn start(args: &[&str]) -> Self {
+    pub(crate) fn start(args: &[&str]) -> Self {
         let mut child = Command::new(env!("CARGO_BIN_EXE_compass-gait"))
             .args(["--addr", "127.0.0.1:0", "--log-format", "json"])
             .args(args)
@@ -51,7 +51,7 @@ impl Binary {
     }
 
     /// Reads log lines until one parses as JSON and satisfies `pred` (at most 10 s).
-    fn wait_for_log(&mut self, pred: impl Fn(&Value) -> bool) -> Value {
+    pub(crate) fn wait_for_log(&mut self, pred: impl Fn(&Value) -> bool) -> Value {
         let deadline = Instant::now() + Duration::from_secs(10);
         loop {
             let left = deadline.saturating_duration_since(Instant::now());

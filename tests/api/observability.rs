@@ -1,8 +1,11 @@
-//! Metrics, CORS, and what error bodies may say: the service's side of observability and
-//! security, over a real socket.
+//! Metrics, logs, CORS, and what error bodies may say: the service's side of observability
+//! and security, over a real socket.
+
+use std::time::Duration;
 
 use serde_json::{Value, json};
 
+use crate::binary::Binary;
 use crate::helpers::Server;
 
 /// The value of the first sample of `name` whose labels include every one of `labels`
@@ -98,6 +101,79 @@ async fn solver_failures_are_counted_by_reason_in_single_answers_and_batches() {
     let after = counter(&s.get("/metrics").await.text).expect("no failure counter");
     // Other tests share the process-wide registry, so at least, not exactly, three more.
     assert!(after >= before + 3.0, "{before} -> {after}");
+}
+
+/// `GET`s each path on the binary and asserts 200; then `POST /gait` with `request_id`.
+async fn probe_then_request(server: &Binary, paths: &[&str], request_id: &str) {
+    let client = reqwest::Client::builder()
+        .timeout(Duration::from_secs(10))
+        .build()
+        .expect("client");
+    for path in paths {
+        let r = client
+            .get(format!("http://{}{path}", server.addr))
+            .send()
+            .await
+            .expect("request");
+        assert_eq!(r.status(), 200, "{path}");
+    }
+    let r = client
+        .post(format!("http://{}/gait", server.addr))
+        .header("x-request-id", request_id)
+        .json(&json!({"step_length": 0.73, "speed": 0.41}))
+        .send()
+        .await
+        .expect("request");
+    assert_eq!(r.status(), 200);
+}
+
+#[tokio::test]
+async fn health_checks_write_no_access_line_at_the_default_info_level() {
+    let mut server = Binary::start(&[]);
+    probe_then_request(
+        &server,
+        &["/healthz", "/readyz", "/healthz"],
+        "after-the-probes",
+    )
+    .await;
+    // Each access line is written before its answer is sent, so the probes' lines, were there
+    // any, come before this one.
+    let line = server.wait_for_log(|v| v["span"]["request_id"] == "after-the-probes");
+    assert_eq!(line["level"], "INFO");
+    let probes: Vec<&String> = server
+        .seen
+        .iter()
+        .filter(|l| l.contains("/healthz") || l.contains("/readyz"))
+        .collect();
+    assert!(
+        probes.is_empty(),
+        "health checks logged at INFO: {probes:#?}"
+    );
+}
+
+#[tokio::test]
+async fn health_checks_are_logged_at_debug() {
+    let mut server = Binary::start(&["--log", "debug"]);
+    probe_then_request(&server, &["/healthz", "/readyz"], "after-the-debug-probes").await;
+    for path in ["/healthz", "/readyz"] {
+        let line = server.wait_for_log(|v| v["span"]["uri"] == path && v["status"].is_number());
+        assert_eq!(line["level"], "DEBUG", "{line}");
+        assert_eq!(line["status"], 200, "{line}");
+    }
+    let line = server.wait_for_log(|v| {
+        v["span"]["request_id"] == "after-the-debug-probes" && v["status"].is_number()
+    });
+    assert_eq!(line["level"], "INFO", "{line}");
+}
+
+#[tokio::test]
+async fn a_json_log_line_carries_its_request_span_once_under_span() {
+    let mut server = Binary::start(&[]);
+    probe_then_request(&server, &[], "one-span-only").await;
+    let line = server.wait_for_log(|v| v["span"]["request_id"] == "one-span-only");
+    assert_eq!(line["span"]["uri"], "/gait", "{line}");
+    assert_eq!(line["span"]["name"], "request", "{line}");
+    assert!(line.get("spans").is_none(), "the span twice: {line}");
 }
 
 #[tokio::test]
