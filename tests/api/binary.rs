@@ -406,10 +406,13 @@ async fn with_stdout_a_pipe_nobody_drains_the_server_keeps_answering_and_stops_w
         .build()
         .expect("client");
     // Far more lines than the pipe and the log buffer hold (the old synchronous logging
-    // stopped answering after about 370).
+    // stopped answering after about 370). A gait, whose access line is at INFO (a health
+    // check's is at DEBUG).
     for i in 0..1500 {
         let r = client
-            .get(format!("http://{addr}/healthz"))
+            .post(format!("http://{addr}/gait"))
+            .header("content-type", "application/json")
+            .body(r#"{"step_length": 0.73, "speed": 0.41}"#)
             .send()
             .await
             .unwrap_or_else(|e| panic!("request {i} failed with stdout blocked: {e}"));
