@@ -3461,6 +3461,7 @@ components:
       - at_rest
       - outside_limits
       - no_solution
+      - step_too_steep
     RecoveryIn:
       type: string
       description: What the walker does when its controller has no one-step answer.

@@ -49,6 +49,8 @@ pub enum ReasonCode {
     OutsideLimits,
     /// Nothing has the requested values.
     NoSolution,
+    /// The step is too steep for its half-angle (|δ| ≥ θ).
+    StepTooSteep,
 }
 
 impl ReasonCode {
@@ -63,6 +65,7 @@ impl ReasonCode {
             ReasonCode::AtRest => "at_rest",
             ReasonCode::OutsideLimits => "outside_limits",
             ReasonCode::NoSolution => "no_solution",
+            ReasonCode::StepTooSteep => "step_too_steep",
         }
     }
 }
@@ -76,6 +79,7 @@ impl From<Reason> for ReasonCode {
             Reason::TakeoffAfterHeelStrike => ReasonCode::TakeoffAfterHeelStrike,
             Reason::AtRest => ReasonCode::AtRest,
             Reason::OutsideLimits => ReasonCode::OutsideLimits,
+            Reason::StepTooSteep => ReasonCode::StepTooSteep,
             _ => ReasonCode::NoSolution,
         }
     }

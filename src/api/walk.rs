@@ -769,6 +769,8 @@ pub async fn post_simulate(
                 .map(|t| (t.step, t.target_speed))
                 .collect::<Vec<_>>(),
         ),
+        // Level ground until the HTTP layer takes `terrain`.
+        &[],
     )
     .map_err(|list| {
         for e in list {

@@ -3,8 +3,10 @@
 
 use std::f64::consts::FRAC_PI_4;
 
-use super::numeric::brent;
-use super::step::{Angle, limit_violation, margin, rise};
+use super::family::shortest_step;
+use super::numeric::{brent, brent_with};
+use super::step::{Angle, half_step_time_at, limit_violation, margin, rise, too_steep};
+use super::terrain::{Ground, Tilt};
 use super::{
     Attempt, Energy, GaitError, GroundForce, Limits, Reason, half_step_time, positive, tol,
 };
@@ -16,11 +18,16 @@ pub struct Capture {
     pub measured_speed: f64,
     /// θ of the capture step.
     pub half_angle: f64,
-    /// D = 2 sin θ.
+    /// D = 2 sin θ (on terrain the horizontal 2 sin θ cos δ).
     pub step_length: f64,
+    /// How much higher the new foot is (0 on level ground).
+    pub step_height: f64,
+    /// The rise of the step, 2 sin θ sin δ (the step height).
+    pub rise: f64,
     /// v⁻ just before heel-strike.
     pub before_heel_strike_speed: f64,
-    /// v⁺ = 2 sin(θ/2) just after: exactly enough to rise to mid-stance and stop there.
+    /// v⁺ = 2 sin(θ/2) just after (on terrain 2 sin((θ + δ)/2)): exactly enough to rise to
+    /// mid-stance and stop there.
     pub after_heel_strike_speed: f64,
     /// Time from mid-stance to heel-strike (the rise to rest takes unbounded time).
     pub first_half_time: f64,
@@ -127,10 +134,159 @@ pub fn capture(speed: f64, limits: &Limits) -> Result<Capture, GaitError> {
         measured_speed: wi,
         half_angle: theta,
         step_length,
+        step_height: 0.0,
+        rise: 0.0,
         before_heel_strike_speed: v_minus,
         after_heel_strike_speed: v_plus,
         first_half_time,
         energy: Energy::of(0.0, v_minus, v_plus, step_length),
+        ground_force,
+    })
+}
+
+/// The capture step onto `ground`: P = 0 and wᵢ₊₁ = 0 on a step up or down (or a slope). On
+/// level ground [`capture`] itself.
+///
+/// # Formula
+/// `√(wᵢ² + 4 sin²((θ − δ)/2)) cos 2θ = 2 sin((θ + δ)/2)`, squared and rearranged (cos 2θ > 0)
+/// with 4 sin²((θ+δ)/2) − 4 sin²((θ−δ)/2) = 2h:
+/// `g(θ) = wᵢ² cos² 2θ − 4 sin²((θ − δ)/2) sin² 2θ − 2h = 0` on (θ_min, π/4), θ_min the shortest
+/// step the ground allows. For a step height g decreases (each term does), so there is one
+/// root when g(θ_min) > 0; on a slope its first sign change on a scan is refined.
+///
+/// # Errors
+/// As [`capture`]; [`Reason::FallsBack`] when even the shortest admissible passive step
+/// cannot bring the walker up to mid-stance (too slow to climb h without push-off);
+/// [`Reason::StepTooSteep`] when every step short enough to stop (θ < π/4) is too steep.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{capture, capture_on, Ground, Limits};
+/// let level = capture(0.37, &Limits::NONE).unwrap();
+/// let up = capture_on(0.37, &Ground::step(0.02).unwrap(), &Limits::NONE).unwrap();
+/// let down = capture_on(0.37, &Ground::step(-0.02).unwrap(), &Limits::NONE).unwrap();
+/// // Stopping on a step up takes a shorter step, on a step down a longer one.
+/// assert!(up.half_angle < level.half_angle && level.half_angle < down.half_angle);
+/// // It comes to rest: v⁺ rises exactly to mid-stance.
+/// assert_eq!(up.rise, 0.02);
+/// assert!(capture_on(0.05, &Ground::step(0.05).unwrap(), &Limits::NONE).is_err());
+/// ```
+pub fn capture_on(speed: f64, ground: &Ground, limits: &Limits) -> Result<Capture, GaitError> {
+    if ground.is_level() {
+        return capture(speed, limits);
+    }
+    let wi = positive("speed", speed)?;
+    let lo = shortest_step(ground);
+    if !(lo < FRAC_PI_4) {
+        return Err(too_steep(lo, ground));
+    }
+    let g = |t: f64| {
+        let a = Angle::new(t);
+        match Tilt::new(ground, a) {
+            Some(tilt) => {
+                let (sin2, cos2) = a.double();
+                let sb = 2.0 * tilt.before.s * sin2;
+                wi * wi * cos2 * cos2 - sb * sb - 2.0 * tilt.rise
+            }
+            None => f64::NAN,
+        }
+    };
+    let hi = FRAC_PI_4;
+    let (g_lo, g_hi) = (g(lo), g(hi));
+    let bracket = if g_lo > 0.0 {
+        Some((lo, g_lo, hi, g_hi))
+    } else if ground.is_step() {
+        None
+    } else {
+        // On a slope: the first change of sign on a log-spaced scan from the shortest step.
+        let n = tol::TERRAIN_SCAN_POINTS;
+        let at = |k: usize| lo + (hi - lo) * 10f64.powf(-7.0 * (1.0 - k as f64 / n as f64));
+        let mut prev = (lo, g_lo);
+        let mut found = None;
+        for k in 0..=n {
+            let t = if k == n { hi } else { at(k) };
+            let cur = (t, g(t));
+            if prev.1 <= 0.0 && cur.1 > 0.0 {
+                // g rises through 0 here: the capture root is where it falls again.
+                prev = cur;
+                continue;
+            }
+            if prev.1 > 0.0 && cur.1 <= 0.0 {
+                found = Some((prev.0, prev.1, cur.0, cur.1));
+                break;
+            }
+            prev = cur;
+        }
+        found
+    };
+    let Some((a, ga, b, gb)) = bracket else {
+        return Err(GaitError::physical(
+            Reason::FallsBack,
+            format!(
+                "from mid-stance speed {wi} no passive step onto this ground reaches the next mid-stance: even the shortest step the ground allows (θ = {lo:.6}) falls back; stopping needs a push-off"
+            ),
+            None,
+        ));
+    };
+    let theta = brent_with(g, a, ga, b, gb)
+        .map_err(|_| GaitError::no_solution(format!("no capture step found from {wi}")))?;
+    let angle = Angle::new(theta);
+    let tilt = Tilt::new(ground, angle).ok_or_else(|| too_steep(theta, ground))?;
+    let two_s_before = 2.0 * tilt.before.s;
+    let v_minus = (wi * wi + two_s_before * two_s_before).sqrt();
+    let v_plus = 2.0 * tilt.after.s;
+    let ground_force = GroundForce {
+        midstance: 1.0 - wi * wi,
+        before_heel_strike: tilt.before.margin(wi),
+        after_heel_strike: tilt.after.margin(0.0),
+    };
+    let attempt = |required| Attempt {
+        half_angle: theta,
+        push_off: 0.0,
+        ground_force,
+        failed_margins: ground_force.below(required),
+    };
+    if ground_force.min() < tol::FORCE_FLOOR {
+        let reason =
+            if ground_force.midstance.min(ground_force.before_heel_strike) < tol::FORCE_FLOOR {
+                Reason::TakeoffBeforeHeelStrike
+            } else {
+                Reason::TakeoffAfterHeelStrike
+            };
+        return Err(GaitError::physical(
+            reason,
+            format!(
+                "from mid-stance speed {wi} the capture step (half-angle {theta:.6}) leaves the ground (margins {:.6} before and {:.6} after heel-strike)",
+                ground_force.before_heel_strike, ground_force.after_heel_strike
+            ),
+            Some(attempt(tol::FORCE_FLOOR)),
+        ));
+    }
+    if let Some(detail) = limit_violation(theta, 0.0, &ground_force, limits) {
+        return Err(GaitError::physical(
+            Reason::OutsideLimits,
+            detail,
+            Some(attempt(limits.required_margin())),
+        ));
+    }
+    let first_half_time = half_step_time_at(wi, tilt.before).ok_or_else(|| {
+        GaitError::physical(
+            Reason::AtRest,
+            format!("from {wi:e} the walker is already at rest"),
+            None,
+        )
+    })?;
+    let step_length = 2.0 * angle.sin() * tilt.cos_delta;
+    Ok(Capture {
+        measured_speed: wi,
+        half_angle: theta,
+        step_length,
+        step_height: tilt.rise,
+        rise: tilt.rise,
+        before_heel_strike_speed: v_minus,
+        after_heel_strike_speed: v_plus,
+        first_half_time,
+        energy: Energy::on_terrain(0.0, v_minus, v_plus, step_length, tilt.rise),
         ground_force,
     })
 }

@@ -1,13 +1,18 @@
 //! One-step (dead-beat) control toward a target mid-stance speed (§5.3, and "both inputs
 //! free" of MODEL.md). Every answer is a [`Step`] computed by the step map from the chosen
 //! controls, so its `next_speed` is what the walker would really do.
+//!
+//! [`control_on`] is the same controllers for a step onto a step height or along a slope
+//! (MODEL.md, "Terrain"), with the same semantics: push-off control keeps θ₀, step-length
+//! control keeps P₀, switching chooses by wᵢ < w*, the optimal one searches the terrain family.
 
-use super::family::{Family, HalfAngleInterval, push_off_with, snap};
+use super::family::{Family, HalfAngleInterval, push_off_tilted, push_off_with, snap};
 use super::numeric::brent_with;
-use super::step::{Angle, take_step_at};
+use super::step::{Angle, take_step_at, take_step_tilted, too_steep};
+use super::terrain::{Ground, Tilt};
 use super::{
     GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, half_angle, positive,
-    take_step, target, tol,
+    target, tol,
 };
 
 /// Which controller chooses the step.
@@ -133,14 +138,110 @@ pub fn control(
     let wt = target("target_speed", target_speed)?;
     match strategy {
         Strategy::PushOff => push_off_control(nominal, wi, wt, limits),
-        Strategy::StepLength => step_length_control(nominal, wi, wt, limits),
+        Strategy::StepLength => step_length_control(nominal, wi, wt, &Family::new(wi, wt), limits),
         Strategy::Switching if wi < wt => push_off_control(nominal, wi, wt, limits),
-        Strategy::Switching => step_length_control(nominal, wi, wt, limits),
+        Strategy::Switching => step_length_control(nominal, wi, wt, &Family::new(wi, wt), limits),
         Strategy::Optimal => {
             let reference = Some((nominal.half_angle, nominal.push_off));
             optimal_control(wi, wt, objective, reference, limits)
         }
     }
+}
+
+/// [`control`] for a step on `ground`: onto a step up or down (a curb ahead), or along a
+/// slope (a slope's nominal gait controlled on its slope). On level ground it is [`control`]
+/// (the same code and bits).
+///
+/// # Formula
+/// Push-off control: θ = θ₀, `P = (√(w*² + 4 sin²((θ₀ + δ)/2)) − v⁻ cos 2θ₀) / sin 2θ₀` with
+/// `v⁻ = √(wᵢ² + 4 sin²((θ₀ − δ)/2))`; step-length control: the roots of P(θ) = P₀ of the
+/// terrain family ([`super::required_push_off_on`]); optimal: the objective over that family.
+///
+/// # Errors
+/// As [`control`]; [`Reason::StepTooSteep`] when push-off control's θ₀ is too short for the
+/// step (|h| ≥ 2 sin²θ₀), or when no step long enough for it keeps its margins.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{control, control_on, Ground, GaitSpec, Limits, Objective, Quantity, Strategy};
+/// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41))
+///     .unwrap()
+///     .solve()
+///     .unwrap();
+/// let w0 = nominal.midstance_speed;
+/// let curb = Ground::step(0.05).unwrap();
+/// for strategy in [Strategy::PushOff, Strategy::Optimal] {
+///     let c = control_on(&nominal, w0, w0, &curb, strategy, Objective::default(), &Limits::NONE).unwrap();
+///     // Dead-beat onto the curb: one step lands on the target, 5 cm up.
+///     assert!((c.step.next_speed - w0).abs() < 1e-12);
+///     assert_eq!(c.step.rise, 0.05);
+/// }
+/// // With P₀ fixed only a step down keeps the speed: a longer step spends what it gains.
+/// let down = Ground::step(-0.05).unwrap();
+/// let c = control_on(&nominal, w0, w0, &down, Strategy::StepLength, Objective::default(), &Limits::NONE).unwrap();
+/// assert!((c.step.next_speed - w0).abs() < 1e-12 && c.step.half_angle > nominal.half_angle);
+/// // Pushing off harder than on level ground.
+/// let level = control(&nominal, w0, w0, Strategy::PushOff, Objective::default(), &Limits::NONE).unwrap();
+/// let up = control_on(&nominal, w0, w0, &curb, Strategy::PushOff, Objective::default(), &Limits::NONE).unwrap();
+/// assert!(up.step.push_off > level.step.push_off);
+/// ```
+#[allow(clippy::too_many_arguments)]
+pub fn control_on(
+    nominal: &SteadyGait,
+    measured_speed: f64,
+    target_speed: f64,
+    ground: &Ground,
+    strategy: Strategy,
+    objective: Objective,
+    limits: &Limits,
+) -> Result<Control, GaitError> {
+    if ground.is_level() {
+        return control(
+            nominal,
+            measured_speed,
+            target_speed,
+            strategy,
+            objective,
+            limits,
+        );
+    }
+    let wi = positive("measured_speed", measured_speed)?;
+    let wt = target("target_speed", target_speed)?;
+    let family = || Family::on(wi, wt, ground);
+    match strategy {
+        Strategy::PushOff => push_off_control_tilted(nominal, wi, wt, ground, limits),
+        Strategy::StepLength => step_length_control(nominal, wi, wt, &family(), limits),
+        Strategy::Switching if wi < wt => push_off_control_tilted(nominal, wi, wt, ground, limits),
+        Strategy::Switching => step_length_control(nominal, wi, wt, &family(), limits),
+        Strategy::Optimal => {
+            let reference = Some((nominal.half_angle, nominal.push_off));
+            optimal_control_on(wi, wt, ground, objective, reference, limits)
+        }
+    }
+}
+
+/// Push-off control on terrain: θ = θ₀ and the closed-form P of the terrain family.
+fn push_off_control_tilted(
+    nominal: &SteadyGait,
+    wi: f64,
+    wt: f64,
+    ground: &Ground,
+    limits: &Limits,
+) -> Result<Control, GaitError> {
+    let theta = half_angle("half_angle", nominal.half_angle)?;
+    let angle = Angle::new(theta);
+    let tilt = Tilt::new(ground, angle).ok_or_else(|| too_steep(theta, ground))?;
+    let p = snap(
+        push_off_tilted(wi, wt, angle, &tilt),
+        limits.max_push_off().unwrap_or(f64::INFINITY),
+    );
+    let step = take_step_tilted(wi, theta, angle, p, ground, limits)?;
+    Ok(Control {
+        step,
+        target_speed: wt,
+        strategy_used: Strategy::PushOff,
+        other_roots: Vec::new(),
+    })
 }
 
 /// Push-off control: θ = θ₀ and, in closed form,
@@ -172,10 +273,11 @@ fn step_length_control(
     nominal: &SteadyGait,
     wi: f64,
     wt: f64,
+    family: &Family,
     limits: &Limits,
 ) -> Result<Control, GaitError> {
     let (theta0, p0) = (nominal.half_angle, nominal.push_off);
-    let mut roots = Family::new(wi, wt).levels(MAX_FEASIBLE_HALF_ANGLE, p0);
+    let mut roots = family.levels(MAX_FEASIBLE_HALF_ANGLE, p0);
     if roots.is_empty() {
         let detail = if wt > wi {
             format!(
@@ -191,7 +293,7 @@ fn step_length_control(
     roots.sort_by(|a, b| (a - theta0).abs().total_cmp(&(b - theta0).abs()));
     let outcomes: Vec<(f64, Result<Step, GaitError>)> = roots
         .iter()
-        .map(|&t| (t, take_step(wi, t, p0, limits)))
+        .map(|&t| (t, family.take_step(t, p0, limits)))
         .collect();
     let Some(chosen) = outcomes.iter().position(|(_, r)| r.is_ok()) else {
         // None is feasible: report the one nearest θ₀.
@@ -238,6 +340,23 @@ pub(crate) fn optimal_control(
     limits: &Limits,
 ) -> Result<Control, GaitError> {
     let family = Family::new(wi, wt);
+    let intervals = family.feasible_intervals(limits);
+    choose(&family, &intervals, wi, wt, objective, reference, limits)
+}
+
+/// [`optimal_control`] on `ground` (level ground: [`optimal_control`] itself).
+pub(crate) fn optimal_control_on(
+    wi: f64,
+    wt: f64,
+    ground: &Ground,
+    objective: Objective,
+    reference: Option<(f64, f64)>,
+    limits: &Limits,
+) -> Result<Control, GaitError> {
+    if ground.is_level() {
+        return optimal_control(wi, wt, objective, reference, limits);
+    }
+    let family = Family::on(wi, wt, ground);
     let intervals = family.feasible_intervals(limits);
     choose(&family, &intervals, wi, wt, objective, reference, limits)
 }
@@ -289,7 +408,7 @@ pub(crate) fn choose(
     let mut first_error = None;
     let mut try_all = |candidates: Vec<f64>| {
         for theta in by_cost(candidates) {
-            match take_step(wi, theta, snap(family.p(theta), top), limits) {
+            match family.take_step(theta, snap(family.p(theta), top), limits) {
                 Ok(step) => return Some(step),
                 Err(e) => {
                     first_error.get_or_insert(e);
@@ -393,12 +512,39 @@ fn nearest_nominal_candidates(
 /// Why no step reaches `wt` from `wi` within `limits`, as the error to report: first what
 /// the physics forbids, then which limit excludes what the physics allows.
 pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) -> GaitError {
-    let binding = if wi >= wt {
-        Reason::TakeoffBeforeHeelStrike
+    let ground = *family.ground();
+    if !ground.is_level() && family.lo() >= MAX_FEASIBLE_HALF_ANGLE {
+        return too_steep(family.lo(), &ground);
+    }
+    let binding = if ground.is_level() {
+        if wi >= wt {
+            Reason::TakeoffBeforeHeelStrike
+        } else {
+            Reason::TakeoffAfterHeelStrike
+        }
     } else {
-        Reason::TakeoffAfterHeelStrike
+        match family.force_bounds(tol::FORCE_FLOOR) {
+            (Some(b), Some(a)) if a < b => Reason::TakeoffAfterHeelStrike,
+            (Some(_), None) => Reason::TakeoffAfterHeelStrike,
+            _ => Reason::TakeoffBeforeHeelStrike,
+        }
     };
     let Some(physical) = family.force_bound(tol::FORCE_FLOOR) else {
+        if !ground.is_level() {
+            return GaitError::physical(
+                binding,
+                format!(
+                    "no step from mid-stance speed {wi} to {wt} long enough for the ground (θ > {:.6}) keeps the ground force positive {} heel-strike",
+                    family.lo(),
+                    if binding == Reason::TakeoffBeforeHeelStrike {
+                        "before"
+                    } else {
+                        "after"
+                    }
+                ),
+                None,
+            );
+        }
         let where_ = if wi >= wt { "before" } else { "after" };
         return GaitError::physical(
             binding,
@@ -408,7 +554,7 @@ pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) ->
             None,
         );
     };
-    let any_length = family.band_intervals(tol::MIN_HALF_ANGLE, MAX_FEASIBLE_HALF_ANGLE, None);
+    let any_length = family.band_intervals(family.lo(), MAX_FEASIBLE_HALF_ANGLE, None);
     let Some(first) = any_length.first() else {
         return GaitError::physical(
             Reason::NegativePushOff,
@@ -417,13 +563,13 @@ pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) ->
         );
     };
     if family
-        .band_intervals(tol::MIN_HALF_ANGLE, physical, None)
+        .band_intervals(family.lo(), physical, None)
         .is_empty()
     {
         // Steps with P ≥ 0 exist, but only past the take-off bound: report the nearest one.
         let theta = first.min_half_angle.max(physical);
         let p = snap(family.p(theta), f64::INFINITY).max(0.0);
-        return match take_step(wi, theta, p, &Limits::NONE) {
+        return match family.take_step(theta, p, &Limits::NONE) {
             Err(e) if e.reason().is_some() => e,
             _ => GaitError::physical(
                 binding,
@@ -439,11 +585,7 @@ pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) ->
         None => format!(
             "no step from {wi} to {wt} keeps a ground-force margin of min_ground_force = {required}"
         ),
-        Some(bound)
-            if family
-                .band_intervals(tol::MIN_HALF_ANGLE, bound, None)
-                .is_empty() =>
-        {
+        Some(bound) if family.band_intervals(family.lo(), bound, None).is_empty() => {
             format!(
                 "every step from {wi} to {wt} with a push-off ≥ 0 has a ground-force margin below min_ground_force = {required}"
             )

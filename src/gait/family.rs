@@ -10,10 +10,23 @@
 //! when wᵢ₊₁ > wᵢ, falls from +∞ to a single minimum and rises after it. (A dense scan of
 //! 0 < wᵢ, wᵢ₊₁ < 1 shows no other shape; the property tests check it.) So the set where P
 //! lies in a band is at most two intervals, each found by one bracketed root per end.
+//!
+//! # On terrain
+//! With a step height or slope ([`Ground`]) the stance angles are θ − δ and θ + δ, and
+//! `P(θ) = (B − v⁻ cos 2θ) / sin 2θ` with v⁻, B using them; B² − v⁻² = wᵢ₊₁² − wᵢ² + 2h
+//! exactly (4 sin²((θ+δ)/2) − 4 sin²((θ−δ)/2) = 4 sin θ sin δ = 2h). The family starts at the
+//! shortest step the ground allows ([`Ground::min_half_angle`]), where P is finite. For a
+//! step height P is increasing, or falls to one minimum and rises (as on level ground, the
+//! minimum found by one bracketed root of the slope); on an uphill slope it can also rise to a
+//! maximum first, so there the slope is scanned ([`tol::TERRAIN_SCAN_POINTS`]) and every sign
+//! change refined. The property tests scan both shapes densely. The force bound is closed
+//! form again: cos φ − h = cos ψ links the two stance angles, so the θ where one of them
+//! reaches its Eqn 3 or Eqn 7 bound is `asin(sin(φ/2)) + asin(√(sin²(φ/2) ± h/2))`.
 
 use super::numeric::brent_with;
 use super::step::Angle;
-use super::{Limits, MAX_FEASIBLE_HALF_ANGLE, tol};
+use super::terrain::{Ground, Tilt};
+use super::{GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, half_angle, tol};
 
 /// The push-off that takes a walker from mid-stance speed `wi` to `wt` in one step of
 /// half-angle `theta`.
@@ -34,6 +47,53 @@ use super::{Limits, MAX_FEASIBLE_HALF_ANGLE, tol};
 #[must_use]
 pub fn required_push_off(wi: f64, wt: f64, theta: f64) -> f64 {
     push_off_at(wi, wt, theta)
+}
+
+/// The push-off that takes a walker from `wi` to `wt` in one step of half-angle `theta` on
+/// `ground`; on level ground `Ok` of [`required_push_off`] (the same bits).
+///
+/// # Formula
+/// With A = √(wᵢ² + 4 sin²((θ − δ)/2)) = v⁻ and B = √(wᵢ₊₁² + 4 sin²((θ + δ)/2)),
+/// `P(θ) = (B − A cos 2θ) / sin 2θ = ((wᵢ₊₁² − wᵢ² + 2h)/(A + B) + 2A sin²θ) / sin 2θ`.
+///
+/// # Errors
+/// Off level ground: [`GaitError::InvalidInput`] for θ outside [1e-12, π/2);
+/// [`super::Reason::StepTooSteep`] when |δ| ≥ θ.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{required_push_off, required_push_off_on, take_step_on, Ground, Limits};
+/// let up = Ground::step(0.05).unwrap();
+/// let p = required_push_off_on(0.37, 0.37, 0.375, &up).unwrap();
+/// // A curb costs push-off; the step lands on the target.
+/// assert!(p > required_push_off(0.37, 0.37, 0.375));
+/// let s = take_step_on(0.37, 0.375, p, &up, &Limits::NONE).unwrap();
+/// assert!((s.next_speed - 0.37).abs() < 1e-15);
+/// assert!(required_push_off_on(0.37, 0.37, 0.1, &up).is_err());
+/// ```
+pub fn required_push_off_on(
+    wi: f64,
+    wt: f64,
+    theta: f64,
+    ground: &Ground,
+) -> Result<f64, GaitError> {
+    if ground.is_level() {
+        return Ok(push_off_at(wi, wt, theta));
+    }
+    let theta = half_angle("half_angle", theta)?;
+    let angle = Angle::new(theta);
+    let tilt = Tilt::new(ground, angle).ok_or_else(|| super::step::too_steep(theta, ground))?;
+    Ok(push_off_tilted(wi, wt, angle, &tilt))
+}
+
+/// P(θ) on terrain, for θ given by its [`Angle`] and its [`Tilt`].
+#[inline]
+pub(crate) fn push_off_tilted(wi: f64, wt: f64, angle: Angle, tilt: &Tilt) -> f64 {
+    let a = (wi * wi + tilt.before.rise()).sqrt();
+    let b = (wt * wt + tilt.after.rise()).sqrt();
+    let sin_t = angle.sin();
+    let n = ((wt - wi) * (wt + wi) + 2.0 * tilt.rise) / (a + b) + 2.0 * a * sin_t * sin_t;
+    n / angle.double().0
 }
 
 /// P(θ); at θ = 0 its limit: +∞, −∞ or 0 as wᵢ₊₁ is above, below or equal to wᵢ.
@@ -77,13 +137,20 @@ pub struct HalfAngleInterval {
     pub max_push_off: f64,
 }
 
-/// P(θ) for one (wᵢ, wᵢ₊₁), with the half-angle of its minimum on (0, arccos(2/3)) found
-/// once (there is one only when wᵢ₊₁ > wᵢ).
+/// P(θ) for one (wᵢ, wᵢ₊₁) on one ground, with the half-angle of its minimum on
+/// (0, arccos(2/3)) found once (on level ground there is one only when wᵢ₊₁ > wᵢ), and on
+/// terrain the maximum before it, if any, and the shortest step the ground allows.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Family {
     wi: f64,
     wt: f64,
     minimum: Option<f64>,
+    ground: Ground,
+    /// Terrain only: a local maximum before the minimum (uphill slopes).
+    maximum: Option<f64>,
+    /// The shortest half-angle of the family: [`tol::MIN_HALF_ANGLE`] on level ground, else the
+    /// shortest step the ground does not make too steep.
+    lo: f64,
 }
 
 impl Family {
@@ -92,18 +159,148 @@ impl Family {
             wi,
             wt,
             minimum: None,
+            ground: Ground::LEVEL,
+            maximum: None,
+            lo: tol::MIN_HALF_ANGLE,
         };
         family.minimum = family.find_minimum();
         family
     }
 
-    /// P(θ); at θ = 0 its limit.
+    /// The family on `ground`: [`Self::new`] on level ground.
+    pub(crate) fn on(wi: f64, wt: f64, ground: &Ground) -> Self {
+        if ground.is_level() {
+            return Family::new(wi, wt);
+        }
+        let mut family = Family {
+            wi,
+            wt,
+            minimum: None,
+            ground: *ground,
+            maximum: None,
+            lo: shortest_step(ground),
+        };
+        (family.maximum, family.minimum) = family.find_turns();
+        family
+    }
+
+    /// The ground the family's steps land on.
+    pub(crate) fn ground(&self) -> &Ground {
+        &self.ground
+    }
+
+    /// The shortest half-angle of the family (see the field).
+    pub(crate) fn lo(&self) -> f64 {
+        self.lo
+    }
+
+    /// The step map for a step of this family's start speed and ground.
+    pub(crate) fn take_step(
+        &self,
+        theta: f64,
+        p: f64,
+        limits: &Limits,
+    ) -> Result<super::Step, GaitError> {
+        if self.ground.is_level() {
+            super::take_step(self.wi, theta, p, limits)
+        } else {
+            super::take_step_on(self.wi, theta, p, &self.ground, limits)
+        }
+    }
+
+    /// P(θ); at θ = 0 its limit (level ground), NaN where the ground makes θ too steep.
     pub(crate) fn p(&self, theta: f64) -> f64 {
-        push_off_at(self.wi, self.wt, theta)
+        if self.ground.is_level() {
+            return push_off_at(self.wi, self.wt, theta);
+        }
+        let angle = Angle::new(theta);
+        match Tilt::new(&self.ground, angle) {
+            Some(tilt) => push_off_tilted(self.wi, self.wt, angle, &tilt),
+            None => f64::NAN,
+        }
+    }
+
+    /// The sign of dP/dθ on terrain (NaN where too steep): `N′S − NS′` for P = N/S, with
+    /// dA/dθ = sin(θ − δ)(1 − δ′)/A, dB/dθ = sin(θ + δ)(1 + δ′)/B and δ′ = −tan δ cot θ for a
+    /// step height (sin δ = h/(2 sin θ)), 0 on a slope.
+    fn slope_sign_tilted(&self, theta: f64) -> f64 {
+        let (wi, wt) = (self.wi, self.wt);
+        let angle = Angle::new(theta);
+        let Some(t) = Tilt::new(&self.ground, angle) else {
+            return f64::NAN;
+        };
+        let a = (wi * wi + t.before.rise()).sqrt();
+        let b = (wt * wt + t.after.rise()).sqrt();
+        let (sin_t, cos_t) = (angle.sin(), angle.cos());
+        let (sin2, cos2) = angle.double();
+        let n = ((wt - wi) * (wt + wi) + 2.0 * t.rise) / (a + b) + 2.0 * a * sin_t * sin_t;
+        let d_delta = if self.ground.is_step() {
+            -t.sin_delta * cos_t / (t.cos_delta * sin_t)
+        } else {
+            0.0
+        };
+        let da = t.before.sin() * (1.0 - d_delta) / a;
+        let db = t.after.sin() * (1.0 + d_delta) / b;
+        let dn = db - da * cos2 + 2.0 * a * sin2;
+        dn * sin2 - n * 2.0 * cos2
+    }
+
+    /// The maximum and minimum of P on (lo, arccos(2/3)) off level ground. For a step height
+    /// one bracketed root of the slope (P is increasing, or falls to one minimum); on a slope
+    /// a scan of the slope's sign, log-spaced from the shortest step, and a root per change.
+    fn find_turns(&self) -> (Option<f64>, Option<f64>) {
+        let (lo, hi) = (self.lo, MAX_FEASIBLE_HALF_ANGLE);
+        if !(lo < hi) {
+            return (None, None);
+        }
+        let g = |t: f64| self.slope_sign_tilted(t);
+        if self.ground.is_step() {
+            let (g_lo, g_hi) = (g(lo), g(hi));
+            if g_lo < 0.0 && g_hi > 0.0 {
+                return (None, brent_with(g, lo, g_lo, hi, g_hi).ok());
+            }
+            return (None, None);
+        }
+        let n = tol::TERRAIN_SCAN_POINTS;
+        let at = |k: usize| {
+            if k == n {
+                hi
+            } else {
+                lo + (hi - lo) * 10f64.powf(-7.0 * (1.0 - k as f64 / n as f64))
+            }
+        };
+        let (mut maximum, mut minimum) = (None, None);
+        let mut prev = (lo, g(lo));
+        for k in 0..=n {
+            let cur = (at(k), g(at(k)));
+            if prev.1.is_finite()
+                && cur.1.is_finite()
+                && prev.1.signum() != cur.1.signum()
+                && let Ok(r) = brent_with(g, prev.0, prev.1, cur.0, cur.1)
+            {
+                if prev.1 > 0.0 {
+                    maximum.get_or_insert(r);
+                } else {
+                    minimum = Some(r);
+                }
+            }
+            prev = cur;
+        }
+        // A maximum after the minimum would make a third piece the shape rules out (the
+        // property tests check the shape); keep the pieces consistent if it ever happens.
+        if let (Some(mx), Some(mn)) = (maximum, minimum)
+            && mx > mn
+        {
+            maximum = None;
+        }
+        (maximum, minimum)
     }
 
     /// A function with the sign of dP/dθ: `N′S − NS′` for P = N/S.
     fn slope_sign(&self, theta: f64) -> f64 {
+        if !self.ground.is_level() {
+            return self.slope_sign_tilted(theta);
+        }
         let (wi, wt) = (self.wi, self.wt);
         let angle = Angle::new(theta);
         let r = angle.rise();
@@ -148,11 +345,15 @@ impl Family {
         self.minimum.filter(|&c| lo < c && c < hi)
     }
 
-    /// Splits [lo, hi] at P's minimum into pieces on which P is monotone.
+    /// Splits [lo, hi] at P's minimum (and, on terrain, the maximum before it) into pieces on
+    /// which P is monotone.
     pub(crate) fn monotone_pieces(&self, lo: f64, hi: f64) -> Vec<(f64, f64)> {
-        match self.critical(lo, hi) {
-            Some(c) => vec![(lo, c), (c, hi)],
-            None => vec![(lo, hi)],
+        let top = self.maximum.filter(|&c| lo < c && c < hi);
+        match (top, self.critical(lo, hi)) {
+            (None, Some(c)) => vec![(lo, c), (c, hi)],
+            (None, None) => vec![(lo, hi)],
+            (Some(m), Some(c)) => vec![(lo, m), (m, c), (c, hi)],
+            (Some(m), None) => vec![(lo, m), (m, hi)],
         }
     }
 
@@ -183,9 +384,9 @@ impl Family {
         brent_with(f, a, fa, b, fb).ok()
     }
 
-    /// Every θ in [1e-12, hi] with P(θ) = level.
+    /// Every θ in [1e-12, hi] (on terrain [shortest step, hi]) with P(θ) = level.
     pub(crate) fn levels(&self, hi: f64, level: f64) -> Vec<f64> {
-        self.monotone_pieces(tol::MIN_HALF_ANGLE, hi)
+        self.monotone_pieces(self.lo, hi)
             .into_iter()
             .filter_map(|(a, b)| self.level_in(a, b, level))
             .filter(|&t| t > 0.0)
@@ -194,8 +395,44 @@ impl Family {
 
     /// The largest θ at which both margins (Eqns 3 and 7) are at least `required`, in closed
     /// form: `3 cos θ − 2 − max(wᵢ, wᵢ₊₁)² = required`. `None` when no θ > 0 satisfies it.
+    /// On terrain the smaller of the two bounds of [`Self::force_bounds`].
     pub(crate) fn force_bound(&self, required: f64) -> Option<f64> {
-        force_bound(self.wi.max(self.wt), required)
+        if self.ground.is_level() {
+            return force_bound(self.wi.max(self.wt), required);
+        }
+        match self.force_bounds(required) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            _ => None,
+        }
+    }
+
+    /// On terrain, the largest θ at which the margin before heel-strike (Eqn 3 at θ − δ, from
+    /// wᵢ) and the one after (Eqn 7 at θ + δ, landing on wᵢ₊₁) are at least `required`, each in
+    /// closed form and above the shortest step; `None` for a margin no admissible step keeps.
+    ///
+    /// `cos(θ − δ) − v⁻² = 1 − 6 sin²((θ−δ)/2) − wᵢ² = F` fixes φ = θ − δ; the other stance
+    /// angle ψ = θ + δ follows from cos φ − cos ψ = h, i.e. sin²(ψ/2) = sin²(φ/2) + h/2 (on a
+    /// slope ψ = φ + 2γ), and θ = (φ + ψ)/2. Likewise from ψ for the margin after.
+    pub(crate) fn force_bounds(&self, required: f64) -> (Option<f64>, Option<f64>) {
+        let floor = required + tol::MARGIN_SLACK;
+        let s_sq = |w: f64| (1.0 - w * w - floor) / 6.0;
+        let (before, after) = (s_sq(self.wi), s_sq(self.wt));
+        let half = |x: f64| (x.sqrt().min(1.0)).asin();
+        let (b, a) = match (self.ground.step_height(), self.ground.slope_angle()) {
+            (Some(h), _) => (
+                (before > 0.0 && before + 0.5 * h >= 0.0)
+                    .then(|| half(before) + half(before + 0.5 * h)),
+                (after > 0.0 && after - 0.5 * h >= 0.0)
+                    .then(|| half(after - 0.5 * h) + half(after)),
+            ),
+            (None, Some(g)) => (
+                (before > 0.0).then(|| 2.0 * half(before) + g),
+                (after > 0.0).then(|| 2.0 * half(after) - g),
+            ),
+            (None, None) => (None, None),
+        };
+        let keep = |t: f64| (t > self.lo).then_some(t.min(MAX_FEASIBLE_HALF_ANGLE));
+        (b.and_then(keep), a.and_then(keep))
     }
 
     /// The half-angle range [lo, hi] that the limits and the force margins allow, before the
@@ -203,7 +440,7 @@ impl Family {
     pub(crate) fn admissible_range(&self, limits: &Limits) -> Option<(f64, f64)> {
         let bound = self.force_bound(limits.required_margin())?;
         let (lo, hi) = limits.half_angle_range();
-        let (lo, hi) = (lo.max(tol::MIN_HALF_ANGLE), hi.min(bound));
+        let (lo, hi) = (lo.max(self.lo), hi.min(bound));
         (hi > lo).then_some((lo, hi))
     }
 
@@ -282,6 +519,19 @@ impl Family {
             None => Vec::new(),
         }
     }
+}
+
+/// The shortest half-angle at least [`tol::MIN_HALF_ANGLE`] that `ground` does not make too
+/// steep ([`Ground::min_half_angle`] nudged up until the step's own test passes).
+pub(crate) fn shortest_step(ground: &Ground) -> f64 {
+    let mut t = ground.min_half_angle().max(tol::MIN_HALF_ANGLE);
+    for _ in 0..64 {
+        if Tilt::new(ground, Angle::new(t)).is_some() {
+            return t;
+        }
+        t = (t * (1.0 + 4.0 * f64::EPSILON)).max(t + f64::MIN_POSITIVE);
+    }
+    t
 }
 
 /// The largest θ at which a step whose faster mid-stance speed is `w` keeps both margins at

@@ -9,7 +9,10 @@
 //! # Layout
 //! - [`numeric`]: Carlson's R_F, Brent's root finder, golden-section minimum; [`trig`]: sin and
 //!   cos of small angles in one evaluation.
-//! - [`step`]: the step map (Eqns 1–12), ground-force margins, energy, [`step::take_step`].
+//! - [`terrain`]: the ground a step lands on ([`Ground`]: level, a step up or down, a uniform
+//!   slope) and the two stance angles θ − δ, θ + δ it gives a step of half-angle θ.
+//! - [`step`]: the step map (Eqns 1–12), ground-force margins, energy, [`step::take_step`];
+//!   on terrain [`step::take_step_on`].
 //! - [`steady`]: steady (periodic) gaits from any two quantities (§5.1, §5.2, Eqn 13).
 //! - [`family`]: the push-off family P(θ) that takes wᵢ to wᵢ₊₁, its monotone pieces and the
 //!   feasible half-angle intervals (§5.4).
@@ -18,6 +21,18 @@
 //! - [`plan`]: the fewest-step recovery within limits; [`simulate`]: many steps with pushes and
 //!   target changes, and the hip's path; [`table`]: a controller over a grid of speeds.
 //! - [`figures`]: the data of Figs 3–6, their edges from the closed forms, the basin grid.
+//!
+//! # Terrain
+//! MODEL.md, "Terrain": a step whose landing foot is h above the stance foot inclines the chord
+//! between the feet by δ = asin(h / (2 sin θ)); the impact is unchanged, only the two stance
+//! angles become θ − δ (before heel-strike) and θ + δ (after). Every one-step computation has
+//! a terrain entry point beside its level one (`take_step_on`, `required_push_off_on`,
+//! `control_on`, `reachability_on`, `capture_on`, `control_table_on`, `plan_on`), taking a
+//! validated [`Ground`]; steady gaits take a slope through [`GaitSpec::on_slope`], simulations
+//! per-step heights through [`simulate::Schedule`]. On level ground (h = 0, γ = 0) each terrain
+//! entry point calls the level one: the same code, the same bits, the same cost. The terrain
+//! code is [`terrain::Tilt`] (the stance angles from θ and the ground, without an `asin`) and the
+//! `*_tilted` twins of the level kernels in [`step`] and [`family`].
 
 pub mod capture;
 pub mod control;
@@ -30,17 +45,19 @@ pub mod simulate;
 pub mod steady;
 pub mod step;
 pub mod table;
+pub mod terrain;
 pub mod trig;
 pub mod units;
 
 use std::fmt;
 
-pub use capture::{Capture, capture};
-pub use control::{Control, Objective, OtherRoot, Strategy, control};
-pub use family::{HalfAngleInterval, required_push_off};
-pub use reach::{Reachability, reachability};
+pub use capture::{Capture, capture, capture_on};
+pub use control::{Control, Objective, OtherRoot, Strategy, control, control_on};
+pub use family::{HalfAngleInterval, required_push_off, required_push_off_on};
+pub use reach::{Reachability, reachability, reachability_on};
 pub use steady::{GaitSpec, Quantity, SteadyGait};
-pub use step::{Energy, GroundForce, Step, half_step_time, take_step};
+pub use step::{Energy, GroundForce, Step, half_step_time, take_step, take_step_on};
+pub use terrain::Ground;
 pub use units::Units;
 
 /// Tolerances and iteration limits, in one place.
@@ -85,6 +102,20 @@ pub mod tol {
     /// Sample points per monotone piece when scanning a smooth objective for its stationary
     /// points (nearest-nominal control).
     pub const OBJECTIVE_SCAN_POINTS: usize = 24;
+    /// Sample points when scanning a terrain family's slope for its critical points (on an
+    /// uphill slope P(θ) can rise, fall and rise again: more than the one minimum of level
+    /// ground). Log-spaced from the shortest admissible step, where the extra maximum sits.
+    pub const TERRAIN_SCAN_POINTS: usize = 48;
+    /// Energy books on terrain balance to this, relative to the scale of their terms
+    /// (v⁻², v⁺², P², wᵢ², wᵢ₊₁², |h|): the tests' bound.
+    pub const ENERGY_BALANCE: f64 = 1e-12;
+    /// The largest step height, per ℓ, a caller may give: two unit legs cannot put one foot 2
+    /// or more above the other. Whether a smaller one is too steep depends on θ
+    /// ([`super::Reason::StepTooSteep`]); no step at all exists beyond 2 sin²(arccos(2/3)) = 10/9.
+    pub const MAX_STEP_HEIGHT: f64 = 2.0;
+    /// The steepest slope, rad, a caller may give: a step needs |γ| < θ < arccos(2/3), so
+    /// no step at all exists on a steeper one.
+    pub const MAX_SLOPE: f64 = super::MAX_FEASIBLE_HALF_ANGLE;
 }
 
 /// The largest half-angle any step can have: at θ ≥ arccos(2/3) even a walker at rest at
@@ -109,11 +140,14 @@ pub enum Reason {
     OutsideLimits,
     /// No step or gait has the requested values at all.
     NoSolution,
+    /// The ground is too steep for the step's half-angle: |δ| ≥ θ (or |h| ≥ 2 sin θ), one leg
+    /// would be on the other's side of the vertical at heel-strike (MODEL.md, "Terrain").
+    StepTooSteep,
 }
 
 impl Reason {
     /// Every reason, in declaration order.
-    pub const ALL: [Reason; 7] = [
+    pub const ALL: [Reason; 8] = [
         Reason::NegativePushOff,
         Reason::FallsBack,
         Reason::TakeoffBeforeHeelStrike,
@@ -121,6 +155,7 @@ impl Reason {
         Reason::AtRest,
         Reason::OutsideLimits,
         Reason::NoSolution,
+        Reason::StepTooSteep,
     ];
 
     /// The `snake_case` code callers match on.
@@ -134,6 +169,7 @@ impl Reason {
             Reason::AtRest => "at_rest",
             Reason::OutsideLimits => "outside_limits",
             Reason::NoSolution => "no_solution",
+            Reason::StepTooSteep => "step_too_steep",
         }
     }
 
@@ -148,6 +184,7 @@ impl Reason {
             Reason::AtRest => "The walker comes to rest",
             Reason::OutsideLimits => "No answer within the limits",
             Reason::NoSolution => "No solution",
+            Reason::StepTooSteep => "The step is too steep for its half-angle",
         }
     }
 }
@@ -250,6 +287,9 @@ pub enum GaitError {
     /// See [`Reason::NoSolution`].
     #[error("{0}")]
     NoSolution(Failure),
+    /// See [`Reason::StepTooSteep`].
+    #[error("{0}")]
+    StepTooSteep(Failure),
 }
 
 impl GaitError {
@@ -265,6 +305,7 @@ impl GaitError {
             Reason::AtRest => GaitError::AtRest(failure),
             Reason::OutsideLimits => GaitError::OutsideLimits(failure),
             Reason::NoSolution => GaitError::NoSolution(failure),
+            Reason::StepTooSteep => GaitError::StepTooSteep(failure),
         }
     }
 
@@ -286,6 +327,7 @@ impl GaitError {
             GaitError::AtRest(_) => Reason::AtRest,
             GaitError::OutsideLimits(_) => Reason::OutsideLimits,
             GaitError::NoSolution(_) => Reason::NoSolution,
+            GaitError::StepTooSteep(_) => Reason::StepTooSteep,
         })
     }
 
@@ -300,7 +342,8 @@ impl GaitError {
             | GaitError::TakeoffAfterHeelStrike(f)
             | GaitError::AtRest(f)
             | GaitError::OutsideLimits(f)
-            | GaitError::NoSolution(f) => Some(f),
+            | GaitError::NoSolution(f)
+            | GaitError::StepTooSteep(f) => Some(f),
         }
     }
 }

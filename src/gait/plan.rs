@@ -8,9 +8,18 @@
 //! fewest-step policy: the *greedy* plan. Its length n is the least possible. The plan is then
 //! *balanced*: n steps with evenly spaced intermediate speeds, when each of those steps is
 //! feasible, so that no step has to sit on a feasibility boundary as the greedy steps do.
+//!
+//! # Over terrain
+//! [`plan_on`] takes the ground of each coming step (`terrain[k]` for step k; past the list,
+//! level). Each greedy step goes as near the target as its own ground allows, even when that
+//! ground forces it away (a step up that cannot be taken at speed); the plan ends when a step
+//! lands on the target (the terrain after it is the next plan's: a simulation re-plans every
+//! step); the balanced plan spaces the speeds evenly with each step on its ground. Over level
+//! ground it is [`plan`].
 
-use super::control::{Control, Objective, optimal_control};
+use super::control::{Control, Objective, optimal_control, optimal_control_on};
 use super::family::Family;
+use super::terrain::Ground;
 use super::{GaitError, Limits, Reason, SteadyGait, positive, tol};
 
 /// The largest `max_steps` a plan may ask for.
@@ -191,4 +200,154 @@ fn stuck(w: f64, target: f64) -> GaitError {
         format!("from {w} no step within the limits moves the walker toward {target}"),
         None,
     )
+}
+
+/// Whether one step on `ground` takes `wi` to `wt` within `limits`.
+fn reachable_on(wi: f64, wt: f64, ground: &Ground, limits: &Limits) -> bool {
+    !Family::on(wi, wt, ground)
+        .feasible_intervals(limits)
+        .is_empty()
+}
+
+/// Speeds tried as a first reachable speed when a step's ground does not let the walker keep
+/// its own (evenly spaced in (0, 1)).
+const ANCHOR_SPEEDS: usize = 32;
+
+/// The speed nearest `target` that one step on `ground` from `w` reaches: bisection between
+/// a reachable speed (`w` itself, else the reachable one of [`ANCHOR_SPEEDS`] nearest the
+/// target) and the target; `None` when no speed is reachable.
+fn farthest_toward_on(w: f64, target: f64, ground: &Ground, limits: &Limits) -> Option<f64> {
+    if reachable_on(w, target, ground, limits) {
+        return Some(target);
+    }
+    let anchor = if reachable_on(w, w, ground, limits) {
+        Some(w)
+    } else {
+        (1..ANCHOR_SPEEDS)
+            .map(|k| k as f64 / ANCHOR_SPEEDS as f64)
+            .filter(|&u| reachable_on(w, u, ground, limits))
+            .min_by(|a, b| (a - target).abs().total_cmp(&(b - target).abs()))
+    }?;
+    let (mut near, mut far) = (anchor, target);
+    for _ in 0..EXTREME_BISECTIONS {
+        let mid = 0.5 * (near + far);
+        if mid == near || mid == far {
+            break;
+        }
+        if reachable_on(w, mid, ground, limits) {
+            near = mid;
+        } else {
+            far = mid;
+        }
+    }
+    Some(near)
+}
+
+/// [`plan`] over terrain: step k of the plan lands on `terrain[k]` (level past the list).
+/// Over level ground (every entry level, or none) it is [`plan`] itself.
+///
+/// # Errors
+/// As [`plan`].
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{GaitSpec, Ground, Limits, Objective, Quantity, plan::plan_on};
+/// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
+/// let w0 = nominal.midstance_speed;
+/// // Three stairs of 15 cm, then level ground: every step lands on its stair.
+/// let stairs = [Ground::step(0.15).unwrap(); 3];
+/// let p = plan_on(&nominal, w0, w0, 10, Objective::NearestNominal, &Limits::NONE, &stairs).unwrap();
+/// assert!(p.reached);
+/// for (k, c) in p.steps.iter().enumerate() {
+///     assert_eq!(c.step.rise, if k < 3 { 0.15 } else { 0.0 });
+/// }
+/// ```
+pub fn plan_on(
+    nominal: &SteadyGait,
+    start: f64,
+    target: f64,
+    max_steps: usize,
+    objective: Objective,
+    limits: &Limits,
+    terrain: &[Ground],
+) -> Result<Plan, GaitError> {
+    if terrain.iter().all(Ground::is_level) {
+        return plan(nominal, start, target, max_steps, objective, limits);
+    }
+    let start = positive("measured_speed", start)?;
+    let target = super::target("target_speed", target)?;
+    if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
+        return Err(GaitError::InvalidInput {
+            quantity: "max_steps",
+            detail: "must be an integer in [1, 1000]",
+        });
+    }
+    let ground = |k: usize| terrain.get(k).copied().unwrap_or(Ground::LEVEL);
+    let reference = Some((nominal.half_angle, nominal.push_off));
+    let step_to = |k: usize, from: f64, to: f64| {
+        optimal_control_on(from, to, &ground(k), objective, reference, limits)
+    };
+    let mut greedy: Vec<Control> = Vec::new();
+    let mut w = start;
+    let mut shortfall = None;
+    while greedy.len() < max_steps {
+        let k = greedy.len();
+        let Some(next) = farthest_toward_on(w, target, &ground(k), limits) else {
+            shortfall = Some(
+                step_to(k, w, target)
+                    .err()
+                    .unwrap_or_else(|| stuck(w, target)),
+            );
+            break;
+        };
+        match step_to(k, w, next) {
+            Ok(c) => {
+                w = c.step.next_speed;
+                greedy.push(c);
+                if next == target {
+                    break;
+                }
+            }
+            Err(e) => {
+                shortfall = Some(e);
+                break;
+            }
+        }
+    }
+    let reached = greedy.last().is_some_and(|c| c.target_speed == target);
+    if !reached {
+        let shortfall = shortfall.unwrap_or_else(|| {
+            GaitError::no_solution(format!(
+                "{max_steps} steps over this terrain bring the walker from {start} only to {w}: reaching {target} takes more (raise max_steps)"
+            ))
+        });
+        return Ok(Plan {
+            steps: greedy,
+            reached: false,
+            shortfall: Some(shortfall),
+        });
+    }
+    let n = greedy.len();
+    let balanced = (n >= 2)
+        .then(|| {
+            let mut steps = Vec::with_capacity(n);
+            let mut w = start;
+            for k in 1..=n {
+                let aim = if k == n {
+                    target
+                } else {
+                    start + (target - start) * (k as f64) / (n as f64)
+                };
+                let c = step_to(k - 1, w, aim).ok()?;
+                w = c.step.next_speed;
+                steps.push(c);
+            }
+            Some(steps)
+        })
+        .flatten();
+    Ok(Plan {
+        steps: balanced.unwrap_or(greedy),
+        reached: true,
+        shortfall: None,
+    })
 }

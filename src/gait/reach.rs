@@ -2,12 +2,14 @@
 
 use super::control::{Objective, choose, unreachable};
 use super::family::Family;
+use super::terrain::Ground;
 use super::{GaitError, HalfAngleInterval, Limits, Step, positive, target};
 
 /// Which half-angles take the walker from one mid-stance speed to another in one step.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Reachability {
-    /// The maximal intervals of θ that work (at most two), each with its push-off range.
+    /// The maximal intervals of θ that work (at most two on level ground or a step height,
+    /// three on an uphill slope), each with its push-off range.
     pub intervals: Vec<HalfAngleInterval>,
     /// A recommended step: the least push-off work (see [`Objective::LeastWork`]).
     pub choice: Option<Step>,
@@ -51,7 +53,50 @@ pub fn reachability(
 ) -> Result<Reachability, GaitError> {
     let wi = positive("from_speed", from_speed)?;
     let wt = target("to_speed", to_speed)?;
-    let family = Family::new(wi, wt);
+    reach(&Family::new(wi, wt), wi, wt, limits)
+}
+
+/// [`reachability`] for a step on `ground` (a step up or down ahead, or a slope); on level
+/// ground [`reachability`] itself.
+///
+/// # Formula
+/// θ must exceed the shortest step the ground allows ([`Ground::min_half_angle`]) and keep
+/// `cos(θ − δ) − v⁻² ≥ F` and `cos(θ + δ) − v⁺² ≥ F` (each a closed-form bound on θ); on what
+/// is left P(θ) ([`super::required_push_off_on`]) is monotone on at most three pieces, so the
+/// band `0 ≤ P ≤ P_max` is cut out by one root per end.
+///
+/// # Errors
+/// As [`reachability`]. An unreachable pair is not an error; too steep a step for every
+/// admissible θ is said in `unreachable` ([`super::Reason::StepTooSteep`]).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{reachability, reachability_on, Ground, Limits};
+/// let up = Ground::step(0.1).unwrap();
+/// let r = reachability_on(0.3, 0.3, &up, &Limits::NONE).unwrap();
+/// // A 10 cm step up is reachable at the same speed, but only with steps long enough for it.
+/// assert!(r.reachable());
+/// assert!(r.intervals[0].min_half_angle > up.min_half_angle());
+/// assert_eq!(reachability_on(0.3, 0.5, &Ground::LEVEL, &Limits::NONE).unwrap(),
+///            reachability(0.3, 0.5, &Limits::NONE).unwrap());
+/// ```
+pub fn reachability_on(
+    from_speed: f64,
+    to_speed: f64,
+    ground: &Ground,
+    limits: &Limits,
+) -> Result<Reachability, GaitError> {
+    if ground.is_level() {
+        return reachability(from_speed, to_speed, limits);
+    }
+    let wi = positive("from_speed", from_speed)?;
+    let wt = target("to_speed", to_speed)?;
+    reach(&Family::on(wi, wt, ground), wi, wt, limits)
+}
+
+/// Reachability by `family`'s intervals, with the least-work choice.
+fn reach(family: &Family, wi: f64, wt: f64, limits: &Limits) -> Result<Reachability, GaitError> {
+    let family = *family;
     let intervals = family.feasible_intervals(limits);
     if intervals.is_empty() {
         return Ok(Reachability {

@@ -1,10 +1,16 @@
-//! Walking many steps under a controller, with disturbances and target changes, and the hip's
-//! path in time.
+//! Walking many steps under a controller, with disturbances and target changes, over terrain,
+//! and the hip's path in time.
+//!
+//! Terrain is a list of step heights in the [`Schedule`]: step k lands `height_at(k)` above
+//! its stance foot (level past the list). The controller of each step sees that step's
+//! height ([`control_on`]); a recovery plan the heights from its step on ([`plan_on`]); a fall
+//! reports the height of the step it fell on; the hip's path follows the feet up and down.
 
-use super::control::{Control, Objective, Strategy, control};
+use super::control::{Control, Objective, Strategy, control_on};
 use super::numeric::brent_with;
-use super::plan::plan;
+use super::plan::plan_on;
 use super::step::Angle;
+use super::terrain::Ground;
 use std::collections::BTreeMap;
 
 use super::{GaitError, Limits, Reason, SteadyGait, positive, tol};
@@ -44,11 +50,12 @@ impl Recovery {
 /// A mistake in one entry of a list of per-step events (a push, a target change).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct EntryError {
-    /// The list, as the API names it: `disturbances` or `target_changes`.
+    /// The list, as the API names it: `disturbances`, `target_changes` or `terrain`.
     pub list: &'static str,
     /// The entry's index in its list.
     pub index: usize,
-    /// The entry's field at fault: `step`, `delta_speed` or `target_speed`.
+    /// The entry's field at fault: `step`, `delta_speed` or `target_speed`; `""` for an entry
+    /// of `terrain`, which is a bare number (its pointer is `/terrain/{index}`).
     pub field: &'static str,
     /// What is wrong.
     pub detail: String,
@@ -62,30 +69,37 @@ pub struct Schedule {
     step_count: usize,
     pushes: BTreeMap<usize, f64>,
     targets: BTreeMap<usize, f64>,
+    terrain: Vec<Ground>,
 }
 
 impl Schedule {
     /// The walk of `step_count` steps with pushes `(k, Δw)` (at mid-stance of step k the speed
-    /// jumps by Δw, |Δw| ≤ 1e6) and target changes `(k, w*)` (from step k on the target is w*,
-    /// in [1e-6, 1e6]).
+    /// jumps by Δw, |Δw| ≤ 1e6), target changes `(k, w*)` (from step k on the target is w*,
+    /// in [1e-6, 1e6]) and terrain: `terrain[k]` is the height (per ℓ) of step k's landing
+    /// foot above its stance foot, level past the list. Heights past `step_count` are kept:
+    /// they are the ground ahead, which recovery plans look at.
     ///
     /// # Errors
-    /// Every entry at fault, in list order: a step at or past `step_count`, a step already
-    /// given earlier in the same list, a push that is not a number in [-1e6, 1e6], a target
-    /// outside [1e-6, 1e6].
+    /// Every entry at fault, in list order (pushes, target changes, terrain): a step at or past
+    /// `step_count`, a step already given earlier in the same list, a push that is not a
+    /// number in [-1e6, 1e6], a target outside [1e-6, 1e6], a height that is not a number in
+    /// (−2, 2) (list `terrain`, field `""`; whether a step can take a height is the step's).
     ///
     /// # Examples
     /// ```
     /// use compass_gait::gait::simulate::Schedule;
-    /// let s = Schedule::new(10, &[(2, 0.1)], &[(5, 0.5)]).unwrap();
+    /// let s = Schedule::new(10, &[(2, 0.1)], &[(5, 0.5)], &[0.05, -0.05]).unwrap();
     /// assert_eq!((s.push_at(2), s.push_at(3), s.target_change_at(5)), (0.1, 0.0, Some(0.5)));
-    /// let errors = Schedule::new(10, &[(2, 0.1), (2, 0.2), (10, 0.1)], &[]).unwrap_err();
-    /// assert_eq!(errors.iter().map(|e| e.index).collect::<Vec<_>>(), [1, 2]);
+    /// assert_eq!((s.height_at(1), s.height_at(2)), (-0.05, 0.0));
+    /// let errors = Schedule::new(10, &[(2, 0.1), (2, 0.2), (10, 0.1)], &[], &[f64::NAN]).unwrap_err();
+    /// assert_eq!(errors.iter().map(|e| (e.list, e.index)).collect::<Vec<_>>(),
+    ///            [("disturbances", 1), ("disturbances", 2), ("terrain", 0)]);
     /// ```
     pub fn new(
         step_count: usize,
         disturbances: &[(usize, f64)],
         target_changes: &[(usize, f64)],
+        terrain: &[f64],
     ) -> Result<Self, Vec<EntryError>> {
         let mut errors = Vec::new();
         let push = |d: f64| {
@@ -113,11 +127,25 @@ impl Schedule {
             target,
             &mut errors,
         );
+        let mut grounds = Vec::with_capacity(terrain.len());
+        for (index, &h) in terrain.iter().enumerate() {
+            match Ground::step(h) {
+                Ok(g) => grounds.push(g),
+                Err(GaitError::InvalidInput { detail, .. }) => errors.push(EntryError {
+                    list: "terrain",
+                    index,
+                    field: "",
+                    detail: detail.to_owned(),
+                }),
+                Err(_) => {}
+            }
+        }
         if errors.is_empty() {
             Ok(Schedule {
                 step_count,
                 pushes,
                 targets,
+                terrain: grounds,
             })
         } else {
             Err(errors)
@@ -149,6 +177,24 @@ impl Schedule {
     #[must_use]
     pub fn target_change_at(&self, k: usize) -> Option<f64> {
         self.targets.get(&k).copied()
+    }
+
+    /// The height of step `k`'s landing foot above its stance foot (0 past the terrain).
+    #[must_use]
+    pub fn height_at(&self, k: usize) -> f64 {
+        self.ground_at(k).step_height().unwrap_or(0.0)
+    }
+
+    /// The ground of step `k` (level past the terrain).
+    #[must_use]
+    pub fn ground_at(&self, k: usize) -> Ground {
+        self.terrain.get(k).copied().unwrap_or(Ground::LEVEL)
+    }
+
+    /// The ground of every step from `k` on, as far as the terrain goes.
+    #[must_use]
+    pub fn terrain_from(&self, k: usize) -> &[Ground] {
+        self.terrain.get(k..).unwrap_or(&[])
     }
 }
 
@@ -234,6 +280,8 @@ pub struct Fall {
     pub delta_speed: f64,
     /// The mid-stance speed the controller faced there, the disturbance included.
     pub measured_speed: f64,
+    /// The height of the step it could not take (0 on level ground).
+    pub step_height: f64,
     /// Why.
     pub error: GaitError,
 }
@@ -329,7 +377,7 @@ impl Totals {
 /// let sim = Simulation {
 ///     nominal, initial_speed: w0, strategy: Strategy::Switching,
 ///     objective: Objective::default(), limits: Limits::NONE,
-///     schedule: Schedule::new(5, &[(2, 0.1)], &[]).unwrap(), recovery: Recovery::None,
+///     schedule: Schedule::new(5, &[(2, 0.1)], &[], &[]).unwrap(), recovery: Recovery::None,
 /// };
 /// let walk = simulate(&sim).unwrap();
 /// assert!(walk.fell.is_none());
@@ -364,6 +412,7 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
                         step: k,
                         delta_speed: delta,
                         measured_speed: disturbed,
+                        step_height: sim.schedule.height_at(k),
                         error,
                     }),
                 });
@@ -404,10 +453,11 @@ fn step_at(
             None,
         ));
     }
-    let one_step = control(
+    let one_step = control_on(
         &sim.nominal,
         disturbed,
         target,
+        &sim.schedule.ground_at(k),
         sim.strategy,
         sim.objective,
         &sim.limits,
@@ -416,13 +466,14 @@ fn step_at(
         (Ok(c), _) => Ok((c, false)),
         (Err(e), Recovery::None) => Err(e),
         (Err(e), Recovery::Plan { max_steps }) => {
-            let p = plan(
+            let p = plan_on(
                 &sim.nominal,
                 disturbed,
                 target,
                 max_steps,
                 sim.objective,
                 &sim.limits,
+                sim.schedule.terrain_from(k),
             )?;
             match p.steps.into_iter().next() {
                 Some(first) => Ok((first, true)),

@@ -3,13 +3,27 @@
 //! A gait is fixed by two independent quantities; [`GaitSpec::solve`] finds the rest by the
 //! closed forms of MODEL.md or by a bracketed root in one variable, on an interval where the
 //! function is monotone (so the root is unique).
+//!
+//! # On a slope
+//! [`GaitSpec::on_slope`] (or [`GaitSpec::with_slope`]) puts the gait on a uniform slope γ
+//! (MODEL.md, "Terrain"): δ = γ every step, wᵢ₊₁ = wᵢ, so `v⁺² − v⁻² = 4 sin θ sin γ` and
+//! `P = (v⁺ − v⁻ cos 2θ) / sin 2θ`, `T₀ = T½(w₀, θ₀ − γ) + T½(w₀, θ₀ + γ)`, the horizontal
+//! `D₀ = 2 sin θ₀ cos γ`. The same ten routes solve it, each by a closed form or bracketed
+//! roots: where the slope makes a function non-monotone (uphill P(θ) at fixed w₀, V(θ), the
+//! push-off branch) the roots of a log-spaced scan are refined and the longest feasible gait
+//! among them is the answer. A slope of 0 is level ground: the level code, the same bits.
 
 use std::f64::consts::FRAC_PI_2;
 
+use super::family::{Family, push_off_tilted, shortest_step, snap};
 use super::numeric::{brent, brent_with, golden_min};
-use super::step::{margin, rise};
+use super::step::{Angle, half_step_times_tilted, margin, rise, too_steep};
+use super::terrain::{Ground, Tilt};
 use super::units::Units;
-use super::{Attempt, Energy, GaitError, GroundForce, Reason, half_angle, positive, tol};
+use super::{
+    Attempt, Energy, GaitError, GroundForce, MAX_FEASIBLE_HALF_ANGLE, Margin, Reason, half_angle,
+    positive, tol,
+};
 
 /// One quantity of a steady gait, as a caller names it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,6 +136,8 @@ impl Quantity {
 pub struct GaitSpec {
     first: Quantity,
     second: Quantity,
+    /// γ, rad, uphill positive; 0 on level ground.
+    slope: f64,
 }
 
 impl GaitSpec {
@@ -153,7 +169,80 @@ impl GaitSpec {
                 detail: "a gait needs two different quantities",
             });
         }
-        Ok(GaitSpec { first, second })
+        Ok(GaitSpec {
+            first,
+            second,
+            slope: 0.0,
+        })
+    }
+
+    /// The pair on a uniform slope γ (rad, uphill positive). On a slope `PushOff(0.0)` is
+    /// allowed: a passive gait walks down a slope with no push-off at all.
+    ///
+    /// # Errors
+    /// As [`Self::new`]; [`GaitError::InvalidInput`] naming `slope` unless |γ| < arccos(2/3)
+    /// ([`tol::MAX_SLOPE`]: every step needs |γ| < θ₀ < arccos(2/3)). A slope of 0 is
+    /// [`Self::new`] (where a push-off of 0 is invalid: no level gait is passive).
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::{GaitSpec, Quantity};
+    /// // The passive (rimless-wheel) gait down a slope of 0.05 rad at θ₀ = 0.3.
+    /// let g = GaitSpec::with_slope(Quantity::HalfAngle(0.3), Quantity::PushOff(0.0), -0.05)
+    ///     .unwrap()
+    ///     .solve()
+    ///     .unwrap();
+    /// assert_eq!((g.push_off, g.slope), (0.0, -0.05));
+    /// // v⁺² = cot² 2θ · 4 sin θ sin|γ| (MODEL.md).
+    /// let want = (4.0 * 0.3f64.sin() * 0.05f64.sin()).sqrt() / 0.6f64.tan();
+    /// assert!((g.after_heel_strike_speed - want).abs() < 1e-15);
+    /// assert!(GaitSpec::with_slope(Quantity::HalfAngle(0.3), Quantity::PushOff(0.0), 0.0).is_err());
+    /// ```
+    pub fn with_slope(first: Quantity, second: Quantity, slope: f64) -> Result<Self, GaitError> {
+        let ground = Ground::slope(slope)?;
+        if ground.is_level() {
+            return GaitSpec::new(first, second);
+        }
+        // A passive gait exists only on a slope: P₀ = 0 is valid there.
+        let passive = |q: Quantity| match q {
+            Quantity::PushOff(0.0) => (Quantity::PushOff(1.0), true),
+            _ => (q, false),
+        };
+        let ((a, a_passive), (b, b_passive)) = (passive(first), passive(second));
+        let spec = GaitSpec::new(a, b)?;
+        let restore = |q: Quantity, was: bool| if was { Quantity::PushOff(0.0) } else { q };
+        Ok(GaitSpec {
+            first: restore(spec.first, a_passive),
+            second: restore(spec.second, b_passive),
+            slope,
+        })
+    }
+
+    /// This gait on a slope γ: [`Self::with_slope`] of its two quantities.
+    ///
+    /// # Errors
+    /// As [`Self::with_slope`].
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::{GaitSpec, Quantity};
+    /// let level = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap();
+    /// let up = level.on_slope(0.05).unwrap().solve().unwrap();
+    /// let flat = level.solve().unwrap();
+    /// // Uphill at the same speed and step length costs more push-off, and climbs each step.
+    /// assert!(up.push_off > flat.push_off);
+    /// assert!((up.rise - 0.73 * 0.05f64.tan()).abs() < 1e-12);
+    /// assert_eq!(level.on_slope(0.0).unwrap(), level);
+    /// assert!(level.on_slope(1.0).is_err());
+    /// ```
+    pub fn on_slope(self, slope: f64) -> Result<Self, GaitError> {
+        GaitSpec::with_slope(self.first, self.second, slope)
+    }
+
+    /// The slope γ, rad (0 on level ground).
+    #[must_use]
+    pub fn slope(&self) -> f64 {
+        self.slope
     }
 
     /// The §5.1 human gait at a walking speed `v` in m/s: V₀ = v/√(gℓ) and, by Alexander and
@@ -211,34 +300,11 @@ impl GaitSpec {
     /// assert_eq!(e.reason(), Some(Reason::TakeoffBeforeHeelStrike));
     /// ```
     pub fn solve(&self) -> Result<SteadyGait, GaitError> {
-        let (mut theta, mut w, mut p, mut v, mut t) = (None, None, None, None, None);
-        for q in [self.first, self.second] {
-            match q {
-                Quantity::HalfAngle(x) => theta = Some(x),
-                Quantity::InterlegAngle(x) => theta = Some(0.5 * x),
-                Quantity::StepLength(d) => theta = Some((0.5 * d).asin()),
-                Quantity::MidstanceSpeed(x) => w = Some(x),
-                Quantity::PushOff(x) => p = Some(x),
-                Quantity::Speed(x) => v = Some(x),
-                Quantity::StepTime(x) => t = Some(x),
-            }
-        }
-        let gait = match (theta, w, p, v, t) {
-            (Some(th), Some(w), ..) => SteadyGait::from_half_angle_and_midstance_speed(th, w),
-            (Some(th), None, Some(p), ..) => from_angle_push_off(th, p),
-            (Some(th), None, None, Some(v), _) => from_angle_time(th, 2.0 * th.sin() / v),
-            (Some(th), None, None, None, Some(t)) => from_angle_time(th, t),
-            (None, Some(w), Some(p), ..) => from_speed_push_off(w, p),
-            (None, Some(w), None, Some(v), _) => from_speed_speed(w, v),
-            (None, Some(w), None, None, Some(t)) => from_speed_time(w, t),
-            (None, None, Some(p), Some(v), _) => from_push_off_speed(p, v),
-            (None, None, Some(p), None, Some(t)) => from_push_off_time(p, t),
-            (None, None, None, Some(v), Some(t)) => from_speed_and_time(v, t),
-            _ => Err(GaitError::InvalidInput {
-                quantity: self.second.name(),
-                detail: "a gait needs two independent quantities",
-            }),
-        }?;
+        let gait = if self.slope == 0.0 {
+            self.solve_level()?
+        } else {
+            self.solve_on_slope()?
+        };
         // A root search that ended on the edge of what doubles can hold (a w₀ below ~1e-300)
         // finds a gait that does not have the given values: say so rather than return it.
         for q in [self.first, self.second] {
@@ -262,6 +328,74 @@ impl GaitSpec {
         }
         Ok(gait)
     }
+
+    /// The level routes (the code of every release before slopes).
+    fn solve_level(&self) -> Result<SteadyGait, GaitError> {
+        let (mut theta, mut w, mut p, mut v, mut t) = (None, None, None, None, None);
+        for q in [self.first, self.second] {
+            match q {
+                Quantity::HalfAngle(x) => theta = Some(x),
+                Quantity::InterlegAngle(x) => theta = Some(0.5 * x),
+                Quantity::StepLength(d) => theta = Some((0.5 * d).asin()),
+                Quantity::MidstanceSpeed(x) => w = Some(x),
+                Quantity::PushOff(x) => p = Some(x),
+                Quantity::Speed(x) => v = Some(x),
+                Quantity::StepTime(x) => t = Some(x),
+            }
+        }
+        match (theta, w, p, v, t) {
+            (Some(th), Some(w), ..) => SteadyGait::from_half_angle_and_midstance_speed(th, w),
+            (Some(th), None, Some(p), ..) => from_angle_push_off(th, p),
+            (Some(th), None, None, Some(v), _) => from_angle_time(th, 2.0 * th.sin() / v),
+            (Some(th), None, None, None, Some(t)) => from_angle_time(th, t),
+            (None, Some(w), Some(p), ..) => from_speed_push_off(w, p),
+            (None, Some(w), None, Some(v), _) => from_speed_speed(w, v),
+            (None, Some(w), None, None, Some(t)) => from_speed_time(w, t),
+            (None, None, Some(p), Some(v), _) => from_push_off_speed(p, v),
+            (None, None, Some(p), None, Some(t)) => from_push_off_time(p, t),
+            (None, None, None, Some(v), Some(t)) => from_speed_and_time(v, t),
+            _ => Err(GaitError::InvalidInput {
+                quantity: self.second.name(),
+                detail: "a gait needs two independent quantities",
+            }),
+        }
+    }
+
+    /// The routes on a slope γ ≠ 0 (see the module's "On a slope").
+    fn solve_on_slope(&self) -> Result<SteadyGait, GaitError> {
+        let slope = Slope::new(self.slope)?;
+        let (mut theta, mut w, mut p, mut v, mut t) = (None, None, None, None, None);
+        for q in [self.first, self.second] {
+            match q {
+                Quantity::HalfAngle(x) => theta = Some(x),
+                Quantity::InterlegAngle(x) => theta = Some(0.5 * x),
+                Quantity::StepLength(d) => theta = Some(slope.half_angle_of_length(d)?),
+                Quantity::MidstanceSpeed(x) => w = Some(x),
+                Quantity::PushOff(x) => p = Some(x),
+                Quantity::Speed(x) => v = Some(x),
+                Quantity::StepTime(x) => t = Some(x),
+            }
+        }
+        match (theta, w, p, v, t) {
+            (Some(th), Some(w), ..) => slope.assemble(th, w, None),
+            (Some(th), None, Some(p), ..) => slope.by_angle_push_off(th, p),
+            (Some(th), None, None, Some(v), _) => slope.by_angle_time(th, slope.length(th) / v),
+            (Some(th), None, None, None, Some(t)) => slope.by_angle_time(th, t),
+            (None, Some(w), Some(p), ..) => slope.by_speed_push_off(w, p),
+            (None, Some(w), None, Some(v), _) => slope.by_speed_speed(w, v),
+            (None, Some(w), None, None, Some(t)) => slope.by_speed_time(w, t),
+            (None, None, Some(p), Some(v), _) => slope.by_push_off_and(p, |_, speed, _| speed - v),
+            (None, None, Some(p), None, Some(t)) => slope.by_push_off_and(p, |time, _, _| time - t),
+            (None, None, None, Some(v), Some(t)) => {
+                let th = slope.half_angle_of_length(v * t)?;
+                slope.by_angle_time(th, t)
+            }
+            _ => Err(GaitError::InvalidInput {
+                quantity: self.second.name(),
+                detail: "a gait needs two independent quantities",
+            }),
+        }
+    }
 }
 
 /// A steady gait: every quantity, its energy and its ground-force margins.
@@ -273,17 +407,24 @@ pub struct SteadyGait {
     pub midstance_speed: f64,
     /// P₀ (Eqn 13).
     pub push_off: f64,
-    /// v₀ = v⁻ = v⁺, the stance-leg speed at heel-strike.
+    /// v⁻, the stance-leg speed just before heel-strike (on level ground v₀ = v⁻ = v⁺).
     pub heel_strike_speed: f64,
-    /// D₀ = 2 sin θ₀.
+    /// v⁺, just after heel-strike (on a slope v⁺² = v⁻² + 4 sin θ₀ sin γ).
+    pub after_heel_strike_speed: f64,
+    /// D₀ = 2 sin θ₀; on a slope the horizontal 2 sin θ₀ cos γ.
     pub step_length: f64,
-    /// T₀ = 2 T½(w₀, θ₀).
+    /// γ, the slope the gait walks on (rad, uphill positive; 0 on level ground).
+    pub slope: f64,
+    /// The rise per step, 2 sin θ₀ sin γ (0 on level ground).
+    pub rise: f64,
+    /// T₀ = 2 T½(w₀, θ₀); on a slope T½(w₀, θ₀ − γ) + T½(w₀, θ₀ + γ).
     pub step_time: f64,
     /// V₀ = D₀ / T₀.
     pub speed: f64,
-    /// The energy books: in a steady gait the collision loss equals the push-off work.
+    /// The energy books: in a steady gait the collision loss equals the push-off work less
+    /// the height gained per step (on level ground, equals it).
     pub energy: Energy,
-    /// The margins; before and after heel-strike they are equal (v⁺ = v⁻).
+    /// The margins; on level ground before and after heel-strike they are equal (v⁺ = v⁻).
     pub ground_force: GroundForce,
 }
 
@@ -384,7 +525,10 @@ fn assemble(theta: f64, w: f64, push_off: Option<f64>) -> Result<SteadyGait, Gai
         midstance_speed: w,
         push_off: p,
         heel_strike_speed: v,
+        after_heel_strike_speed: v,
         step_length,
+        slope: 0.0,
+        rise: 0.0,
         step_time,
         speed,
         energy: Energy::of(p, v, v, step_length),
@@ -584,6 +728,398 @@ fn from_speed_and_time(v: f64, t: f64) -> Result<SteadyGait, GaitError> {
     from_angle_time((0.5 * d).asin(), t)
 }
 
+/// A uniform slope γ ≠ 0 and the steady gaits on it (see the module's "On a slope").
+struct Slope {
+    ground: Ground,
+    /// cos γ.
+    cos_gamma: f64,
+    /// The shortest step the slope allows (θ just above |γ|).
+    lo: f64,
+}
+
+/// Sample points of the scans for roots on a slope (log-spaced from the shortest step).
+const SLOPE_SCAN_POINTS: usize = 96;
+
+impl Slope {
+    fn new(gamma: f64) -> Result<Self, GaitError> {
+        let ground = Ground::slope(gamma)?;
+        Ok(Slope {
+            ground,
+            cos_gamma: gamma.cos(),
+            lo: shortest_step(&ground),
+        })
+    }
+
+    /// The horizontal step length 2 sin θ cos γ.
+    fn length(&self, theta: f64) -> f64 {
+        2.0 * theta.sin() * self.cos_gamma
+    }
+
+    /// θ₀ from the horizontal step length D₀ = 2 sin θ₀ cos γ.
+    fn half_angle_of_length(&self, d: f64) -> Result<f64, GaitError> {
+        let x = d / (2.0 * self.cos_gamma);
+        if !(x < 1.0) {
+            return Err(GaitError::no_solution(format!(
+                "on this slope a horizontal step length of {d} would need legs past horizontal (D₀ < 2 cos γ = {:.6})",
+                2.0 * self.cos_gamma
+            )));
+        }
+        Ok(x.asin())
+    }
+
+    /// v⁻ and v⁺ of the steady step (θ, w), with the angle and tilt.
+    fn speeds(&self, w: f64, theta: f64) -> Option<(Angle, Tilt, f64, f64)> {
+        let angle = Angle::new(theta);
+        let tilt = Tilt::new(&self.ground, angle)?;
+        let v_minus = (w * w + tilt.before.rise()).sqrt();
+        let v_plus = (w * w + tilt.after.rise()).sqrt();
+        Some((angle, tilt, v_minus, v_plus))
+    }
+
+    /// T₀ = T½(w, θ − γ) + T½(w, θ + γ), when defined.
+    fn time(&self, w: f64, theta: f64) -> Option<f64> {
+        let (_, tilt, v_minus, v_plus) = self.speeds(w, theta)?;
+        let (t1, t2) = half_step_times_tilted((w, v_minus, tilt.before), (w, v_plus, tilt.after));
+        Some(t1? + t2?)
+    }
+
+    /// The gait (θ₀, w₀) on the slope, P₀ from the closed form unless given, checked.
+    fn assemble(&self, theta: f64, w: f64, push_off: Option<f64>) -> Result<SteadyGait, GaitError> {
+        if !(theta >= tol::MIN_HALF_ANGLE) {
+            return Err(GaitError::no_solution(format!(
+                "the steady gait would need a half-angle of {theta:e} rad, below the shortest step (1e-12)"
+            )));
+        }
+        if !(w <= tol::INPUT_CEILING) {
+            return Err(GaitError::physical(
+                Reason::TakeoffBeforeHeelStrike,
+                format!(
+                    "the steady gait with θ₀ = {theta:e} would need a mid-stance speed of {w:e}: far past take-off (w₀ < 1)"
+                ),
+                None,
+            ));
+        }
+        if !(w > 0.0) {
+            return Err(GaitError::physical(
+                Reason::AtRest,
+                format!("a steady gait with θ₀ = {theta} would be at rest (w₀ = {w:e})"),
+                None,
+            ));
+        }
+        let Some((angle, tilt, v_minus, v_plus)) = self.speeds(w, theta) else {
+            return Err(too_steep(theta, &self.ground));
+        };
+        let p =
+            push_off.unwrap_or_else(|| snap(push_off_tilted(w, w, angle, &tilt), f64::INFINITY));
+        let ground_force = GroundForce {
+            midstance: 1.0 - w * w,
+            before_heel_strike: tilt.before.margin(w),
+            after_heel_strike: tilt.after.margin(w),
+        };
+        let failed = ground_force.below(tol::FORCE_FLOOR);
+        let attempt = Attempt {
+            half_angle: theta,
+            push_off: p,
+            ground_force,
+            failed_margins: failed.clone(),
+        };
+        if !failed.is_empty() {
+            let reason = if failed == [Margin::AfterHeelStrike] {
+                Reason::TakeoffAfterHeelStrike
+            } else {
+                Reason::TakeoffBeforeHeelStrike
+            };
+            let detail = format!(
+                "the steady gait with θ₀ = {theta}, w₀ = {w} on a slope of {} rad leaves the ground (margins {:.6} before, {:.6} after heel-strike): it needs cos(θ₀ ∓ γ) > w₀² + 4 sin²((θ₀ ∓ γ)/2)",
+                self.ground.slope_angle().unwrap_or(0.0),
+                ground_force.before_heel_strike,
+                ground_force.after_heel_strike
+            );
+            return Err(GaitError::physical(reason, detail, Some(attempt)));
+        }
+        if p < 0.0 {
+            return Err(GaitError::physical(
+                Reason::NegativePushOff,
+                format!(
+                    "down this slope the steady gait with θ₀ = {theta}, w₀ = {w} would have to brake (P₀ = {p:.6} < 0)"
+                ),
+                Some(attempt),
+            ));
+        }
+        let (Some(t1), Some(t2)) =
+            half_step_times_tilted((w, v_minus, tilt.before), (w, v_plus, tilt.after))
+        else {
+            return Err(GaitError::physical(
+                Reason::AtRest,
+                format!("a steady gait with mid-stance speed {w:e} never finishes a step"),
+                None,
+            ));
+        };
+        let step_length = 2.0 * angle.sin() * tilt.cos_delta;
+        let step_time = t1 + t2;
+        let speed = step_length / step_time;
+        if !(step_length > 0.0 && step_time > 0.0 && speed.is_finite()) {
+            return Err(GaitError::no_solution(format!(
+                "no steady gait here: the step would have length {step_length:e} and last {step_time:e}"
+            )));
+        }
+        Ok(SteadyGait {
+            half_angle: theta,
+            midstance_speed: w,
+            push_off: p,
+            heel_strike_speed: v_minus,
+            after_heel_strike_speed: v_plus,
+            step_length,
+            slope: self.ground.slope_angle().unwrap_or(0.0),
+            rise: tilt.rise,
+            step_time,
+            speed,
+            energy: Energy::on_terrain(p, v_minus, v_plus, step_length, tilt.rise),
+            ground_force,
+        })
+    }
+
+    /// w₀ on the push-off branch: v⁻ = (P cos 2θ + √(P² − 2h)) / sin 2θ (the steady step map
+    /// v⁺ = P sin 2θ + v⁻ cos 2θ with v⁺² = v⁻² + 2h, solved for v⁻; the root that is Eqn 13
+    /// on level ground), then w₀² = v⁻² − 4 sin²((θ − γ)/2). `Err(reason)` when there is none.
+    fn push_off_branch(&self, theta: f64, p: f64) -> Result<f64, Reason> {
+        let angle = Angle::new(theta);
+        let tilt = Tilt::new(&self.ground, angle).ok_or(Reason::StepTooSteep)?;
+        // P² − 2h, factored uphill where it can cancel.
+        let disc = if tilt.rise > 0.0 {
+            let q = (2.0 * tilt.rise).sqrt();
+            (p - q) * (p + q)
+        } else {
+            p * p - 2.0 * tilt.rise
+        };
+        if !(disc >= 0.0) {
+            return Err(Reason::FallsBack);
+        }
+        let (sin2, cos2) = angle.double();
+        let v = (p * cos2 + disc.sqrt()) / sin2;
+        let two_s = 2.0 * tilt.before.s;
+        let w_sq = (v - two_s) * (v + two_s);
+        if w_sq > 0.0 && w_sq.is_finite() {
+            Ok(w_sq.sqrt())
+        } else if w_sq == 0.0 {
+            Err(Reason::AtRest)
+        } else {
+            Err(Reason::FallsBack)
+        }
+    }
+
+    /// (θ₀, P₀) on the slope.
+    fn by_angle_push_off(&self, theta: f64, p: f64) -> Result<SteadyGait, GaitError> {
+        match self.push_off_branch(theta, p) {
+            Ok(w) => self.assemble(theta, w, Some(p)),
+            Err(Reason::StepTooSteep) => Err(too_steep(theta, &self.ground)),
+            Err(reason) => Err(GaitError::physical(
+                reason,
+                format!(
+                    "with θ₀ = {theta} on this slope a push-off of {p} leaves the walker {} at mid-stance: no steady gait",
+                    if reason == Reason::AtRest {
+                        "at rest"
+                    } else {
+                        "short of"
+                    }
+                ),
+                None,
+            )),
+        }
+    }
+
+    /// (θ₀, T₀): T₀(w) decreases in w and is at most 2θ₀/w; solved in ln w.
+    fn by_angle_time(&self, theta: f64, t: f64) -> Result<SteadyGait, GaitError> {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(GaitError::no_solution(format!(
+                "no steady gait has step time {t}"
+            )));
+        }
+        if self.speeds(1.0, theta).is_none() {
+            return Err(too_steep(theta, &self.ground));
+        }
+        let f = |u: f64| self.time(u.exp(), theta).map_or(f64::INFINITY, |h| h - t);
+        let w_hi = (2.0 * theta / t).min(tol::INPUT_CEILING);
+        let f_hi = f(w_hi.ln());
+        if f_hi > 0.0 {
+            return Err(GaitError::physical(
+                Reason::TakeoffBeforeHeelStrike,
+                format!(
+                    "a steady gait with θ₀ = {theta} and T₀ = {t} would need a mid-stance speed above 1e6"
+                ),
+                None,
+            ));
+        }
+        let mut lo = w_hi;
+        let mut f_lo = f_hi;
+        while f_lo <= 0.0 {
+            if lo < 1e-290 {
+                return Err(GaitError::physical(
+                    Reason::AtRest,
+                    format!(
+                        "a step time of {t} with θ₀ = {theta} needs a mid-stance speed below 1e-290: at rest"
+                    ),
+                    None,
+                ));
+            }
+            lo *= 1e-3;
+            f_lo = f(lo.ln());
+        }
+        let u = brent_with(f, lo.ln(), f_lo, w_hi.ln(), f_hi).map_err(|_| numeric_failure("w₀"))?;
+        self.assemble(theta, u.exp(), None)
+    }
+
+    /// (w₀, T₀): T₀(θ) increases in θ (both stance angles do).
+    fn by_speed_time(&self, w: f64, t: f64) -> Result<SteadyGait, GaitError> {
+        let top = FRAC_PI_2 * (1.0 - f64::EPSILON);
+        let f = |th: f64| self.time(w, th).map_or(f64::INFINITY, |h| h - t);
+        let (f_lo, f_hi) = (f(self.lo), f(top));
+        if !(f_lo <= 0.0) {
+            return Err(GaitError::no_solution(format!(
+                "on this slope every steady gait at w₀ = {w} takes longer than T₀ = {t} (the shortest step, θ₀ = {:.6}, takes {:.6})",
+                self.lo,
+                f_lo + t
+            )));
+        }
+        if f_hi < 0.0 {
+            return Err(GaitError::no_solution(format!(
+                "a steady gait at w₀ = {w} with T₀ = {t} would need legs past horizontal (θ₀ ≥ π/2)"
+            )));
+        }
+        let theta = brent_with(f, self.lo, f_lo, top, f_hi).map_err(|_| numeric_failure("θ₀"))?;
+        self.assemble(theta, w, None)
+    }
+
+    /// (w₀, P₀): the roots of the steady family P(θ) = P₀ (wᵢ = wᵢ₊₁ = w₀ on the slope), the
+    /// longest feasible one.
+    fn by_speed_push_off(&self, w: f64, p: f64) -> Result<SteadyGait, GaitError> {
+        let roots = Family::on(w, w, &self.ground).levels(MAX_FEASIBLE_HALF_ANGLE, p);
+        self.longest(roots, |th| self.assemble(th, w, Some(p)), || {
+            format!("on this slope no steady gait at w₀ = {w} with a step below arccos(2/3) has P₀ = {p}")
+        })
+    }
+
+    /// (w₀, V₀): the roots of 2 sin θ cos γ / T₀(θ) = V₀ on a scan, the longest feasible one.
+    fn by_speed_speed(&self, w: f64, v: f64) -> Result<SteadyGait, GaitError> {
+        let f = |th: f64| {
+            self.time(w, th)
+                .map_or(f64::NAN, |h| self.length(th) / h - v)
+        };
+        let roots = scan_roots(f, self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
+        self.longest(
+            roots,
+            |th| self.assemble(th, w, None),
+            || format!("on this slope no steady gait at w₀ = {w} has V₀ = {v}"),
+        )
+    }
+
+    /// (P₀, V₀) or (P₀, T₀): along the push-off branch θ ↦ w₀(θ), the roots of `value` on a
+    /// scan, the longest feasible one.
+    fn by_push_off_and(
+        &self,
+        p: f64,
+        value: impl Fn(f64, f64, f64) -> f64,
+    ) -> Result<SteadyGait, GaitError> {
+        let f = |th: f64| match self.push_off_branch(th, p) {
+            Ok(w) => self
+                .time(w, th)
+                .map_or(f64::NAN, |t| value(t, self.length(th) / t, th)),
+            Err(_) => f64::NAN,
+        };
+        let roots = scan_roots(f, self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
+        self.longest(
+            roots,
+            |th| {
+                let w = self
+                    .push_off_branch(th, p)
+                    .map_err(|_| numeric_failure("w₀"))?;
+                self.assemble(th, w, Some(p))
+            },
+            || format!("on this slope no steady gait with P₀ = {p} has the other value asked for"),
+        )
+    }
+
+    /// The gait at the longest root that is feasible, else the longest root's error, else
+    /// no solution.
+    fn longest(
+        &self,
+        mut roots: Vec<f64>,
+        gait: impl Fn(f64) -> Result<SteadyGait, GaitError>,
+        none: impl FnOnce() -> String,
+    ) -> Result<SteadyGait, GaitError> {
+        roots.sort_by(|a, b| b.total_cmp(a));
+        let mut first_error = None;
+        for th in roots {
+            match gait(th) {
+                Ok(g) => return Ok(g),
+                Err(e) => {
+                    first_error.get_or_insert(e);
+                }
+            }
+        }
+        Err(first_error.unwrap_or_else(|| GaitError::no_solution(none())))
+    }
+}
+
+/// The roots of `f` on [lo, hi]: sign changes on a scan ([`SLOPE_SCAN_POINTS`] evenly
+/// spaced, as many log-spaced from `lo` over nine decades), each refined by Brent's method.
+/// Where `f` stops being defined between two samples (a branch that ends), the last defined
+/// point is found by bisection and scanned too.
+fn scan_roots(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
+    let n = SLOPE_SCAN_POINTS;
+    let mut grid: Vec<f64> = (0..n)
+        .map(|k| lo + (hi - lo) * 10f64.powf(-9.0 * (1.0 - k as f64 / n as f64)))
+        .chain((0..=n).map(|k| lo + (hi - lo) * (k as f64 / n as f64)))
+        .collect();
+    grid.sort_by(f64::total_cmp);
+    grid.dedup();
+    let mut samples: Vec<(f64, f64)> = Vec::with_capacity(grid.len() + 8);
+    for &t in &grid {
+        let cur = (t, f(t));
+        if let Some(&prev) = samples.last()
+            && prev.1.is_finite() != cur.1.is_finite()
+        {
+            // The edge of the domain, by bisection: its last defined point joins the scan.
+            let (mut inside, mut outside) = if prev.1.is_finite() {
+                (prev, cur)
+            } else {
+                (cur, prev)
+            };
+            for _ in 0..60 {
+                let mid = 0.5 * (inside.0 + outside.0);
+                if mid == inside.0 || mid == outside.0 {
+                    break;
+                }
+                let v = f(mid);
+                if v.is_finite() {
+                    inside = (mid, v);
+                } else {
+                    outside = (mid, v);
+                }
+            }
+            samples.push(inside);
+        }
+        samples.push(cur);
+    }
+    samples.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut out = Vec::new();
+    for pair in samples.windows(2) {
+        let (prev, cur) = (pair[0], pair[1]);
+        if !(prev.1.is_finite() && cur.1.is_finite()) {
+            continue;
+        }
+        if cur.1 == 0.0 {
+            out.push(cur.0);
+        } else if prev.1 != 0.0
+            && prev.1.signum() != cur.1.signum()
+            && let Ok(r) = brent_with(&f, prev.0, prev.1, cur.0, cur.1)
+        {
+            out.push(r);
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -635,5 +1171,129 @@ mod tests {
         assert_eq!(err.reason(), Some(Reason::TakeoffBeforeHeelStrike));
         let attempt = err.failure().unwrap().attempt.as_ref().unwrap();
         assert!(attempt.ground_force.before_heel_strike < 0.0);
+    }
+
+    /// Every pair of quantities of a gait on `slope` gives back the gait.
+    fn every_route_agrees_on(slope: f64, theta: f64, w: f64) {
+        let g = GaitSpec::with_slope(
+            Quantity::HalfAngle(theta),
+            Quantity::MidstanceSpeed(w),
+            slope,
+        )
+        .unwrap()
+        .solve()
+        .unwrap();
+        assert_eq!(g.slope, slope);
+        let quantities = [
+            Quantity::HalfAngle(g.half_angle),
+            Quantity::InterlegAngle(g.interleg_angle()),
+            Quantity::StepLength(g.step_length),
+            Quantity::MidstanceSpeed(g.midstance_speed),
+            Quantity::PushOff(g.push_off),
+            Quantity::Speed(g.speed),
+            Quantity::StepTime(g.step_time),
+        ];
+        // (θ₀, P₀) has two gaits uphill when P₀ sin 2θ₀ < √(2h); the solver gives the one that
+        // is stable under the step map with θ, P fixed (v⁻ sin 2θ ≥ P cos 2θ): test on those.
+        let (sin2, cos2) = (2.0 * g.half_angle).sin_cos();
+        assert!(
+            g.heel_strike_speed * sin2 >= g.push_off * cos2,
+            "{g:?} is on the other branch"
+        );
+        let mut routes = 0;
+        for (i, &a) in quantities.iter().enumerate() {
+            for &b in &quantities[i + 1..] {
+                let Ok(spec) = GaitSpec::with_slope(a, b, slope) else {
+                    continue;
+                };
+                routes += 1;
+                let h = spec
+                    .solve()
+                    .unwrap_or_else(|e| panic!("γ = {slope}: {a:?} {b:?}: {e}"));
+                for (x, y, what) in [
+                    (h.half_angle, g.half_angle, "θ₀"),
+                    (h.midstance_speed, g.midstance_speed, "w₀"),
+                    (h.push_off, g.push_off, "P₀"),
+                    (h.step_time, g.step_time, "T₀"),
+                ] {
+                    assert!(
+                        ((x - y) / y).abs() < 1e-11,
+                        "γ = {slope}: {a:?} {b:?}: {what} {x} vs {y}"
+                    );
+                }
+            }
+        }
+        assert_eq!(routes, 18);
+    }
+
+    #[test]
+    fn every_route_to_a_gait_on_a_slope_agrees() {
+        let g = human();
+        for slope in [0.05, -0.05, -0.02, 0.02, 1e-6] {
+            every_route_agrees_on(slope, g.half_angle, g.midstance_speed);
+        }
+        every_route_agrees_on(0.1, 0.5, 0.4);
+        every_route_agrees_on(-0.05, 0.3, 0.3);
+    }
+
+    #[test]
+    fn a_gait_on_a_slope_is_a_fixed_point_of_the_terrain_map() {
+        for (slope, theta, w) in [(0.05, 0.3754, 0.3702), (-0.05, 0.3, 0.3), (0.2, 0.6, 0.3)] {
+            let g = GaitSpec::with_slope(
+                Quantity::HalfAngle(theta),
+                Quantity::MidstanceSpeed(w),
+                slope,
+            )
+            .unwrap()
+            .solve()
+            .unwrap();
+            let ground = crate::gait::Ground::slope(slope).unwrap();
+            let s = crate::gait::take_step_on(
+                w,
+                theta,
+                g.push_off,
+                &ground,
+                &crate::gait::Limits::NONE,
+            )
+            .unwrap();
+            assert!((s.next_speed - w).abs() < 1e-14, "{} vs {w}", s.next_speed);
+            assert!((s.step_time - g.step_time).abs() < 1e-14 * g.step_time);
+            assert_eq!((s.step_length, s.rise), (g.step_length, g.rise));
+            // The books: the collision takes the push-off's work less the height gained.
+            let e = g.energy;
+            assert!((e.push_off_work - e.collision_loss - e.height_gain).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn the_passive_gait_down_a_slope_is_the_rimless_wheel_closed_form() {
+        for (theta, slope) in [(0.3f64, -0.05f64), (0.2, -0.01), (0.4, -0.1), (0.25, -0.05)] {
+            let g = GaitSpec::with_slope(Quantity::HalfAngle(theta), Quantity::PushOff(0.0), slope)
+                .unwrap()
+                .solve()
+                .unwrap();
+            // v⁺² = cot² 2θ · 4 sin θ sin|γ| (MODEL.md), v⁻ = v⁺ / cos 2θ.
+            let v_plus = (4.0 * theta.sin() * slope.abs().sin()).sqrt() / (2.0 * theta).tan();
+            assert!(((g.after_heel_strike_speed - v_plus) / v_plus).abs() < 1e-12);
+            let v_minus = v_plus / (2.0 * theta).cos();
+            assert!(((g.heel_strike_speed - v_minus) / v_minus).abs() < 1e-12);
+            assert_eq!(g.push_off, 0.0);
+            assert_eq!(g.energy.push_off_work, 0.0);
+        }
+        // Uphill nothing walks by itself.
+        let e = GaitSpec::with_slope(Quantity::HalfAngle(0.3), Quantity::PushOff(0.0), 0.05)
+            .unwrap()
+            .solve()
+            .unwrap_err();
+        assert_eq!(e.reason(), Some(Reason::FallsBack));
+    }
+
+    #[test]
+    fn a_slope_steeper_than_the_step_is_too_steep() {
+        let e = GaitSpec::with_slope(Quantity::HalfAngle(0.1), Quantity::MidstanceSpeed(0.3), 0.2)
+            .unwrap()
+            .solve()
+            .unwrap_err();
+        assert_eq!(e.reason(), Some(Reason::StepTooSteep));
     }
 }

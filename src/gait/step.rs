@@ -1,6 +1,11 @@
 //! One step, mid-stance to mid-stance (Eqns 1–12): speeds, ground-force margins, time, energy.
+//!
+//! [`take_step`] is the level step map; [`take_step_on`] takes a [`Ground`] and, off level
+//! ground, evaluates the same map with the two stance angles θ − δ and θ + δ of a
+//! [`Tilt`] (`take_step_tilted`, `half_step_times_tilted`).
 
 use super::numeric::{carlson_rf_from_roots, carlson_rf_pair_from_roots, rf_from_roots_unchecked};
+use super::terrain::{Ground, Tilt};
 use super::{Attempt, GaitError, Limits, Margin, Reason, half_angle, positive, tol};
 
 /// The three ground-force margins `F = cos φ − φ̇²` of a step, each at the point of its arc
@@ -46,8 +51,11 @@ pub struct Energy {
     pub push_off_work: f64,
     /// `C = ½(v⁻² + P² − v⁺²)`, lost at heel-strike.
     pub collision_loss: f64,
-    /// `Wₚ / D`: positive work per weight per distance.
+    /// `Wₚ / D`: positive work per weight per (horizontal) distance.
     pub cost_of_transport: f64,
+    /// The potential energy gained, `h` per M g ℓ (0 on level ground), so that
+    /// `½(wᵢ₊₁² − wᵢ²) = Wₚ − C − h`.
+    pub height_gain: f64,
 }
 
 impl Energy {
@@ -72,6 +80,26 @@ impl Energy {
             push_off_work,
             collision_loss,
             cost_of_transport: push_off_work / d,
+            height_gain: 0.0,
+        }
+    }
+
+    /// The books of a step that also rises `height_gain` (h, per ℓ) over a horizontal length
+    /// `d`: [`Self::of`] with the potential term.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Energy;
+    /// let e = Energy::on_terrain(0.3, 0.5, 0.55, 0.7, 0.02);
+    /// assert_eq!((e.height_gain, e.push_off_work), (0.02, 0.045));
+    /// assert_eq!(Energy::on_terrain(0.3, 0.5, 0.55, 0.7, -0.0).height_gain.to_bits(), 0);
+    /// ```
+    #[must_use]
+    pub fn on_terrain(p: f64, v_minus: f64, v_plus: f64, d: f64, height_gain: f64) -> Self {
+        Energy {
+            // `+ 0.0`: a level step gains 0, not −0.
+            height_gain: height_gain + 0.0,
+            ..Energy::of(p, v_minus, v_plus, d)
         }
     }
 }
@@ -92,11 +120,16 @@ pub struct Step {
     pub after_heel_strike_speed: f64,
     /// wᵢ₊₁, the next mid-stance speed (Eqn 9).
     pub next_speed: f64,
-    /// D = 2 sin θ (Eqn 10).
+    /// D = 2 sin θ (Eqn 10); on terrain the horizontal length 2 sin θ cos δ.
     pub step_length: f64,
-    /// T½(wᵢ, θ), mid-stance to heel-strike (Eqn 4).
+    /// The step height asked for: how much higher the landing foot is than the stance foot
+    /// (per ℓ; 0 on level ground; on a slope 2 sin θ sin γ).
+    pub step_height: f64,
+    /// The rise of the step, 2 sin θ sin δ: the step height, as the step's geometry has it.
+    pub rise: f64,
+    /// T½(wᵢ, θ), mid-stance to heel-strike (Eqn 4); on terrain T½(wᵢ, θ − δ).
     pub first_half_time: f64,
-    /// T½(wᵢ₊₁, θ), heel-strike to the next mid-stance (Eqn 8).
+    /// T½(wᵢ₊₁, θ), heel-strike to the next mid-stance (Eqn 8); on terrain T½(wᵢ₊₁, θ + δ).
     pub second_half_time: f64,
     /// T, the sum of the two (Eqn 11).
     pub step_time: f64,
@@ -436,11 +469,257 @@ pub(crate) fn take_step_at(
         after_heel_strike_speed: v_plus,
         next_speed,
         step_length,
+        step_height: 0.0,
+        rise: 0.0,
         first_half_time,
         second_half_time,
         step_time,
         speed: step_length / step_time,
         energy: Energy::of(p, v_minus, v_plus, step_length),
+        ground_force,
+    };
+    let e = &step.energy;
+    if [
+        step.step_time,
+        step.speed,
+        e.push_off_work,
+        e.collision_loss,
+        e.cost_of_transport,
+    ]
+    .iter()
+    .all(|x| x.is_finite())
+    {
+        Ok(step)
+    } else {
+        Err(GaitError::no_solution(format!(
+            "a step of half-angle {theta:e} with push-off {p:e} is beyond the model's numeric range"
+        )))
+    }
+}
+
+/// T½(w₁, θ₁) and T½(w₂, θ₂) together for two stance angles (a terrain step: θ₁ = θ − δ,
+/// θ₂ = θ + δ), given v₁ = √(w₁² + 4 sin²(θ₁/2)) and v₂ likewise: [`half_step_times_at`] with
+/// one angle per lane, the pair still in lock-step where both are typical.
+#[inline]
+pub(crate) fn half_step_times_tilted(
+    (w1, v1, a1): (f64, f64, Angle),
+    (w2, v2, a2): (f64, f64, Angle),
+) -> (Option<f64>, Option<f64>) {
+    let ok = |w: f64| w.is_finite() && w > 0.0;
+    if typical(w1, v1) && typical(w2, v2) {
+        let [r1, r2] = rf_from_roots_unchecked([(w1 * a1.c, v1, w1), (w2 * a2.c, v2, w2)]);
+        let t = |a: Angle, r: f64| Some(2.0 * a.s * r).filter(|t| t.is_finite());
+        return (t(a1, r1), t(a2, r2));
+    }
+    if nearly_at_rest(w1, v1, a1).is_some() || nearly_at_rest(w2, v2, a2).is_some() {
+        return (half_step_time_at(w1, a1), half_step_time_at(w2, a2));
+    }
+    let (r1, r2) = carlson_rf_pair_from_roots((w1 * a1.c, v1, w1), (w2 * a2.c, v2, w2));
+    let t = |w: f64, a: Angle, r: Option<f64>| {
+        r.filter(|_| ok(w))
+            .map(|r| 2.0 * a.s * r)
+            .filter(|t| t.is_finite())
+    };
+    (t(w1, a1, r1), t(w2, a2, r2))
+}
+
+/// The step map on `ground` (MODEL.md, "Terrain"): [`take_step`] with the stance leg leaning
+/// θ − δ at heel-strike and the new one θ + δ after it. On level ground it is [`take_step`]
+/// itself (the same code and bits).
+///
+/// # Formula
+/// With δ the chord angle of the ground ([`Ground::chord_angle`]):
+/// `v⁻ = √(wᵢ² + 4 sin²((θ − δ)/2))`, `v⁺ = P sin 2θ + v⁻ cos 2θ`,
+/// `wᵢ₊₁ = √(v⁺² − 4 sin²((θ + δ)/2))`; margins `1 − wᵢ²`, `cos(θ − δ) − v⁻²`,
+/// `cos(θ + δ) − v⁺²`; `T = T½(wᵢ, θ − δ) + T½(wᵢ₊₁, θ + δ)`; horizontal `D = 2 sin θ cos δ`,
+/// rise `h = 2 sin θ sin δ`; energy `½(wᵢ₊₁² − wᵢ²) = Wₚ − C − h`, cost of transport `Wₚ / D`.
+///
+/// # Errors
+/// As [`take_step`]; before the physics, [`Reason::StepTooSteep`] when |δ| ≥ θ (for a step
+/// height: |h| ≥ 2 sin²θ, which includes |h| ≥ 2 sin θ).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{take_step, take_step_on, Ground, Limits, Reason};
+/// // Onto a 5 cm curb (ℓ = 1 m) the same controls leave the walker slower: it climbed.
+/// let up = Ground::step(0.05).unwrap();
+/// let level = take_step(0.37, 0.375, 0.21, &Limits::NONE).unwrap();
+/// let s = take_step_on(0.37, 0.375, 0.21, &up, &Limits::NONE).unwrap();
+/// assert!(s.next_speed < level.next_speed);
+/// assert_eq!((s.step_height, s.rise, s.energy.height_gain), (0.05, 0.05, 0.05));
+/// // The books: ½(wᵢ₊₁² − wᵢ²) = Wₚ − C − h.
+/// let lhs = 0.5 * (s.next_speed.powi(2) - 0.37f64.powi(2));
+/// let rhs = s.energy.push_off_work - s.energy.collision_loss - s.energy.height_gain;
+/// assert!((lhs - rhs).abs() < 1e-15);
+/// // Level ground is the level step, bit for bit.
+/// assert_eq!(take_step_on(0.37, 0.375, 0.21, &Ground::LEVEL, &Limits::NONE).unwrap(), level);
+/// // A short step cannot reach a high curb.
+/// let e = take_step_on(0.37, 0.1, 0.21, &up, &Limits::NONE).unwrap_err();
+/// assert_eq!(e.reason(), Some(Reason::StepTooSteep));
+/// ```
+pub fn take_step_on(
+    measured_speed: f64,
+    theta: f64,
+    push_off: f64,
+    ground: &Ground,
+    limits: &Limits,
+) -> Result<Step, GaitError> {
+    if ground.is_level() {
+        return take_step(measured_speed, theta, push_off, limits);
+    }
+    let wi = positive("measured_speed", measured_speed)?;
+    let theta = half_angle("half_angle", theta)?;
+    take_step_tilted(wi, theta, Angle::new(theta), push_off, ground, limits)
+}
+
+/// The error for a step of half-angle `theta` that `ground` makes too steep.
+pub(crate) fn too_steep(theta: f64, ground: &Ground) -> GaitError {
+    let detail = match (ground.step_height(), ground.slope_angle()) {
+        (Some(h), _) => format!(
+            "a step of half-angle {theta} cannot land {h} leg lengths {}: the legs would cross the vertical (|δ| ≥ θ, i.e. |h| ≥ 2 sin²θ = {:.6}; steps from θ = {:.6} can)",
+            if h > 0.0 { "up" } else { "down" },
+            2.0 * theta.sin().powi(2),
+            ground.min_half_angle()
+        ),
+        (None, Some(g)) => format!(
+            "a step of half-angle {theta} cannot walk on a slope of {g} rad: the legs would cross the vertical (|γ| ≥ θ)"
+        ),
+        (None, None) => format!("a step of half-angle {theta} is too steep"),
+    };
+    GaitError::physical(Reason::StepTooSteep, detail, None)
+}
+
+/// [`take_step_on`] off level ground, θ validated and its [`Angle`] known.
+pub(crate) fn take_step_tilted(
+    measured_speed: f64,
+    theta: f64,
+    a: Angle,
+    push_off: f64,
+    ground: &Ground,
+    limits: &Limits,
+) -> Result<Step, GaitError> {
+    let wi = positive("measured_speed", measured_speed)?;
+    let p = push_off;
+    if p.is_nan() {
+        return Err(GaitError::InvalidInput {
+            quantity: "push_off",
+            detail: "must be a number",
+        });
+    }
+    let Some(tilt) = Tilt::new(ground, a) else {
+        return Err(too_steep(theta, ground));
+    };
+    if p.abs() > tol::INPUT_CEILING {
+        let reason = if p < 0.0 {
+            Reason::NegativePushOff
+        } else {
+            Reason::NoSolution
+        };
+        let detail =
+            format!("the step needs a push-off of {p:e}, beyond the model's range (|P| ≤ 1e6)");
+        return Err(GaitError::physical(reason, detail, None));
+    }
+    let (before, after) = (tilt.before, tilt.after);
+    let two_s_before = 2.0 * before.s;
+    let v_minus = (wi * wi + two_s_before * two_s_before).sqrt();
+    let (sin2, cos2) = a.double();
+    let v_plus = p * sin2 + v_minus * cos2;
+    let ground_force = GroundForce {
+        midstance: 1.0 - wi * wi,
+        before_heel_strike: before.margin(wi),
+        after_heel_strike: after.cos() - v_plus * v_plus,
+    };
+    let required = limits.required_margin();
+    let attempt = |required: f64| Attempt {
+        half_angle: theta,
+        push_off: p,
+        ground_force,
+        failed_margins: ground_force.below(required),
+    };
+    let fail = |reason, detail: String| {
+        Err(GaitError::physical(
+            reason,
+            detail,
+            Some(attempt(tol::FORCE_FLOOR)),
+        ))
+    };
+    if ground_force.midstance < tol::FORCE_FLOOR
+        || ground_force.before_heel_strike < tol::FORCE_FLOOR
+    {
+        return fail(
+            Reason::TakeoffBeforeHeelStrike,
+            format!(
+                "from mid-stance speed {wi} the ground force vanishes before heel-strike at half-angle {theta} (margin {:.6}; Eqn 3 on terrain needs cos(θ − δ) > v⁻²)",
+                ground_force.before_heel_strike.min(ground_force.midstance)
+            ),
+        );
+    }
+    if p < 0.0 {
+        return fail(
+            Reason::NegativePushOff,
+            format!("the step needs a push-off of {p}, a pull on the trailing leg"),
+        );
+    }
+    if v_plus <= 0.0 {
+        return fail(
+            Reason::FallsBack,
+            format!("after heel-strike the speed is {v_plus} ≤ 0: the walker rolls back at once"),
+        );
+    }
+    let two_s_after = 2.0 * after.s;
+    let next_sq = (v_plus - two_s_after) * (v_plus + two_s_after);
+    if next_sq < 0.0 {
+        return fail(
+            Reason::FallsBack,
+            format!(
+                "after heel-strike the speed {v_plus} is below 2 sin((θ + δ)/2) = {two_s_after}: the walker stops short of mid-stance and falls back"
+            ),
+        );
+    }
+    if ground_force.after_heel_strike < tol::FORCE_FLOOR {
+        return fail(
+            Reason::TakeoffAfterHeelStrike,
+            format!(
+                "the ground force vanishes just after heel-strike (margin {:.6}; Eqn 7 on terrain needs cos(θ + δ) > v⁺²)",
+                ground_force.after_heel_strike
+            ),
+        );
+    }
+    let next_speed = next_sq.sqrt();
+    let (Some(first_half_time), Some(second_half_time)) =
+        half_step_times_tilted((wi, v_minus, before), (next_speed, v_plus, after))
+    else {
+        return fail(
+            Reason::AtRest,
+            format!(
+                "the walker comes to rest at the next mid-stance (speed {next_speed:e}): the step never ends"
+            ),
+        );
+    };
+    if let Some(detail) = limit_violation(theta, p, &ground_force, limits) {
+        return Err(GaitError::physical(
+            Reason::OutsideLimits,
+            detail,
+            Some(attempt(required)),
+        ));
+    }
+    let step_length = 2.0 * a.sin() * tilt.cos_delta;
+    let step_time = first_half_time + second_half_time;
+    let step = Step {
+        measured_speed: wi,
+        half_angle: theta,
+        push_off: p,
+        before_heel_strike_speed: v_minus,
+        after_heel_strike_speed: v_plus,
+        next_speed,
+        step_length,
+        step_height: tilt.rise,
+        rise: tilt.rise,
+        first_half_time,
+        second_half_time,
+        step_time,
+        speed: step_length / step_time,
+        energy: Energy::on_terrain(p, v_minus, v_plus, step_length, tilt.rise),
         ground_force,
     };
     let e = &step.energy;
@@ -527,6 +806,53 @@ mod tests {
         assert_eq!(
             g.below(0.05),
             vec![Margin::BeforeHeelStrike, Margin::AfterHeelStrike]
+        );
+    }
+}
+
+#[cfg(test)]
+mod terrain_tests {
+    use super::*;
+
+    #[test]
+    fn a_terrain_step_balances_its_books_with_the_height_gained() {
+        for (h, theta, p) in [(0.05, 0.375, 0.21), (-0.05, 0.375, 0.1), (0.2, 0.5, 0.6)] {
+            let ground = Ground::step(h).unwrap();
+            let s = take_step_on(0.37, theta, p, &ground, &Limits::NONE).unwrap();
+            let lhs = 0.5 * (s.next_speed.powi(2) - 0.37f64.powi(2));
+            let e = s.energy;
+            let rhs = e.push_off_work - e.collision_loss - e.height_gain;
+            assert!((lhs - rhs).abs() < 1e-15, "{lhs} vs {rhs}");
+            assert_eq!((s.step_height, s.rise, e.height_gain), (h, h, h));
+            // The step time is the two half-step times at θ ∓ δ.
+            let d = ground.chord_angle(theta).unwrap();
+            let t1 = half_step_time(0.37, theta - d).unwrap();
+            let t2 = half_step_time(s.next_speed, theta + d).unwrap();
+            assert!((s.step_time - (t1 + t2)).abs() < 1e-14 * s.step_time);
+            assert!((s.step_length - 2.0 * theta.sin() * d.cos()).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn a_step_too_steep_for_its_half_angle_is_a_typed_error() {
+        let up = Ground::step(0.3).unwrap();
+        let e = take_step_on(0.3, 0.3, 0.2, &up, &Limits::NONE).unwrap_err();
+        assert_eq!(e.reason(), Some(Reason::StepTooSteep));
+        let hill = Ground::slope(-0.3).unwrap();
+        let e = take_step_on(0.3, 0.29, 0.2, &hill, &Limits::NONE).unwrap_err();
+        assert_eq!(e.reason(), Some(Reason::StepTooSteep));
+    }
+
+    #[test]
+    fn level_steps_carry_exact_zeros_for_the_height() {
+        let s = take_step(0.37, 0.375, 0.21, &Limits::NONE).unwrap();
+        assert_eq!(
+            (
+                s.step_height.to_bits(),
+                s.rise.to_bits(),
+                s.energy.height_gain.to_bits()
+            ),
+            (0, 0, 0)
         );
     }
 }

@@ -3,7 +3,8 @@
 
 use rayon::prelude::*;
 
-use super::control::{Control, Objective, Strategy, control};
+use super::control::{Control, Objective, Strategy, control, control_on};
+use super::terrain::Ground;
 use super::{GaitError, Limits, SteadyGait, positive};
 
 /// Grids at least this long are computed in parallel (below it, threads cost more than they save).
@@ -70,6 +71,47 @@ pub fn control_table(
     limits: &Limits,
 ) -> Vec<Result<Control, GaitError>> {
     let row = |&w: &f64| control(nominal, w, target, strategy, objective, limits);
+    if speeds.len() >= PARALLEL_ROWS {
+        speeds.par_iter().map(row).collect()
+    } else {
+        speeds.iter().map(row).collect()
+    }
+}
+
+/// [`control_table`] for one step height (or slope) for the whole table: a robot's table for
+/// a stair, each row the controller's answer for a step onto `ground`. On level ground it is
+/// [`control_table`] (the same rows, bit for bit).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::{GaitSpec, Ground, Limits, Objective, Quantity, Strategy};
+/// use compass_gait::gait::table::{control_table, control_table_on, speed_grid};
+/// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
+/// let speeds = speed_grid(0.2, 0.5, 4).unwrap();
+/// let stair = Ground::step(0.15).unwrap();
+/// let rows = control_table_on(&nominal, &speeds, nominal.midstance_speed, &stair, Strategy::PushOff, Objective::default(), &Limits::NONE);
+/// let flat = control_table(&nominal, &speeds, nominal.midstance_speed, Strategy::PushOff, Objective::default(), &Limits::NONE);
+/// // Every row that answers on the stair pushes off harder than on level ground.
+/// for (up, level) in rows.iter().zip(&flat) {
+///     if let (Ok(up), Ok(level)) = (up, level) {
+///         assert!(up.step.push_off > level.step.push_off && up.step.rise == 0.15);
+///     }
+/// }
+/// ```
+#[must_use]
+pub fn control_table_on(
+    nominal: &SteadyGait,
+    speeds: &[f64],
+    target: f64,
+    ground: &Ground,
+    strategy: Strategy,
+    objective: Objective,
+    limits: &Limits,
+) -> Vec<Result<Control, GaitError>> {
+    if ground.is_level() {
+        return control_table(nominal, speeds, target, strategy, objective, limits);
+    }
+    let row = |&w: &f64| control_on(nominal, w, target, ground, strategy, objective, limits);
     if speeds.len() >= PARALLEL_ROWS {
         speeds.par_iter().map(row).collect()
     } else {

@@ -1079,9 +1079,13 @@ fn simulation() -> impl Strategy<Value = Simulation> {
                 let within = |m: std::collections::BTreeMap<usize, f64>| -> Vec<(usize, f64)> {
                     m.into_iter().filter(|&(k, _)| k < step_count).collect()
                 };
-                let schedule =
-                    Schedule::new(step_count, &within(disturbances), &within(target_changes))
-                        .ok()?;
+                let schedule = Schedule::new(
+                    step_count,
+                    &within(disturbances),
+                    &within(target_changes),
+                    &[],
+                )
+                .ok()?;
                 Some(Simulation {
                     nominal,
                     initial_speed,
@@ -1121,7 +1125,7 @@ proptest! {
                 }
             }
         }
-        match Schedule::new(step_count, &pushes, &targets) {
+        match Schedule::new(step_count, &pushes, &targets, &[]) {
             Ok(s) => {
                 prop_assert!(want.is_empty(), "accepted, but {:?} are at fault", want);
                 prop_assert_eq!(s.step_count(), step_count);
@@ -1905,7 +1909,7 @@ fn a_push_past_the_input_ceiling_is_a_fall_for_a_physical_reason() {
         objective: Objective::default(),
         limits: Limits::NONE,
         // The largest push a schedule takes: with any forward speed it passes the ceiling.
-        schedule: Schedule::new(3, &[(1, 1e6)], &[]).unwrap(),
+        schedule: Schedule::new(3, &[(1, 1e6)], &[], &[]).unwrap(),
         recovery: Recovery::None,
     };
     let walk = simulate(&sim).unwrap();

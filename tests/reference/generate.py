@@ -520,6 +520,268 @@ def table_extremes():
     write("extremes.csv", ["kind", "a", "b", "c", "value"], rows)
 
 
+# ---------------------------------------------------------------------------------------
+# Terrain (MODEL.md, "Terrain"): the step map with unequal stance angles θ − δ and θ + δ.
+
+
+def chord_angle(theta, h):
+    """δ = asin(h / (2 sin θ)), or None when the step is too steep (|h| ≥ 2 sin θ or |δ| ≥ θ)."""
+    theta, h = mpf(theta), mpf(h)
+    x = h / (2 * mpmath.sin(theta))
+    if abs(x) >= 1:
+        return None
+    d = mpmath.asin(x)
+    return d if abs(d) < theta else None
+
+
+def terrain_step_map(w, theta, p, delta):
+    """The step map with chord angle δ: stance angles θ − δ before and θ + δ after heel-strike."""
+    w, theta, p, delta = mpf(w), mpf(theta), mpf(p), mpf(delta)
+    before, after = theta - delta, theta + delta
+    v_minus = mpmath.sqrt(w * w + 4 * mpmath.sin(before / 2) ** 2)
+    v_plus = p * mpmath.sin(2 * theta) + v_minus * mpmath.cos(2 * theta)
+    margins = (1 - w * w, mpmath.cos(before) - v_minus**2, mpmath.cos(after) - v_plus**2)
+    next_sq = v_plus**2 - 4 * mpmath.sin(after / 2) ** 2
+    r = dict(v_minus=v_minus, v_plus=v_plus, margins=margins, next_sq=next_sq)
+    if margins[0] <= 0 or margins[1] <= 0:
+        r["status"] = "takeoff_before_heel_strike"
+    elif p < 0:
+        r["status"] = "negative_push_off"
+    elif v_plus <= 0 or next_sq < 0:
+        r["status"] = "falls_back"
+    elif margins[2] <= 0:
+        r["status"] = "takeoff_after_heel_strike"
+    else:
+        r["status"] = "ok"
+    r["deciders"] = [margins[0], margins[1], p, v_plus, next_sq, margins[2]]
+    return r
+
+
+def terrain_full_step(w, theta, p, delta):
+    r = terrain_step_map(w, theta, p, delta)
+    if r["status"] != "ok":
+        return r
+    w, theta, p, delta = mpf(w), mpf(theta), mpf(p), mpf(delta)
+    w1 = mpmath.sqrt(r["next_sq"])
+    t1 = half_step_time(w, theta - delta)
+    t2 = half_step_time(w1, theta + delta)
+    d = 2 * mpmath.sin(theta) * mpmath.cos(delta)
+    work = p * p / 2
+    r.update(
+        next_speed=w1,
+        first_half_time=t1,
+        second_half_time=t2,
+        step_time=t1 + t2,
+        step_length=d,
+        rise=2 * mpmath.sin(theta) * mpmath.sin(delta),
+        speed=d / (t1 + t2),
+        push_off_work=work,
+        collision_loss=(r["v_minus"] ** 2 + p * p - r["v_plus"] ** 2) / 2,
+        height_gain=mpmath.cos(theta - delta) - mpmath.cos(theta + delta),
+        cost_of_transport=work / d,
+    )
+    return r
+
+
+TERRAIN_FIELDS = [
+    "before_heel_strike_speed",
+    "after_heel_strike_speed",
+    "next_speed",
+    "first_half_time",
+    "second_half_time",
+    "step_time",
+    "step_length",
+    "rise",
+    "speed",
+    "push_off_work",
+    "collision_loss",
+    "height_gain",
+    "cost_of_transport",
+    "ground_force_midstance",
+    "ground_force_before_heel_strike",
+    "ground_force_after_heel_strike",
+]
+
+
+def table_terrain_step_map():
+    """The step map onto a step height h (δ = asin(h/(2 sin θ))) or along a slope (δ = γ)."""
+    rng = random.Random(20251216)
+    inputs = [
+        ("step", 0.3701764, 0.3754004, 0.2071528, 0.075),  # the §5.1 gait onto a 7.5 cm curb
+        ("step", 0.3701764, 0.3754004, 0.2071528, -0.075),
+        ("step", 0.3701764, 0.3754004, 0.3, 0.1),
+        ("step", 0.5, 0.3, 0.2, 1e-9),  # nearly level
+        ("step", 0.4, 0.2, 0.3, 0.079),  # nearly too steep: 2 sin²θ = 0.0789…
+        ("step", 0.4, 0.2, 0.3, 0.08),  # too steep
+        ("step", 0.4, 0.6, 0.3, 0.9),  # too steep: |h| ≥ 2 sin²θ
+        ("step", 0.2, 0.4, 0.0, 0.05),  # falls back: no push-off, up a step
+        ("step", 0.9, 0.4, 0.1, -0.05),  # takes off before heel-strike
+        ("step", 0.3, 0.3, 2.0, 0.02),  # takes off after
+        ("slope", 0.3, 0.3, 0.0, -0.05),
+        ("slope", 0.3, 0.3, 0.25, 0.05),
+        ("slope", 0.3, 0.05, 0.25, 0.06),  # too steep: |γ| ≥ θ
+    ]
+    while len(inputs) < 110:
+        w = rng.uniform(0.005, 0.995)
+        th = rng.uniform(0.02, 0.84)
+        p = rng.uniform(0.0, 0.8) if rng.random() < 0.9 else rng.uniform(-0.2, 0.0)
+        if rng.random() < 0.6:
+            top = 2 * math.sin(th) ** 2
+            h = rng.uniform(-top, top) if rng.random() < 0.8 else rng.uniform(-0.2, 0.2)
+            inputs.append(("step", w, th, p, h))
+        else:
+            inputs.append(("slope", w, th, p, rng.uniform(-th, th) if rng.random() < 0.9 else rng.uniform(-0.3, 0.3)))
+    rows = []
+    for kind, w, th, p, g in inputs:
+        delta = chord_angle(th, g) if kind == "step" else (mpf(g) if abs(g) < th else None)
+        if delta is None:
+            rows.append([kind, repr(g), repr(w), repr(th), repr(p), "step_too_steep"] + [""] * len(TERRAIN_FIELDS))
+            continue
+        if abs(abs(delta) - mpf(th)) < mpf("1e-6"):
+            continue
+        r = terrain_full_step(w, th, p, delta)
+        if near_boundary(r):
+            continue
+        if r["status"] == "ok":
+            m = r["margins"]
+            vals = [r["v_minus"], r["v_plus"], r["next_speed"], r["first_half_time"], r["second_half_time"],
+                    r["step_time"], r["step_length"], r["rise"], r["speed"], r["push_off_work"],
+                    r["collision_loss"], r["height_gain"], r["cost_of_transport"], m[0], m[1], m[2]]
+            rows.append([kind, repr(g), repr(w), repr(th), repr(p), "ok"] + [f64(v) for v in vals])
+        else:
+            rows.append([kind, repr(g), repr(w), repr(th), repr(p), r["status"]] + [""] * len(TERRAIN_FIELDS))
+    write("terrain_step_map.csv", ["ground", "value", "w", "theta", "push_off", "status"] + TERRAIN_FIELDS, rows)
+
+
+def slope_time(w, theta, g):
+    return half_step_time(w, theta - g) + half_step_time(w, theta + g)
+
+
+def slope_push_off(theta, w, g):
+    """P with next_speed(w, θ, P) = w on the slope γ, by findroot on the terrain step map."""
+    theta, w, g = mpf(theta), mpf(w), mpf(g)
+    s2 = 4 * mpmath.sin((theta + g) / 2) ** 2
+    guess = mpmath.tan(theta) * w + mpf("0.1")
+    p = mpmath.findroot(lambda p: terrain_step_map(w, theta, p, g)["v_plus"] ** 2 - s2 - w * w, near(guess))
+    return p
+
+
+def slope_gait(theta, w, g):
+    theta, w, g = mpf(theta), mpf(w), mpf(g)
+    p = slope_push_off(theta, w, g)
+    t = slope_time(w, theta, g)
+    d = 2 * mpmath.sin(theta) * mpmath.cos(g)
+    return dict(half_angle=theta, midstance_speed=w, push_off=p, step_length=d, step_time=t, speed=d / t)
+
+
+def slope_speed_from_push_off(theta, p, g, guess):
+    """w with next_speed(w, θ, P) = w on the slope: findroot in v = v⁻ (linear-ish there)."""
+    theta, p, g = mpf(theta), mpf(p), mpf(g)
+    s_b = 4 * mpmath.sin((theta - g) / 2) ** 2
+    s_a = 4 * mpmath.sin((theta + g) / 2) ** 2
+    w_of_v = lambda v: mpmath.sqrt(v * v - s_b)
+    # v⁺ = √(v² − s_b + s_a) must equal P sin 2θ + v cos 2θ.
+    f = lambda v: p * mpmath.sin(2 * theta) + v * mpmath.cos(2 * theta) - mpmath.sqrt(v * v - s_b + s_a)
+    v = mpmath.findroot(f, near(mpmath.sqrt(mpf(guess) ** 2 + s_b)))
+    return w_of_v(v)
+
+
+def solve_slope(kind_a, a, kind_b, b, theta_guess, w_guess, g):
+    """The gait on slope γ with kind_a = a and kind_b = b, by findroot in one unknown."""
+    g = mpf(g)
+    given = {kind_a: mpf(a), kind_b: mpf(b)}
+    theta = None
+    if "half_angle" in given:
+        theta = given["half_angle"]
+    elif "interleg_angle" in given:
+        theta = given["interleg_angle"] / 2
+    elif "step_length" in given:
+        theta = mpmath.asin(given["step_length"] / (2 * mpmath.cos(g)))
+    elif "speed" in given and "step_time" in given:
+        theta = mpmath.asin(given["speed"] * given["step_time"] / (2 * mpmath.cos(g)))
+
+    def value(k, th, w):
+        if k == "push_off":
+            return slope_push_off(th, w, g)
+        if k == "step_time":
+            return slope_time(w, th, g)
+        if k == "speed":
+            return 2 * mpmath.sin(th) * mpmath.cos(g) / slope_time(w, th, g)
+        raise AssertionError(k)
+
+    others = [k for k in given if k not in ("half_angle", "interleg_angle", "step_length", "midstance_speed")]
+    if theta is not None:
+        if "midstance_speed" in given:
+            w = given["midstance_speed"]
+        elif "push_off" in given:
+            w = slope_speed_from_push_off(theta, given["push_off"], g, w_guess)
+        else:
+            k = others[0]
+            w = mpmath.findroot(lambda w: value(k, theta, w) - given[k], near(w_guess))
+    elif "midstance_speed" in given:
+        w = given["midstance_speed"]
+        k = others[0]
+        theta = mpmath.findroot(lambda th: value(k, th, w) - given[k], near(theta_guess))
+    else:
+        p = given["push_off"]
+        other = "speed" if "speed" in given else "step_time"
+        w_of = lambda th: slope_speed_from_push_off(th, p, g, w_guess)
+        theta = mpmath.findroot(lambda th: value(other, th, w_of(th)) - given[other], near(theta_guess))
+        w = w_of(theta)
+    out = slope_gait(theta, w, g)
+    for k, v in given.items():
+        got = out["half_angle"] * 2 if k == "interleg_angle" else out[k]
+        assert abs(got - v) < mpf(10) ** (-30) * (1 + abs(v)), (k, got, v)
+    # A fixed point of the terrain map.
+    r = terrain_step_map(w, theta, out["push_off"], g)
+    assert abs(mpmath.sqrt(r["next_sq"]) - w) < mpf(10) ** (-30)
+    return out
+
+
+def table_slope_steady():
+    """Steady gaits on slopes from every pair kind, and passive gaits down slopes (P = 0)."""
+    truths = [
+        ("0.3754004", "0.3701764", "0.05"),
+        ("0.3754004", "0.3701764", "-0.05"),
+        ("0.5", "0.4", "0.1"),
+        ("0.3", "0.2", "-0.1"),
+        ("0.6", "0.3", "0.2"),
+        ("0.25", "0.5", "-0.02"),
+        ("0.45", "0.15", "0.01"),
+    ]
+    angle_kinds = ["half_angle", "interleg_angle", "step_length"]
+    others = ["midstance_speed", "push_off", "speed", "step_time"]
+    pairs = []
+    for k, o in enumerate(others):
+        for j in range(3):
+            pairs.append((angle_kinds[(k + j) % 3], o))
+    for i, a in enumerate(others):
+        for b in others[i + 1 :]:
+            pairs.append((a, b))
+            pairs.append((b, a))
+    rows = []
+    outs = ("half_angle", "midstance_speed", "push_off", "step_length", "step_time", "speed")
+    for n, (ka, kb) in enumerate(pairs):
+        th_s, w_s, g_s = truths[n % len(truths)]
+        g = float(g_s)
+        truth = slope_gait(mpf(th_s), mpf(w_s), mpf(g))
+        a, b = float(value_of(truth, ka)), float(value_of(truth, kb))
+        out = solve_slope(ka, a, kb, b, truth["half_angle"], truth["midstance_speed"], mpf(g))
+        rows.append([repr(g), ka, repr(a), kb, repr(b)] + [f64(out[k]) for k in outs])
+    # Passive gaits: P = 0 down a slope; w from the fixed point, checked against the closed
+    # form v⁺² = cot² 2θ · 4 sin θ sin|γ|.
+    for th, g in [(0.3, -0.05), (0.2, -0.01), (0.4, -0.1), (0.1, -0.002), (0.25, -0.05), (0.5, -0.2)]:
+        thm, gm = mpf(th), mpf(g)
+        v_plus = mpmath.sqrt(4 * mpmath.sin(thm) * mpmath.sin(-gm)) / mpmath.tan(2 * thm)
+        w = mpmath.sqrt(v_plus**2 - 4 * mpmath.sin((thm + gm) / 2) ** 2)
+        out = slope_gait(thm, w, gm)
+        assert abs(out["push_off"]) < mpf(10) ** (-30), out["push_off"]
+        out["push_off"] = mpf(0)
+        rows.append([repr(g), "half_angle", repr(th), "push_off", repr(0.0)] + [f64(out[k]) for k in outs])
+    header = ["slope", "first", "first_value", "second", "second_value"] + list(outs)
+    write("slope_steady.csv", header, rows)
+
+
 def main():
     print(f"mpmath {mpmath.__version__}, {mp.dps} significant digits")
     table_half_step_time()
@@ -529,6 +791,8 @@ def main():
     table_push_off()
     table_step_length()
     table_extremes()
+    table_terrain_step_map()
+    table_slope_steady()
 
 
 if __name__ == "__main__":

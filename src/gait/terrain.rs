@@ -1,0 +1,291 @@
+//! The ground a step lands on: level, a step up or down, or a uniform slope (MODEL.md,
+//! "Terrain").
+//!
+//! A step of half-angle θ whose landing foot is h above the stance foot has its feet 2 sin θ
+//! apart along a chord inclined at δ = asin(h / (2 sin θ)); on a slope γ the chord is the
+//! slope, δ = γ, and h = 2 sin θ sin γ. The impact does not change; the stance leg leans
+//! forward θ − δ at heel-strike and the new one back θ + δ. Each leg must stay on its own side
+//! of the vertical, |δ| < θ, which for a step height is |h| < 2 sin²θ (so also |h| < 2 sin θ).
+//!
+//! [`Ground`] is validated once, where it is made; [`Tilt`] holds the two stance angles of one
+//! step as the sines and cosines of their halves, from which the step map needs no `asin`.
+
+use super::step::Angle;
+use super::{GaitError, tol};
+
+/// The ground under one step (a step height) or under every step (a slope). Made by
+/// [`Ground::step`] or [`Ground::slope`], which validate; zero height or slope is
+/// [`Ground::LEVEL`], so level ground always takes the level code.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Ground {
+    kind: Kind,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+enum Kind {
+    #[default]
+    Level,
+    /// The landing foot `height` above the stance foot.
+    Step { height: f64 },
+    /// A uniform slope `angle`, with sin and cos of its half.
+    Slope { angle: f64, s: f64, c: f64 },
+}
+
+impl Ground {
+    /// Level ground.
+    pub const LEVEL: Ground = Ground { kind: Kind::Level };
+
+    /// The ground of a step whose landing foot is `height` (per ℓ, negative down) above the
+    /// stance foot.
+    ///
+    /// # Errors
+    /// [`GaitError::InvalidInput`] naming `step_height` unless it is a number in (−2, 2)
+    /// ([`tol::MAX_STEP_HEIGHT`]: two unit legs cannot reach further). Whether a step of a
+    /// given half-angle can take it is [`super::Reason::StepTooSteep`], decided by the step.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Ground;
+    /// let curb = Ground::step(0.075).unwrap();
+    /// assert_eq!(curb.step_height(), Some(0.075));
+    /// assert_eq!(Ground::step(0.0).unwrap(), Ground::LEVEL);
+    /// assert!(Ground::step(f64::NAN).is_err() && Ground::step(2.0).is_err());
+    /// ```
+    pub fn step(height: f64) -> Result<Ground, GaitError> {
+        if !(height.abs() < tol::MAX_STEP_HEIGHT) {
+            return Err(GaitError::InvalidInput {
+                quantity: "step_height",
+                detail: "must be a number in (-2, 2) leg lengths",
+            });
+        }
+        Ok(if height == 0.0 {
+            Ground::LEVEL
+        } else {
+            Ground {
+                kind: Kind::Step { height },
+            }
+        })
+    }
+
+    /// A uniform slope of `angle` rad, uphill positive: δ = γ on every step.
+    ///
+    /// # Errors
+    /// [`GaitError::InvalidInput`] naming `slope` unless |γ| < arccos(2/3) ≈ 0.841
+    /// ([`tol::MAX_SLOPE`]): a step needs |γ| < θ, and no step is longer than arccos(2/3).
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Ground;
+    /// let hill = Ground::slope(-0.05).unwrap();
+    /// assert_eq!(hill.slope_angle(), Some(-0.05));
+    /// // On a slope the step's height follows its length: h = 2 sin θ sin γ.
+    /// let h = hill.rise(0.3).unwrap();
+    /// assert!((h - 2.0 * 0.3f64.sin() * (-0.05f64).sin()).abs() < 1e-16);
+    /// assert!(Ground::slope(0.9).is_err());
+    /// ```
+    pub fn slope(angle: f64) -> Result<Ground, GaitError> {
+        if !(angle.abs() < tol::MAX_SLOPE) {
+            return Err(GaitError::InvalidInput {
+                quantity: "slope",
+                detail: "must be an angle in (-0.8411, 0.8411) rad: no step exists on a steeper slope (|γ| < θ < arccos(2/3))",
+            });
+        }
+        if angle == 0.0 {
+            return Ok(Ground::LEVEL);
+        }
+        let (s, c) = super::trig::sin_cos(0.5 * angle);
+        Ok(Ground {
+            kind: Kind::Slope { angle, s, c },
+        })
+    }
+
+    /// Whether the ground is level (every step height 0).
+    #[must_use]
+    pub fn is_level(&self) -> bool {
+        matches!(self.kind, Kind::Level)
+    }
+
+    /// The step height, for the ground of one step (`Some(0.0)` on level ground; `None` on a
+    /// slope, where it depends on the step: see [`Self::rise`]).
+    #[must_use]
+    pub fn step_height(&self) -> Option<f64> {
+        match self.kind {
+            Kind::Level => Some(0.0),
+            Kind::Step { height } => Some(height),
+            Kind::Slope { .. } => None,
+        }
+    }
+
+    /// The slope, rad (`Some(0.0)` on level ground; `None` for a step height).
+    #[must_use]
+    pub fn slope_angle(&self) -> Option<f64> {
+        match self.kind {
+            Kind::Level => Some(0.0),
+            Kind::Slope { angle, .. } => Some(angle),
+            Kind::Step { .. } => None,
+        }
+    }
+
+    /// How much higher a step of half-angle `theta` lands: h for a step height,
+    /// 2 sin θ sin γ on a slope; `None` when the step is too steep for θ (or θ is not in
+    /// [1e-12, π/2)).
+    #[must_use]
+    pub fn rise(&self, theta: f64) -> Option<f64> {
+        self.tilt_at(theta).map(|t| t.rise)
+    }
+
+    /// The chord angle δ between the feet of a step of half-angle `theta` (0 on level ground);
+    /// `None` when |δ| ≥ θ (too steep) or θ is not in [1e-12, π/2).
+    ///
+    /// # Formula
+    /// `δ = asin(h / (2 sin θ))` for a step height, `δ = γ` on a slope.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Ground;
+    /// let up = Ground::step(0.05).unwrap();
+    /// let d = up.chord_angle(0.3).unwrap();
+    /// assert!((2.0 * 0.3f64.sin() * d.sin() - 0.05).abs() < 1e-16);
+    /// // A short step cannot take it: 2 sin²θ ≤ h.
+    /// assert!(up.chord_angle(0.15).is_none());
+    /// ```
+    #[must_use]
+    pub fn chord_angle(&self, theta: f64) -> Option<f64> {
+        self.tilt_at(theta).map(|t| t.sin_delta.atan2(t.cos_delta))
+    }
+
+    /// The shortest half-angle the ground allows, below which a step is too steep:
+    /// `asin(√(|h|/2))` for a step height, |γ| on a slope, 0 on level ground.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Ground;
+    /// let t = Ground::step(-0.1).unwrap().min_half_angle();
+    /// assert!((2.0 * t.sin().powi(2) - 0.1).abs() < 1e-16);
+    /// assert_eq!(Ground::LEVEL.min_half_angle(), 0.0);
+    /// ```
+    #[must_use]
+    pub fn min_half_angle(&self) -> f64 {
+        match self.kind {
+            Kind::Level => 0.0,
+            Kind::Step { height } => (0.5 * height.abs()).sqrt().asin(),
+            Kind::Slope { angle, .. } => angle.abs(),
+        }
+    }
+
+    /// Whether this is a step height (not level, not a slope): δ then depends on θ.
+    pub(crate) fn is_step(&self) -> bool {
+        matches!(self.kind, Kind::Step { .. })
+    }
+
+    fn tilt_at(&self, theta: f64) -> Option<Tilt> {
+        if !(tol::MIN_HALF_ANGLE..std::f64::consts::FRAC_PI_2).contains(&theta) {
+            return None;
+        }
+        Tilt::new(self, Angle::new(theta))
+    }
+}
+
+/// The two stance angles of one step, θ − δ before heel-strike and θ + δ after, as [`Angle`]s
+/// (sines and cosines of their halves), with the step's rise h and sin δ, cos δ.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Tilt {
+    /// θ − δ: how far the stance leg leans forward at heel-strike.
+    pub before: Angle,
+    /// θ + δ: how far the new stance leg leans back just after.
+    pub after: Angle,
+    /// h = 2 sin θ sin δ (exactly the caller's h for a step height).
+    pub rise: f64,
+    /// sin δ.
+    pub sin_delta: f64,
+    /// cos δ.
+    pub cos_delta: f64,
+}
+
+impl Tilt {
+    /// The tilt of a step of half-angle θ (given by its [`Angle`]) on `ground`; `None` when the
+    /// step is too steep: |δ| ≥ θ, to rounding (the computed sin((θ ∓ δ)/2) is not positive).
+    ///
+    /// sin((θ ∓ δ)/2) = sin(θ/2) cos(δ/2) ∓ cos(θ/2) sin(δ/2), with cos(δ/2) = √((1 + cos δ)/2)
+    /// and sin(δ/2) = sin δ / (2 cos(δ/2)): algebraic, accurate for small δ, no `asin`.
+    #[inline]
+    pub(crate) fn new(ground: &Ground, a: Angle) -> Option<Tilt> {
+        let (sd2, cd2, sin_delta, cos_delta, rise) = match ground.kind {
+            Kind::Level => (0.0, 1.0, 0.0, 1.0, 0.0),
+            Kind::Step { height } => {
+                let sin_t = a.sin();
+                // |δ| < θ ⇔ |h| < 2 sin²θ.
+                if !(height.abs() < 2.0 * sin_t * sin_t) {
+                    return None;
+                }
+                let sigma = height / (2.0 * sin_t);
+                let cos_delta = ((1.0 - sigma) * (1.0 + sigma)).sqrt();
+                let cd2 = (0.5 * (1.0 + cos_delta)).sqrt();
+                (0.5 * sigma / cd2, cd2, sigma, cos_delta, height)
+            }
+            Kind::Slope { s, c, .. } => {
+                let sin_delta = 2.0 * s * c;
+                (
+                    s,
+                    c,
+                    sin_delta,
+                    1.0 - 2.0 * s * s,
+                    2.0 * a.sin() * sin_delta,
+                )
+            }
+        };
+        let before = Angle {
+            s: a.s * cd2 - a.c * sd2,
+            c: a.c * cd2 + a.s * sd2,
+        };
+        let after = Angle {
+            s: a.s * cd2 + a.c * sd2,
+            c: a.c * cd2 - a.s * sd2,
+        };
+        (before.s > 0.0 && after.s > 0.0).then_some(Tilt {
+            before,
+            after,
+            rise,
+            sin_delta,
+            cos_delta,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_stance_angles_are_theta_minus_and_plus_delta() {
+        for (ground, theta) in [
+            (Ground::step(0.05).unwrap(), 0.3),
+            (Ground::step(-0.2).unwrap(), 0.5),
+            (Ground::slope(0.1).unwrap(), 0.25),
+            (Ground::slope(-0.3).unwrap(), 0.31),
+        ] {
+            let t = Tilt::new(&ground, Angle::new(theta)).unwrap();
+            let delta = t.sin_delta.asin();
+            let close = |x: f64, y: f64| (x - y).abs() < 1e-15;
+            assert!(close(t.before.s, (0.5 * (theta - delta)).sin()));
+            assert!(close(t.before.c, (0.5 * (theta - delta)).cos()));
+            assert!(close(t.after.s, (0.5 * (theta + delta)).sin()));
+            assert!(close(t.after.c, (0.5 * (theta + delta)).cos()));
+            // The rise is the drop in cos of the stance angle: h = cos(θ − δ) − cos(θ + δ).
+            let h = (theta - delta).cos() - (theta + delta).cos();
+            assert!(close(t.rise, h), "{} vs {h}", t.rise);
+        }
+    }
+
+    #[test]
+    fn a_step_is_too_steep_exactly_when_a_leg_crosses_the_vertical() {
+        let h = 0.1;
+        let edge = Ground::step(h).unwrap().min_half_angle();
+        let ground = Ground::step(h).unwrap();
+        assert!(Tilt::new(&ground, Angle::new(edge * (1.0 + 1e-12))).is_some());
+        assert!(Tilt::new(&ground, Angle::new(edge * (1.0 - 1e-12))).is_none());
+        let hill = Ground::slope(-0.2).unwrap();
+        assert!(Tilt::new(&hill, Angle::new(0.2 * (1.0 + 1e-12))).is_some());
+        assert!(Tilt::new(&hill, Angle::new(0.2 * (1.0 - 1e-12))).is_none());
+    }
+}
