@@ -9,8 +9,8 @@ use std::collections::BTreeMap;
 use approx::assert_relative_eq;
 use compass_gait::gait::numeric::carlson_rf;
 use compass_gait::gait::{
-    GaitError, GaitSpec, Limits, Objective, Quantity, Reason, SteadyGait, Strategy, Units, capture,
-    control, half_step_time, required_push_off, take_step,
+    GaitError, GaitSpec, Ground, Limits, Objective, Quantity, Reason, SteadyGait, Strategy, Units,
+    capture, control, half_step_time, required_push_off, take_step, take_step_on,
 };
 
 const HALF_STEP_TIME: &str = include_str!("../reference/half_step_time.csv");
@@ -20,6 +20,8 @@ const CAPTURE: &str = include_str!("../reference/capture.csv");
 const PUSH_OFF_CONTROL: &str = include_str!("../reference/push_off_control.csv");
 const STEP_LENGTH_ROOTS: &str = include_str!("../reference/step_length_roots.csv");
 const EXTREMES: &str = include_str!("../reference/extremes.csv");
+const TERRAIN_STEP_MAP: &str = include_str!("../reference/terrain_step_map.csv");
+const SLOPE_STEADY: &str = include_str!("../reference/slope_steady.csv");
 
 /// One CSV row, by column name.
 struct Row<'a> {
@@ -584,4 +586,139 @@ fn step_length_control_takes_the_feasible_root_nearest_the_nominal_half_angle() 
             );
         }
     }
+}
+
+/// The ground of a terrain row: a step height or a slope.
+fn ground(r: &Row<'_>) -> Ground {
+    let value = r.num("value");
+    match r.text("ground") {
+        "step" => Ground::step(value).unwrap(),
+        "slope" => Ground::slope(value).unwrap(),
+        other => panic!("unknown ground {other}"),
+    }
+}
+
+/// The step map with unequal stance angles θ − δ and θ + δ (terrain_step_map.csv: mpmath,
+/// the half-step times by quadrature): the step time to 1e-13 relative, the rest to 1e-12.
+#[test]
+fn the_terrain_step_map_matches_the_high_precision_step_on_every_feasible_row() {
+    let mut worst = Worst::new("terrain_step_map");
+    let table = rows(TERRAIN_STEP_MAP);
+    let ok: Vec<_> = table.iter().filter(|r| r.text("status") == "ok").collect();
+    assert!(ok.len() >= 30, "{} feasible rows", ok.len());
+    let mut kinds = std::collections::BTreeSet::new();
+    for r in ok {
+        let (w, theta, p, g) = (r.num("w"), r.num("theta"), r.num("push_off"), ground(r));
+        kinds.insert(r.text("ground").to_owned());
+        let row = format!("take_step_on({w:?}, {theta:?}, {p:?}, {g:?})");
+        let s =
+            take_step_on(w, theta, p, &g, &Limits::NONE).unwrap_or_else(|e| panic!("{row}: {e}"));
+        for (what, got, rel) in [
+            ("first_half_time", s.first_half_time, 1e-13),
+            ("second_half_time", s.second_half_time, 1e-13),
+            ("step_time", s.step_time, 1e-13),
+            (
+                "before_heel_strike_speed",
+                s.before_heel_strike_speed,
+                1e-12,
+            ),
+            ("after_heel_strike_speed", s.after_heel_strike_speed, 1e-12),
+            ("next_speed", s.next_speed, 1e-12),
+            ("step_length", s.step_length, 1e-12),
+            ("speed", s.speed, 1e-12),
+            ("push_off_work", s.energy.push_off_work, 1e-12),
+            ("cost_of_transport", s.energy.cost_of_transport, 1e-12),
+            ("rise", s.rise, 1e-12),
+            ("height_gain", s.energy.height_gain, 1e-12),
+        ] {
+            worst.check(what, got, r.num(what), rel, 0.0, &row);
+        }
+        for (what, got) in [
+            ("collision_loss", s.energy.collision_loss),
+            ("ground_force_midstance", s.ground_force.midstance),
+            (
+                "ground_force_before_heel_strike",
+                s.ground_force.before_heel_strike,
+            ),
+            (
+                "ground_force_after_heel_strike",
+                s.ground_force.after_heel_strike,
+            ),
+        ] {
+            worst.check(what, got, r.num(what), 1e-12, 1e-15, &row);
+        }
+    }
+    assert_eq!(kinds.len(), 2, "steps and slopes: {kinds:?}");
+}
+
+#[test]
+fn the_terrain_step_map_fails_for_the_reason_the_reference_gives() {
+    let mut reasons = std::collections::BTreeSet::new();
+    for r in rows(TERRAIN_STEP_MAP)
+        .iter()
+        .filter(|r| r.text("status") != "ok")
+    {
+        let (w, theta, p, g) = (r.num("w"), r.num("theta"), r.num("push_off"), ground(r));
+        let err = take_step_on(w, theta, p, &g, &Limits::NONE).expect_err("an infeasible step");
+        let want = reason(r.text("status"));
+        assert_eq!(
+            err.reason(),
+            Some(want),
+            "take_step_on({w:?}, {theta:?}, {p:?}, {g:?}): {err}"
+        );
+        reasons.insert(want);
+    }
+    assert!(
+        reasons.contains(&Reason::StepTooSteep) && reasons.len() >= 5,
+        "{reasons:?}"
+    );
+}
+
+/// Steady gaits on slopes (slope_steady.csv: mpmath findroot on the terrain map, one unknown
+/// at a time, for the given pair after rounding to f64), every pair kind, and passive gaits.
+#[test]
+fn steady_gaits_on_slopes_from_every_pair_match_the_findroot_solution() {
+    let mut worst = Worst::new("slope_steady");
+    let mut kinds = std::collections::BTreeSet::new();
+    let mut passive = 0;
+    for r in rows(SLOPE_STEADY) {
+        let slope = r.num("slope");
+        let (a, b) = (
+            quantity(r.text("first"), r.num("first_value")),
+            quantity(r.text("second"), r.num("second_value")),
+        );
+        let row = format!("{a:?}, {b:?} on {slope}");
+        let g = GaitSpec::with_slope(a, b, slope)
+            .and_then(|s| s.solve())
+            .unwrap_or_else(|e| panic!("{row}: {e}"));
+        assert_eq!(g.slope, slope);
+        for (what, got) in [
+            ("half_angle", g.half_angle),
+            ("midstance_speed", g.midstance_speed),
+            ("push_off", g.push_off),
+            ("step_length", g.step_length),
+            ("step_time", g.step_time),
+            ("speed", g.speed),
+        ] {
+            worst.check(what, got, r.num(what), 1e-10, 1e-15, &row);
+        }
+        if r.num("second_value") == 0.0 {
+            passive += 1;
+            assert_eq!(g.push_off, 0.0);
+        }
+        let key = |n: &str| {
+            if matches!(n, "half_angle" | "interleg_angle" | "step_length") {
+                "angle".to_owned()
+            } else {
+                n.to_owned()
+            }
+        };
+        let (mut kx, mut ky) = (key(r.text("first")), key(r.text("second")));
+        if kx > ky {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        kinds.insert((kx, ky));
+    }
+    assert_eq!(kinds.len(), 10, "every pair kind is covered: {kinds:?}");
+    assert!(passive >= 5);
 }

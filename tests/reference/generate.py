@@ -744,7 +744,7 @@ def table_slope_steady():
         ("0.3754004", "0.3701764", "0.05"),
         ("0.3754004", "0.3701764", "-0.05"),
         ("0.5", "0.4", "0.1"),
-        ("0.3", "0.2", "-0.1"),
+        ("0.3", "0.3", "-0.05"),
         ("0.6", "0.3", "0.2"),
         ("0.25", "0.5", "-0.02"),
         ("0.45", "0.15", "0.01"),
@@ -765,6 +765,12 @@ def table_slope_steady():
         th_s, w_s, g_s = truths[n % len(truths)]
         g = float(g_s)
         truth = slope_gait(mpf(th_s), mpf(w_s), mpf(g))
+        # A feasible gait (P₀ > 0, every margin positive) on the branch of (θ₀, P₀) that is
+        # stable with θ and P fixed (v⁻ sin 2θ ≥ P cos 2θ), which the solver reports.
+        r = terrain_step_map(truth["midstance_speed"], truth["half_angle"], truth["push_off"], mpf(g))
+        assert truth["push_off"] > 0 and min(r["margins"]) > 0, (th_s, w_s, g_s)
+        two = 2 * truth["half_angle"]
+        assert r["v_minus"] * mpmath.sin(two) >= truth["push_off"] * mpmath.cos(two), (th_s, w_s, g_s)
         a, b = float(value_of(truth, ka)), float(value_of(truth, kb))
         out = solve_slope(ka, a, kb, b, truth["half_angle"], truth["midstance_speed"], mpf(g))
         rows.append([repr(g), ka, repr(a), kb, repr(b)] + [f64(out[k]) for k in outs])
