@@ -307,6 +307,8 @@ const MEASURED_DESC: &str =
     "measured mid-stance speed wᵢ (stance-leg angular speed, units of √(g/ℓ))";
 
 /// Fig 4: the feasible steady gaits (grey) below θ₀ = arccos((w₀² + 2)/3), the nominal marked.
+/// On a slope ([`data::feasible_region_on_slope`]) the region between its lower and upper
+/// boundaries.
 ///
 /// # Errors
 /// [`PlotError`] if plotters fails.
@@ -318,32 +320,60 @@ pub fn feasible_region(f: &FeasibleRegion) -> Result<String, PlotError> {
         .iter()
         .map(|p| (p.midstance_speed, p.half_angle))
         .collect();
+    let lower: Vec<Point> = f
+        .lower
+        .iter()
+        .map(|p| (p.midstance_speed, p.half_angle))
+        .collect();
     let mut polygon = boundary.clone();
-    polygon.push((f.speeds.max(), 0.0));
-    polygon.push((f.speeds.min(), 0.0));
+    if lower.is_empty() {
+        polygon.push((f.speeds.max(), 0.0));
+        polygon.push((f.speeds.min(), 0.0));
+    } else {
+        polygon.extend(lower.iter().rev());
+    }
+    let on_slope = !lower.is_empty();
+    let (title, region_label, boundary_label) = if on_slope {
+        (
+            format!(
+                "Fig 4 on a slope of γ = {} rad: feasible steady gaits",
+                f.slope
+            ),
+            "feasible: cos(θ₀ ∓ γ) > w₀² + 4 sin²((θ₀ ∓ γ)/2), P₀ ≥ 0, θ₀ > |γ|".to_owned(),
+            "upper boundary θ₀ = arccos((w₀² + 2)/3) − |γ|".to_owned(),
+        )
+    } else {
+        (
+            "Fig 4: feasible steady gaits".to_owned(),
+            "feasible: cos θ₀ > (w₀² + 2)/3 (Eqn 14, corrected)".to_owned(),
+            "boundary θ₀ = arccos((w₀² + 2)/3)".to_owned(),
+        )
+    };
     render(SIZE, |root| {
         let mut c = chart(
             root,
-            "Fig 4: feasible steady gaits",
+            &title,
             frame,
             SPEED_DESC,
             "half inter-leg angle θ₀ (rad)",
         )?;
-        region(
-            &mut c,
-            frame,
-            &polygon,
-            GREY,
-            Some("feasible: cos θ₀ > (w₀² + 2)/3 (Eqn 14, corrected)"),
-        )?;
+        region(&mut c, frame, &polygon, GREY, Some(&region_label))?;
         curve(
             &mut c,
             frame,
             &boundary,
             BLACK,
             Stroke::Solid,
-            Some("boundary θ₀ = arccos((w₀² + 2)/3)"),
+            Some(&boundary_label),
         )?;
+        if on_slope {
+            let label = if f.slope < 0.0 {
+                "lower boundary: passive gaits (P₀ = 0) or θ₀ = |γ|"
+            } else {
+                "lower boundary θ₀ = γ (shorter steps are too steep)"
+            };
+            curve(&mut c, frame, &lower, RED, Stroke::Dashed, Some(label))?;
+        }
         let g = &f.nominal;
         marker(
             &mut c,
@@ -408,24 +438,92 @@ fn runs(points: impl Iterator<Item = (f64, Option<f64>)>) -> Vec<Vec<Point>> {
 
 /// Fig 3: push-off control's P (blue dashed, top) and step-length control's θ (red solid,
 /// bottom) against the measured speed; grey where the switching controller answers, white
-/// where it has no one-step answer.
+/// where it has no one-step answer. On terrain ([`data::controllers_on`]) the titles say the
+/// ground.
 ///
 /// # Errors
 /// [`PlotError`] if plotters fails.
 pub fn controllers(c: &Controllers) -> Result<String, PlotError> {
-    let p_max = c
-        .samples
+    let (top, bottom) = controller_frames(&[c]);
+    let suffix = ground_suffix(&c.ground);
+    render(SIZE_TWO_PANELS, |root| {
+        let (upper, lower) = root.split_vertically(SIZE_TWO_PANELS.1 / 2);
+        draw_controllers((&upper, &lower), c, (top, bottom), &suffix)
+    })
+}
+
+/// The controllers on a step up beside level ground: Fig 3 for `level` (left) and for
+/// `step_up` (right, [`data::controllers_on`] with a step height), on the same axes.
+///
+/// # Errors
+/// [`PlotError`] if plotters fails.
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::figures::{controllers, controllers_on, paper_nominal, SpeedRange};
+/// use compass_gait::gait::Ground;
+/// let g = paper_nominal().unwrap();
+/// let level = controllers(&g, SpeedRange::FULL, 41).unwrap();
+/// let up = controllers_on(&g, SpeedRange::FULL, 41, &Ground::step(0.05).unwrap()).unwrap();
+/// let svg = compass_gait::plot::controllers_on_step(&level, &up).unwrap();
+/// assert!(svg.starts_with("<svg") && svg.contains("step up"));
+/// ```
+pub fn controllers_on_step(
+    level: &Controllers,
+    step_up: &Controllers,
+) -> Result<String, PlotError> {
+    let (top, bottom) = controller_frames(&[level, step_up]);
+    let size = (2 * SIZE_TWO_PANELS.0, SIZE_TWO_PANELS.1);
+    render(size, |root| {
+        let (left, right) = root.split_horizontally(SIZE_TWO_PANELS.0);
+        for (area, c, suffix) in [
+            (&left, level, " on level ground".to_owned()),
+            (&right, step_up, ground_suffix(&step_up.ground)),
+        ] {
+            let (upper, lower) = area.split_vertically(SIZE_TWO_PANELS.1 / 2);
+            draw_controllers((&upper, &lower), c, (top, bottom), &suffix)?;
+        }
+        Ok(())
+    })
+}
+
+/// What the titles say of the ground: nothing on level ground.
+fn ground_suffix(ground: &crate::gait::Ground) -> String {
+    match (ground.step_height(), ground.slope_angle()) {
+        (Some(h), _) if h > 0.0 => format!(", a step up of h = {h} ahead"),
+        (Some(h), _) if h < 0.0 => format!(", a step down of h = {} ahead", -h),
+        (_, Some(g)) if g != 0.0 => format!(", on a slope of γ = {g} rad"),
+        _ => String::new(),
+    }
+}
+
+/// The axes of Fig 3's two panels, with room above the curves of every figure for the legend.
+fn controller_frames(figures: &[&Controllers]) -> (Frame, Frame) {
+    let first = figures[0];
+    let p_max = figures
         .iter()
-        .filter_map(|s| s.push_off)
-        .fold(c.nominal.push_off, f64::max);
-    // Room above the curves for the legend.
-    let top = speed_frame(c.speeds, (0.0, nice_ceiling(1.6 * p_max)));
-    let theta_max = c
-        .samples
+        .flat_map(|c| c.samples.iter().filter_map(|s| s.push_off))
+        .fold(first.nominal.push_off, f64::max);
+    let theta_max = figures
         .iter()
-        .filter_map(|s| s.half_angle)
-        .fold(c.nominal.half_angle, f64::max);
-    let bottom = speed_frame(c.speeds, (0.0, nice_ceiling(1.6 * theta_max)));
+        .flat_map(|c| c.samples.iter().filter_map(|s| s.half_angle))
+        .fold(first.nominal.half_angle, f64::max);
+    (
+        speed_frame(first.speeds, (0.0, nice_ceiling(1.6 * p_max))),
+        speed_frame(first.speeds, (0.0, nice_ceiling(1.6 * theta_max))),
+    )
+}
+
+/// Fig 3's two panels of `c` on two areas.
+fn draw_controllers(
+    (upper, lower): (
+        &DrawingArea<SVGBackend<'_>, Shift>,
+        &DrawingArea<SVGBackend<'_>, Shift>,
+    ),
+    c: &Controllers,
+    (top, bottom): (Frame, Frame),
+    suffix: &str,
+) -> Result<(), PlotError> {
     // The samples, and each curve's end points exactly at its edges.
     let with_edges = |values: Vec<(f64, Option<f64>)>, coverage: &Coverage| {
         let mut values = values;
@@ -459,72 +557,69 @@ pub fn controllers(c: &Controllers) -> Result<String, PlotError> {
         .iter()
         .rfind(|i| i.min_speed > w0)
         .map(|i| 0.5 * (i.min_speed + i.max_speed));
-    render(SIZE_TWO_PANELS, |root| {
-        let (upper, lower) = root.split_vertically(SIZE_TWO_PANELS.1 / 2);
-        let mut a = chart(
-            &upper,
-            "Fig 3a: push-off control (step length fixed at nominal)",
-            top,
-            MEASURED_DESC,
-            "push-off impulse P (units of M√(gℓ))",
-        )?;
-        bands(
+    let mut a = chart(
+        upper,
+        &format!("Fig 3a: push-off control (step length fixed at nominal){suffix}"),
+        top,
+        MEASURED_DESC,
+        "push-off impulse P (units of M√(gℓ))",
+    )?;
+    bands(
+        &mut a,
+        top,
+        &c.switching.answers,
+        Some("switching controller answers"),
+    )?;
+    nominal_line(&mut a, top, w0)?;
+    for (k, run) in push_runs.iter().enumerate() {
+        curve(
             &mut a,
             top,
-            &c.switching.answers,
-            Some("switching controller answers"),
+            run,
+            BLUE,
+            Stroke::Dashed,
+            (k == 0).then_some("push-off control: P at θ = θ₀"),
         )?;
-        nominal_line(&mut a, top, w0)?;
-        for (k, run) in push_runs.iter().enumerate() {
-            curve(
-                &mut a,
-                top,
-                run,
-                BLUE,
-                Stroke::Dashed,
-                (k == 0).then_some("push-off control: P at θ = θ₀"),
-            )?;
-        }
-        if let Some(x) = none_label {
-            note(&mut a, top, (x - 0.08, 0.5 * top.y.1), "no one-step answer")?;
-        }
-        note(&mut a, top, (w0 + 0.01, 0.05 * top.y.1), "nominal w₀")?;
-        legend(&mut a, SeriesLabelPosition::UpperLeft)?;
+    }
+    if let Some(x) = none_label {
+        note(&mut a, top, (x - 0.08, 0.5 * top.y.1), "no one-step answer")?;
+    }
+    note(&mut a, top, (w0 + 0.01, 0.05 * top.y.1), "nominal w₀")?;
+    legend(&mut a, SeriesLabelPosition::UpperLeft)?;
 
-        let mut b = chart(
-            &lower,
-            "Fig 3b: step-length control (push-off fixed at nominal)",
-            bottom,
-            MEASURED_DESC,
-            "half inter-leg angle θ (rad)",
-        )?;
-        bands(
+    let mut b = chart(
+        lower,
+        &format!("Fig 3b: step-length control (push-off fixed at nominal){suffix}"),
+        bottom,
+        MEASURED_DESC,
+        "half inter-leg angle θ (rad)",
+    )?;
+    bands(
+        &mut b,
+        bottom,
+        &c.switching.answers,
+        Some("switching controller answers"),
+    )?;
+    nominal_line(&mut b, bottom, w0)?;
+    for (k, run) in step_runs.iter().enumerate() {
+        curve(
             &mut b,
             bottom,
-            &c.switching.answers,
-            Some("switching controller answers"),
+            run,
+            RED,
+            Stroke::Solid,
+            (k == 0).then_some("step-length control: θ at P = P₀"),
         )?;
-        nominal_line(&mut b, bottom, w0)?;
-        for (k, run) in step_runs.iter().enumerate() {
-            curve(
-                &mut b,
-                bottom,
-                run,
-                RED,
-                Stroke::Solid,
-                (k == 0).then_some("step-length control: θ at P = P₀"),
-            )?;
-        }
-        if let Some(x) = none_label {
-            note(
-                &mut b,
-                bottom,
-                (x - 0.08, 0.5 * bottom.y.1),
-                "no one-step answer",
-            )?;
-        }
-        legend(&mut b, SeriesLabelPosition::UpperLeft)
-    })
+    }
+    if let Some(x) = none_label {
+        note(
+            &mut b,
+            bottom,
+            (x - 0.08, 0.5 * bottom.y.1),
+            "no one-step answer",
+        )?;
+    }
+    legend(&mut b, SeriesLabelPosition::UpperLeft)
 }
 
 /// A round number at or above `x` for an axis top.

@@ -6,14 +6,20 @@
 //! of the continuous function whose sign decides success (a scan only finds the brackets).
 //! Curves are sampled at `resolution` points of a [`SpeedRange`]; grids are computed in
 //! parallel with rayon.
+//!
+//! On terrain: [`feasible_region_on_slope`] (Fig 4 on a slope γ, its edges in closed form or
+//! from the steady family's P = 0) and [`controllers_on`] (Fig 3 with every step onto a step
+//! height, or along a slope around a slope's nominal gait, its edges roots of the terrain
+//! family's slacks). On level ground each is its level figure.
 
 use rayon::prelude::*;
 
 use super::family::{self, Family};
 use super::numeric::brent;
+use super::terrain::{Ground, Tilt};
 use super::{
     Capture, GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Strategy, capture,
-    control, tol,
+    control, control_on, tol,
 };
 use crate::gait::Objective;
 
@@ -215,10 +221,17 @@ pub struct GaitPoint {
 pub struct FeasibleRegion {
     /// The w₀ axis.
     pub speeds: SpeedRange,
-    /// The boundary θ₀ = arccos((w₀² + 2)/3) at each sampled w₀.
+    /// The boundary θ₀ = arccos((w₀² + 2)/3) at each sampled w₀ (on a slope the upper one,
+    /// [`feasible_half_angle_bound_on_slope`]).
     pub boundary: Vec<GaitPoint>,
     /// The gait marked in the figure.
     pub nominal: SteadyGait,
+    /// The slope γ of the gaits (0 on level ground).
+    pub slope: f64,
+    /// On a slope, the lower boundary at each sampled w₀: θ₀ = |γ| (shorter steps are too
+    /// steep) or, downhill, the passive gaits (P₀ = 0; shorter steps would have to brake).
+    /// Empty on level ground, where it is the axis θ₀ = 0.
+    pub lower: Vec<GaitPoint>,
 }
 
 /// Fig 4 over `speeds` with `resolution` samples.
@@ -243,6 +256,85 @@ pub fn feasible_region(
         speeds,
         boundary,
         nominal: *nominal,
+        slope: 0.0,
+        lower: Vec::new(),
+    })
+}
+
+/// The largest steady half-angle at mid-stance speed `w` on a slope γ: both margins,
+/// `1 − 6 sin²((θ₀ ∓ γ)/2) − w₀² > 0`, hold below `θ₀ = 2 asin(√((1 − w₀²)/6)) − |γ|`
+/// (the level bound less |γ|; 0 where none).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::figures::{feasible_half_angle_bound, feasible_half_angle_bound_on_slope};
+/// assert_eq!(feasible_half_angle_bound_on_slope(0.37, 0.0), feasible_half_angle_bound(0.37));
+/// assert!((feasible_half_angle_bound_on_slope(0.37, -0.1) - (feasible_half_angle_bound(0.37) - 0.1)).abs() < 1e-16);
+/// ```
+#[must_use]
+pub fn feasible_half_angle_bound_on_slope(w: f64, slope: f64) -> f64 {
+    (feasible_half_angle_bound(w) - slope.abs()).max(0.0)
+}
+
+/// Fig 4 on a slope γ: the feasible steady gaits between the lower boundary (|γ|, or downhill
+/// the passive gaits P₀ = 0) and [`feasible_half_angle_bound_on_slope`]. On level ground
+/// (γ = 0) it is [`feasible_region`].
+///
+/// # Formula
+/// The lower boundary at w₀ is the start of the band `P₀(θ) ≥ 0` of the steady family
+/// (wᵢ = wᵢ₊₁ = w₀ on the slope) that reaches the upper bound: one bracketed root of P₀ = 0.
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] for a resolution outside [2, 10001] or a slope not in
+/// (−arccos(2/3), arccos(2/3)).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::figures::{feasible_region_on_slope, paper_nominal, SpeedRange};
+/// let f = feasible_region_on_slope(&paper_nominal().unwrap(), SpeedRange::FULL, 11, -0.05).unwrap();
+/// // Downhill, slow gaits need long steps (else they brake); none is shorter than |γ|.
+/// assert!(f.lower.iter().all(|p| p.half_angle >= 0.05));
+/// assert!(f.lower[1].half_angle > f.lower[8].half_angle);
+/// ```
+pub fn feasible_region_on_slope(
+    nominal: &SteadyGait,
+    speeds: SpeedRange,
+    resolution: usize,
+    slope: f64,
+) -> Result<FeasibleRegion, GaitError> {
+    let ground = Ground::slope(slope)?;
+    if ground.is_level() {
+        return feasible_region(nominal, speeds, resolution);
+    }
+    let n = self::resolution(resolution, MAX_CURVE_RESOLUTION)?;
+    let (boundary, lower): (Vec<GaitPoint>, Vec<GaitPoint>) = speeds
+        .samples(n)
+        .into_par_iter()
+        .map(|w| {
+            let upper = feasible_half_angle_bound_on_slope(w, slope);
+            let point = |half_angle| GaitPoint {
+                midstance_speed: w,
+                half_angle,
+            };
+            let family = Family::on(w, w, &ground);
+            let low = if w > 0.0 && upper > family.lo() {
+                family
+                    .band_intervals(family.lo(), upper, None)
+                    .last()
+                    .filter(|i| i.max_half_angle >= upper * (1.0 - 1e-12))
+                    .map_or(upper, |i| i.min_half_angle)
+            } else {
+                upper
+            };
+            (point(upper), point(low.min(upper)))
+        })
+        .unzip();
+    Ok(FeasibleRegion {
+        speeds,
+        boundary,
+        nominal: *nominal,
+        slope,
+        lower,
     })
 }
 
@@ -313,6 +405,8 @@ pub struct Controllers {
     pub step_length: Coverage,
     /// The switching controller (§5.3.3).
     pub switching: Coverage,
+    /// The ground of every step: level, a step height ahead, or a slope.
+    pub ground: Ground,
 }
 
 /// Fig 3 for `nominal` over `speeds`, with `resolution` samples.
@@ -399,7 +493,136 @@ pub fn controllers(
         push_off: coverage(push_off_edges, Strategy::PushOff),
         step_length: coverage(step_length_edges, Strategy::StepLength),
         switching: coverage(switching_edges, Strategy::Switching),
+        ground: Ground::LEVEL,
     })
+}
+
+/// Fig 3 with every step on `ground`: the controllers of `nominal` facing a step up or down
+/// (a curb ahead at every measured speed), or walking on a slope (give the slope's nominal
+/// gait, [`super::GaitSpec::on_slope`]). On level ground it is [`controllers`].
+///
+/// # Formula
+/// The edges are roots in wᵢ of continuous slacks of the terrain family (target w* = w₀):
+/// push-off control `P(wᵢ; θ₀)` ([`super::required_push_off_on`]) and the Eqn 3 margin
+/// `cos(θ₀ − δ) − v⁻²`; step-length control `max P − P₀` and `P₀ − min P` over the half-angles
+/// the ground and the margins allow (P is continuous there, so P = P₀ has a root exactly when
+/// both are ≥ 0; the extremes are at the ends or the family's turning points). Between edges
+/// the solver itself ([`control_on`]) decides, as in [`controllers`].
+///
+/// # Errors
+/// [`GaitError::InvalidInput`] for a resolution outside [2, 10001].
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::figures::{controllers, controllers_on, paper_nominal, SpeedRange};
+/// use compass_gait::gait::Ground;
+/// let g = paper_nominal().unwrap();
+/// let level = controllers(&g, SpeedRange::FULL, 21).unwrap();
+/// let up = controllers_on(&g, SpeedRange::FULL, 21, &Ground::step(0.05).unwrap()).unwrap();
+/// // A curb ahead: push-off control needs a pull only from a higher speed on.
+/// let edge = |c: &compass_gait::gait::figures::Controllers| c.push_off.answers[0].max_speed;
+/// assert!(edge(&up) > edge(&level));
+/// ```
+pub fn controllers_on(
+    nominal: &SteadyGait,
+    speeds: SpeedRange,
+    resolution: usize,
+    ground: &Ground,
+) -> Result<Controllers, GaitError> {
+    if ground.is_level() {
+        return controllers(nominal, speeds, resolution);
+    }
+    let n = self::resolution(resolution, MAX_CURVE_RESOLUTION)?;
+    let target = nominal.midstance_speed;
+    let run = |w: f64, strategy: Strategy| {
+        control_on(
+            nominal,
+            w,
+            target,
+            ground,
+            strategy,
+            Objective::default(),
+            &Limits::NONE,
+        )
+    };
+    let samples: Vec<ControllerSample> = speeds
+        .samples(n)
+        .into_par_iter()
+        .map(|w| {
+            let ok = |s| run(w, s).ok();
+            ControllerSample {
+                measured_speed: w,
+                push_off: ok(Strategy::PushOff).map(|c| c.step.push_off),
+                half_angle: ok(Strategy::StepLength).map(|c| c.step.half_angle),
+                switching: ok(Strategy::Switching).map(|c| c.strategy_used),
+            }
+        })
+        .collect();
+    let (theta0, p0) = (nominal.half_angle, nominal.push_off);
+    let tilt0 = super::half_angle("half_angle", theta0)
+        .ok()
+        .and_then(|t| Tilt::new(ground, super::step::Angle::new(t)));
+    let push_off_slacks: [&(dyn Fn(f64) -> f64 + Sync); 2] = [
+        &|w| super::required_push_off_on(w, target, theta0, ground).unwrap_or(-1.0),
+        &|w| tilt0.map_or(-1.0, |t| t.before.margin(w) - tol::FORCE_FLOOR),
+    ];
+    let step_length_slacks: [&(dyn Fn(f64) -> f64 + Sync); 2] = [
+        &|w| push_off_range(w, target, ground).map_or(-1.0, |(_, hi)| hi - p0),
+        &|w| push_off_range(w, target, ground).map_or(-1.0, |(lo, _)| p0 - lo),
+    ];
+    let mut push_off_edges = Vec::new();
+    for f in push_off_slacks {
+        push_off_edges.extend(roots(f, speeds));
+    }
+    let mut step_length_edges = Vec::new();
+    for f in step_length_slacks {
+        step_length_edges.extend(roots(f, speeds));
+    }
+    let mut switching_edges: Vec<f64> = push_off_edges
+        .iter()
+        .chain(&step_length_edges)
+        .copied()
+        .collect();
+    switching_edges.push(target);
+    let coverage = |candidates: Vec<f64>, strategy| {
+        cover(speeds, candidates, |w| {
+            run(w, strategy)
+                .map(|c| match c.strategy_used {
+                    Strategy::PushOff => c.step.push_off,
+                    _ => c.step.half_angle,
+                })
+                .map_err(|e| reason_of(&e))
+        })
+    };
+    Ok(Controllers {
+        nominal: *nominal,
+        target_speed: target,
+        speeds,
+        samples,
+        push_off: coverage(push_off_edges, Strategy::PushOff),
+        step_length: coverage(step_length_edges, Strategy::StepLength),
+        switching: coverage(switching_edges, Strategy::Switching),
+        ground: *ground,
+    })
+}
+
+/// The least and largest push-off of the terrain family from `w` to `target` over the
+/// half-angles that `ground` and the force margins allow (the ends and the turning points).
+fn push_off_range(w: f64, target: f64, ground: &Ground) -> Option<(f64, f64)> {
+    if !(w > 0.0) {
+        return None;
+    }
+    let family = Family::on(w, target, ground);
+    let bound = family.force_bound(tol::FORCE_FLOOR)?;
+    let ps: Vec<f64> = family
+        .monotone_pieces(family.lo(), bound)
+        .into_iter()
+        .flat_map(|(a, b)| [family.p(a), family.p(b)])
+        .filter(|p| p.is_finite())
+        .collect();
+    let lo = ps.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = ps.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (lo <= hi).then_some((lo, hi))
 }
 
 /// Positive where step-length control (P = P₀) has a feasible root taking `w` to `target`,

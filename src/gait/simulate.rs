@@ -493,12 +493,14 @@ pub struct Trajectory {
     pub t: Vec<f64>,
     /// Horizontal hip position (the first stance foot at x = 0).
     pub x: Vec<f64>,
-    /// Hip height (leg length 1: always √(1 − (x − foot)²)).
+    /// Hip height (leg length 1: always the stance foot's height + √(1 − (x − foot)²)).
     pub y: Vec<f64>,
     /// The step of each sample.
     pub step: Vec<usize>,
     /// x of the stance foot of each step, and of the foot after the last heel-strike.
     pub feet: Vec<f64>,
+    /// The height of each foot of `feet` (the first at 0; each next one a step's rise higher).
+    pub foot_heights: Vec<f64>,
 }
 
 /// The hip's path through the steps, sampled every `dt` (plus the end of the walk).
@@ -507,8 +509,9 @@ pub struct Trajectory {
 /// Between mid-stance and heel-strike of a step from wᵢ with half-angle θ, the stance angle
 /// φ(t) inverts t = T½(wᵢ, φ) (Eqn 4); after heel-strike it rises from −θ, with
 /// t − t_hs = T½(wᵢ₊₁, θ) − T½(wᵢ₊₁, |φ|) (Eqn 8 run backwards from the next mid-stance).
-/// The hip is at (foot + sin φ, cos φ), a unit circle about the stance foot; the next foot
-/// lands 2 sin θ ahead.
+/// The hip is at (foot + sin φ, foot height + cos φ), a unit circle about the stance foot; the
+/// next foot lands 2 sin θ ahead. On terrain the stance angles are θ − δ before heel-strike and
+/// θ + δ after (tan δ = rise / D), and the next foot lands D ahead and the rise higher.
 ///
 /// # Errors
 /// [`GaitError::InvalidInput`] when `dt` is not positive or the walk needs more than
@@ -544,43 +547,53 @@ pub fn trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Result<Traj
         });
     }
     let mut out = Trajectory::default();
-    let (mut t0, mut foot) = (0.0, 0.0);
+    let (mut t0, mut foot, mut foot_y) = (0.0, 0.0, 0.0);
     let mut next_sample = 0.0_f64;
     for (k, s) in steps.iter().enumerate() {
         let st = &s.control.step;
         let angle = Angle::new(st.half_angle);
         let (wi, wn, theta) = (st.measured_speed, st.next_speed, st.half_angle);
+        // The stance angles θ ∓ δ and the foot's advance (on level ground δ = 0: θ and 2 sin θ).
+        let (before, after, advance) = if st.rise == 0.0 {
+            (theta, theta, 2.0 * angle.sin())
+        } else {
+            let delta = st.rise.atan2(st.step_length);
+            (theta - delta, theta + delta, st.step_length)
+        };
         let t_hs = t0 + st.first_half_time;
         let t_end = t0 + st.step_time;
         out.feet.push(foot);
+        out.foot_heights.push(foot_y);
         while next_sample < t_end {
             let phi = if next_sample <= t_hs {
-                stance_angle(wi, theta, next_sample - t0)
+                stance_angle(wi, before, next_sample - t0)
             } else {
-                -stance_angle(wn, theta, t_end - next_sample)
+                -stance_angle(wn, after, t_end - next_sample)
             };
-            let f = if next_sample <= t_hs {
-                foot
+            let (f, f_y) = if next_sample <= t_hs {
+                (foot, foot_y)
             } else {
-                foot + 2.0 * angle.sin()
+                (foot + advance, foot_y + st.rise)
             };
             out.t.push(next_sample);
             out.x.push(f + phi.sin());
-            out.y.push(phi.cos());
+            out.y.push(f_y + phi.cos());
             out.step.push(k);
             next_sample = out.t.len() as f64 * dt;
         }
-        foot += 2.0 * angle.sin();
+        foot += advance;
+        foot_y += st.rise;
         t0 = t_end;
     }
     // The walk's last mid-stance, exactly.
     if !steps.is_empty() {
         out.t.push(t0);
         out.x.push(foot);
-        out.y.push(1.0);
+        out.y.push(foot_y + 1.0);
         out.step.push(steps.len() - 1);
     }
     out.feet.push(foot);
+    out.foot_heights.push(foot_y);
     Ok(out)
 }
 
