@@ -16,9 +16,10 @@ use compass_gait::gait::numeric::{carlson_rf, carlson_rf_from_roots, carlson_rf_
 use compass_gait::gait::plan::{MAX_PLAN_STEPS, plan};
 use compass_gait::gait::simulate::{Recovery, Schedule, SimStep, Simulation, simulate, trajectory};
 use compass_gait::gait::{
-    Control, GaitError, GaitSpec, GroundForce, Limits, MAX_FEASIBLE_HALF_ANGLE, Objective,
-    Quantity, Reason, SteadyGait, Step, Strategy as Controller, Units, capture, control,
-    half_step_time, reachability, required_push_off, take_step, tol,
+    Control, GaitError, GaitSpec, Ground, GroundForce, Limits, MAX_FEASIBLE_HALF_ANGLE, Objective,
+    Quantity, Reason, SteadyGait, Step, Strategy as Controller, Units, capture, capture_on,
+    control, control_on, half_step_time, reachability, reachability_on, required_push_off,
+    required_push_off_on, take_step, take_step_on, tol,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{RngSeed, TestCaseError};
@@ -331,6 +332,11 @@ fn landing_tolerance(s: &Step, target: f64) -> f64 {
 
 /// Everything a successful step claims.
 fn check_step(s: &Step, limits: &Limits) -> Check {
+    check_step_on(s, &Ground::LEVEL, limits)
+}
+
+/// Everything a successful step on `ground` claims (on level ground: δ = 0, h = 0).
+fn check_step_on(s: &Step, ground: &Ground, limits: &Limits) -> Check {
     let e = &s.energy;
     let values = [
         s.measured_speed,
@@ -365,29 +371,58 @@ fn check_step(s: &Step, limits: &Limits) -> Check {
     );
     prop_assert!(s.first_half_time > 0.0 && s.second_half_time > 0.0);
     prop_assert!(s.step_length > 0.0 && s.speed > 0.0);
-    // The two half-step times are those of `half_step_time`.
-    for (t, w) in [
-        (s.first_half_time, s.measured_speed),
-        (s.second_half_time, s.next_speed),
+    // The ground's height: the step's, its rise and the energy it gains are one number.
+    let theta = s.half_angle;
+    let delta = ground.chord_angle(theta);
+    prop_assert!(
+        delta.is_some(),
+        "a step of θ = {theta} on {ground:?} is too steep: {s:?}"
+    );
+    let delta = delta.unwrap_or(0.0);
+    prop_assert_eq!(Some(s.rise), ground.rise(theta));
+    prop_assert_eq!(s.step_height, s.rise);
+    prop_assert_eq!(s.energy.height_gain, s.rise);
+    if ground.is_level() {
+        prop_assert!(delta.to_bits() == 0 && s.rise.to_bits() == 0, "{s:?}");
+    }
+    // The two half-step times are those of `half_step_time`, at θ − δ and θ + δ (to the
+    // rounding of θ ∓ δ, which moves T½(w, φ) by at most Δφ/φ relative).
+    for (t, w, phi) in [
+        (s.first_half_time, s.measured_speed, theta - delta),
+        (s.second_half_time, s.next_speed, theta + delta),
     ] {
-        let alone = half_step_time(w, s.half_angle);
+        let alone = half_step_time(w, phi);
+        let rel = 1e-14 + 8.0 * f64::EPSILON * theta / phi;
         prop_assert!(
-            alone.is_some_and(|a| (a - t).abs() <= 1e-14 * t),
-            "half-step time {t} vs T½({w}, {}) = {alone:?}",
-            s.half_angle
+            alone.is_some_and(|a| (a - t).abs() <= rel * t),
+            "half-step time {t} vs T½({w}, {phi}) = {alone:?}"
         );
     }
-    // The books balance to rounding: ½(wᵢ₊₁² − wᵢ²) = Wₚ − C, each side a difference of the
-    // squared speeds and push-off, and C ≥ 0 (v⁺ is a projection of (v⁻, P)).
+    // The horizontal length.
+    let d = 2.0 * theta.sin() * delta.cos();
+    prop_assert!(
+        (s.step_length - d).abs() <= 4.0 * f64::EPSILON,
+        "D = {} vs {d}",
+        s.step_length
+    );
+    // The books balance to rounding: ½(wᵢ₊₁² − wᵢ²) = Wₚ − C − h, each side a difference of
+    // the squared speeds, push-off and height, and C ≥ 0 (v⁺ is a projection of (v⁻, P)).
     let lhs = 0.5 * (s.next_speed * s.next_speed - s.measured_speed * s.measured_speed);
-    let rhs = e.push_off_work - e.collision_loss;
+    let rhs = e.push_off_work - e.collision_loss - e.height_gain;
     let scale = s.before_heel_strike_speed.powi(2)
         + s.after_heel_strike_speed.powi(2)
         + s.push_off.powi(2)
         + s.measured_speed.powi(2)
-        + s.next_speed.powi(2);
+        + s.next_speed.powi(2)
+        + s.rise.abs();
+    let books = if ground.is_level() {
+        8.0 * f64::EPSILON
+    } else {
+        16.0 * f64::EPSILON
+    };
+    prop_assert!(books <= tol::ENERGY_BALANCE);
     prop_assert!(
-        (lhs - rhs).abs() <= 8.0 * f64::EPSILON * scale,
+        (lhs - rhs).abs() <= books * scale,
         "energy books: {lhs} vs {rhs} in {s:?}"
     );
     prop_assert!(e.collision_loss >= 0.0, "negative collision loss in {s:?}");
@@ -397,7 +432,12 @@ fn check_step(s: &Step, limits: &Limits) -> Check {
 
 /// Everything a successful control claims, and that the walker really lands on the target.
 fn check_control(c: &Control, wi: f64, wt: f64, limits: &Limits) -> Check {
-    check_step(&c.step, limits)?;
+    check_control_on(c, wi, wt, &Ground::LEVEL, limits)
+}
+
+/// [`check_control`] for a step on `ground`.
+fn check_control_on(c: &Control, wi: f64, wt: f64, ground: &Ground, limits: &Limits) -> Check {
+    check_step_on(&c.step, ground, limits)?;
     prop_assert_eq!(c.step.measured_speed, wi);
     prop_assert_eq!(c.target_speed, wt);
     let tol = landing_tolerance(&c.step, wt);
@@ -407,7 +447,7 @@ fn check_control(c: &Control, wi: f64, wt: f64, limits: &Limits) -> Check {
         c.step.next_speed
     );
     // Fed back through the step map, the controls give the same step.
-    let again = take_step(wi, c.step.half_angle, c.step.push_off, limits);
+    let again = take_step_on(wi, c.step.half_angle, c.step.push_off, ground, limits);
     prop_assert!(again.is_ok(), "the controls fail take_step: {again:?}");
     prop_assert_eq!(again.unwrap(), c.step);
     for r in &c.other_roots {
@@ -1109,6 +1149,7 @@ proptest! {
         step_count in 0..8usize,
         pushes in proptest::collection::vec((0..10usize, disturbance()), 0..6),
         targets in proptest::collection::vec((0..10usize, prop_oneof![3 => 0.05..0.95f64, 1 => target()]), 0..6),
+        terrain in proptest::collection::vec(prop_oneof![3 => -0.3..0.3f64, 1 => weird()], 0..6),
     ) {
         let mut want = Vec::new();
         for (list, entries, value_ok) in [
@@ -1125,7 +1166,12 @@ proptest! {
                 }
             }
         }
-        match Schedule::new(step_count, &pushes, &targets, &[]) {
+        for (i, &h) in terrain.iter().enumerate() {
+            if !(h.abs() < 2.0) {
+                want.push(("terrain", i, ""));
+            }
+        }
+        match Schedule::new(step_count, &pushes, &targets, &terrain) {
             Ok(s) => {
                 prop_assert!(want.is_empty(), "accepted, but {:?} are at fault", want);
                 prop_assert_eq!(s.step_count(), step_count);
@@ -1133,6 +1179,11 @@ proptest! {
                     let push = pushes.iter().find(|e| e.0 == k).map_or(0.0, |e| e.1);
                     prop_assert_eq!(s.push_at(k), push);
                     prop_assert_eq!(s.target_change_at(k), targets.iter().find(|e| e.0 == k).map(|e| e.1));
+                }
+                for k in 0..terrain.len() + 2 {
+                    let h = terrain.get(k).copied().unwrap_or(0.0);
+                    prop_assert_eq!(s.height_at(k), h);
+                    prop_assert_eq!(s.ground_at(k).is_level(), h == 0.0);
                 }
             }
             Err(errors) => {
@@ -1229,16 +1280,19 @@ proptest! {
             let disturbed = w + delta;
             // (A planned step aims at the plan's first intermediate speed.)
             let aim = if s.planned { s.control.target_speed } else { target_at(&sim, k) };
-            check_control(&s.control, disturbed, aim, &sim.limits)?;
+            let ground = sim.schedule.ground_at(k);
+            check_control_on(&s.control, disturbed, aim, &ground, &sim.limits)?;
+            prop_assert_eq!(s.control.step.step_height, sim.schedule.height_at(k));
             let may_plan = matches!(sim.recovery, Recovery::Plan { .. });
             prop_assert!(!s.planned || may_plan, "a planned step without recovery");
             if !s.planned {
                 prop_assert_eq!(s.control.strategy_used == Controller::Optimal, sim.strategy == Controller::Optimal);
             }
             let e = &s.control.step.energy;
-            books += 0.5 * (disturbed * disturbed - w * w) + e.push_off_work - e.collision_loss;
+            books += 0.5 * (disturbed * disturbed - w * w) + e.push_off_work - e.collision_loss - e.height_gain;
             scale += 0.5 * (disturbed * disturbed + w * w) + e.push_off_work + e.collision_loss
-                + s.control.step.before_heel_strike_speed.powi(2) + s.control.step.after_heel_strike_speed.powi(2);
+                + s.control.step.before_heel_strike_speed.powi(2) + s.control.step.after_heel_strike_speed.powi(2)
+                + e.height_gain.abs();
             w = s.control.step.next_speed;
         }
         let start = sim.initial_speed;
@@ -1246,6 +1300,7 @@ proptest! {
         prop_assert!((change - books).abs() <= 16.0 * f64::EPSILON * scale, "books: {change} vs {books}");
         // The walk fell at a push that left no forward speed, or where no step was found.
         if let Some(f) = &walk.fell {
+            prop_assert_eq!(f.step_height, sim.schedule.height_at(f.step));
             let disturbed = w + delta_at(&sim, f.step);
             if !(disturbed > 0.0) {
                 let want = if disturbed == 0.0 { Reason::AtRest } else { Reason::FallsBack };
@@ -1291,16 +1346,21 @@ fn check_trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Check {
     let n = tr.t.len();
     prop_assert!(tr.x.len() == n && tr.y.len() == n && tr.step.len() == n);
     prop_assert_eq!(tr.feet.len(), steps.len() + 1);
+    prop_assert_eq!(tr.foot_heights.len(), steps.len() + 1);
     if steps.is_empty() {
         prop_assert_eq!(n, 0);
         return Ok(());
     }
     prop_assert!(n <= max_samples);
-    // The feet are a step length apart.
+    // The feet are a step length apart, and a rise above one another.
     for (k, s) in steps.iter().enumerate() {
         let d = tr.feet[k + 1] - tr.feet[k];
         prop_assert!(
             (d - s.control.step.step_length).abs() <= 1e-12 * (1.0 + tr.feet[k + 1].abs())
+        );
+        let h = tr.foot_heights[k + 1] - tr.foot_heights[k];
+        prop_assert!(
+            (h - s.control.step.rise).abs() <= 1e-12 * (1.0 + tr.foot_heights[k + 1].abs())
         );
     }
     // The samples: every dt from 0, then the last mid-stance at the total time.
@@ -1324,7 +1384,10 @@ fn check_trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Check {
         tr.t[n - 1]
     );
     prop_assert_eq!(tr.step[n - 1], steps.len() - 1);
-    prop_assert!((tr.x[n - 1] - tr.feet[steps.len()]).abs() <= 1e-12 && tr.y[n - 1] == 1.0);
+    prop_assert!(
+        (tr.x[n - 1] - tr.feet[steps.len()]).abs() <= 1e-12
+            && tr.y[n - 1] == tr.foot_heights[steps.len()] + 1.0
+    );
     // (From a walker below ~1e-92 the path jumps to the heel-strike posture: see
     // `the_hip_path_of_a_walker_starting_nearly_at_rest_is_continuous`, ignored; continuity is
     // checked from 1e-80 up.)
@@ -1343,9 +1406,17 @@ fn check_trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Check {
     for i in 0..n {
         let k = tr.step[i];
         prop_assert!(k < steps.len() && (i == 0 || tr.step[i - 1] <= k));
-        prop_assert!(tr.y[i] > 0.0 && tr.x[i].is_finite() && tr.y[i].is_finite());
-        let off = |foot: f64| ((tr.x[i] - foot).powi(2) + tr.y[i].powi(2) - 1.0).abs();
-        let circle = off(tr.feet[k]).min(off(tr.feet[k + 1]));
+        prop_assert!(tr.x[i].is_finite() && tr.y[i].is_finite());
+        // Above the stance foot it is on the circle about (before or after heel-strike).
+        let off = |j: usize| {
+            let above = tr.y[i] - tr.foot_heights[j];
+            if above > 0.0 {
+                ((tr.x[i] - tr.feet[j]).powi(2) + above.powi(2) - 1.0).abs()
+            } else {
+                f64::INFINITY
+            }
+        };
+        let circle = off(k).min(off(k + 1));
         prop_assert!(
             circle <= 1e-12,
             "sample {i} ({}, {}) is {circle:e} off the leg's circle",
@@ -1364,6 +1435,495 @@ fn check_trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Check {
         }
     }
     Ok(())
+}
+
+// ---------------------------------------------------------------------------------------
+// Terrain: step heights and slopes (MODEL.md, "Terrain").
+
+/// A step height: walkable ones mostly, tiny ones, steep ones, and anything at all.
+fn height() -> impl Strategy<Value = f64> + Clone {
+    prop_oneof![
+        6 => -0.15..0.15f64,
+        2 => -1.2..1.2f64,
+        1 => log_uniform(-14.0..-2.0),
+        1 => log_uniform(-14.0..-2.0).prop_map(|h| -h),
+        1 => weird(),
+    ]
+}
+
+/// A slope, rad: walkable ones mostly, and anything at all.
+fn slope() -> impl Strategy<Value = f64> + Clone {
+    prop_oneof![6 => -0.2..0.2f64, 1 => -0.9..0.9f64, 1 => weird()]
+}
+
+/// The ground of one step: level, a step height or a slope (all valid).
+fn ground() -> impl Strategy<Value = Ground> + Clone {
+    prop_oneof![
+        1 => Just(Ground::LEVEL),
+        4 => height().prop_filter_map("invalid height", |h| Ground::step(h).ok()),
+        2 => slope().prop_filter_map("invalid slope", |g| Ground::slope(g).ok()),
+    ]
+}
+
+/// A step of half-angle θ on `ground` is too steep exactly when |δ| ≥ θ.
+fn too_steep(theta: f64, ground: &Ground) -> bool {
+    ground.chord_angle(theta).is_none()
+}
+
+proptest! {
+    #![proptest_config(config(3000))]
+
+    #[test]
+    fn grounds_accept_exactly_their_documented_domain(h in height(), g in slope()) {
+        let step = Ground::step(h);
+        prop_assert_eq!(step.is_ok(), h.abs() < 2.0, "Ground::step({})", h);
+        if let Ok(s) = step {
+            prop_assert_eq!(s.is_level(), h == 0.0);
+            prop_assert_eq!(s.step_height(), Some(h + 0.0));
+        } else {
+            prop_assert_eq!(invalid_quantity(&step), Some("step_height"));
+        }
+        let hill = Ground::slope(g);
+        prop_assert_eq!(hill.is_ok(), g.abs() < MAX_FEASIBLE_HALF_ANGLE, "Ground::slope({})", g);
+        if hill.is_err() {
+            prop_assert_eq!(invalid_quantity(&hill), Some("slope"));
+        }
+    }
+
+    #[test]
+    fn terrain_steps_keep_every_promise(
+        w in speed(), theta in angle(), p in prop_oneof![6 => push_off(), 1 => log_uniform(4.0..8.0)],
+        ground in ground(), limits in limits(),
+    ) {
+        let result = take_step_on(w, theta, p, &ground, &limits);
+        let valid = valid_speed(w) && valid_half_angle(theta) && !p.is_nan();
+        prop_assert_eq!(is_invalid_input(&result), !valid, "take_step_on({}, {}, {}, {:?}): {:?}", w, theta, p, ground, result);
+        match &result {
+            Ok(s) => {
+                check_step_on(s, &ground, &limits)?;
+                prop_assert_eq!((s.measured_speed, s.half_angle, s.push_off), (w, theta, p));
+                prop_assert!((s.step_time - (s.first_half_time + s.second_half_time)).abs() <= 1e-15 * s.step_time);
+                prop_assert!((s.speed - s.step_length / s.step_time).abs() <= 1e-15 * s.speed);
+            }
+            Err(e) => {
+                check_error(e)?;
+                if valid {
+                    prop_assert!(e.reason().is_some());
+                    // Too steep exactly when a leg would cross the vertical (|δ| ≥ θ).
+                    prop_assert_eq!(e.reason() == Some(Reason::StepTooSteep), too_steep(theta, &ground), "{:?}", e);
+                }
+                if take_step_on(w, theta, p, &ground, &Limits::NONE).is_ok() {
+                    prop_assert_eq!(e.reason(), Some(Reason::OutsideLimits));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_terrain_push_off_lands_on_the_target_through_the_terrain_map(
+        (wi, wt) in speed_pair(), theta in angle(), ground in ground(),
+    ) {
+        let p = required_push_off_on(wi, wt, theta, &ground);
+        if ground.is_level() {
+            prop_assert_eq!(p.map(f64::to_bits), Ok(required_push_off(wi, wt, theta).to_bits()));
+            return Ok(());
+        }
+        if !valid_half_angle(theta) {
+            prop_assert_eq!(invalid_quantity(&p), Some("half_angle"));
+            return Ok(());
+        }
+        prop_assert_eq!(p.as_ref().err().and_then(GaitError::reason) == Some(Reason::StepTooSteep), too_steep(theta, &ground));
+        let Ok(p) = p else { return Ok(()) };
+        let physical = |w: f64| w > 0.0 && w < 1.0;
+        if physical(wi) && physical(wt) && theta < MAX_FEASIBLE_HALF_ANGLE {
+            prop_assert!(p.is_finite(), "P({wi}, {wt}, {theta}, {ground:?}) = {p}");
+            if valid_target(wt) && let Ok(s) = take_step_on(wi, theta, p, &ground, &Limits::NONE) {
+                let tol = landing_tolerance(&s, wt);
+                prop_assert!((s.next_speed - wt).abs() <= tol, "P = {p} lands at {} not {wt}", s.next_speed);
+            }
+        }
+    }
+
+    #[test]
+    fn capture_on_terrain_brings_the_walker_to_rest_on_the_new_foot(
+        w in prop_oneof![3 => speed(), 1 => log_uniform(-30.0..0.0)],
+        ground in ground(), limits in limits(),
+    ) {
+        let result = capture_on(w, &ground, &limits);
+        prop_assert_eq!(is_invalid_input(&result), !valid_speed(w));
+        if ground.is_level() {
+            prop_assert_eq!(format!("{result:?}"), format!("{:?}", capture(w, &limits)));
+        }
+        match &result {
+            Ok(c) => {
+                let e = &c.energy;
+                let values = [c.half_angle, c.step_length, c.before_heel_strike_speed,
+                    c.after_heel_strike_speed, c.first_half_time, e.collision_loss, e.cost_of_transport];
+                prop_assert!(values.iter().all(|x| x.is_finite()), "non-finite capture {c:?}");
+                check_within(c.half_angle, 0.0, &c.ground_force, &limits)?;
+                prop_assert_eq!(e.push_off_work, 0.0);
+                prop_assert_eq!(Some(c.rise), ground.rise(c.half_angle));
+                prop_assert_eq!((c.step_height, e.height_gain), (c.rise, c.rise));
+                // v⁺ = v⁻ cos 2θ with P = 0, and exactly what rises to mid-stance: 2 sin((θ+δ)/2).
+                let d = ground.chord_angle(c.half_angle).unwrap_or(f64::NAN);
+                let v_plus = c.before_heel_strike_speed * (2.0 * c.half_angle).cos();
+                prop_assert!((v_plus - c.after_heel_strike_speed).abs() <= 1e-12 * v_plus.max(1e-300) + 1e-300,
+                    "{v_plus} vs {} in {c:?}", c.after_heel_strike_speed);
+                prop_assert!((c.after_heel_strike_speed - 2.0 * (0.5 * (c.half_angle + d)).sin()).abs() <= 1e-14);
+                // The books: ½(0 − wᵢ²) = 0 − C − h.
+                let scale = c.before_heel_strike_speed.powi(2) + w * w + c.rise.abs();
+                prop_assert!((e.collision_loss - (0.5 * w * w - c.rise)).abs() <= 16.0 * f64::EPSILON * scale,
+                    "C = {} for w = {w}, h = {}", e.collision_loss, c.rise);
+            }
+            Err(e) => check_error(e)?,
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config(600))]
+
+    #[test]
+    fn every_controller_on_terrain_lands_on_the_target_within_the_limits(
+        nominal in nominal(), (wi, wt) in speed_pair(), ground in ground(), limits in limits(),
+    ) {
+        let sane = valid_half_angle(nominal.half_angle);
+        for strategy in STRATEGIES {
+            for objective in OBJECTIVES {
+                let result = control_on(&nominal, wi, wt, &ground, strategy, objective, &limits);
+                if ground.is_level() {
+                    let level = control(&nominal, wi, wt, strategy, objective, &limits);
+                    prop_assert_eq!(format!("{result:?}"), format!("{level:?}"));
+                }
+                if !valid_speed(wi) {
+                    prop_assert_eq!(invalid_quantity(&result), Some("measured_speed"));
+                } else if !valid_target(wt) {
+                    prop_assert_eq!(invalid_quantity(&result), Some("target_speed"));
+                } else if sane {
+                    prop_assert!(!is_invalid_input(&result), "{:?}/{:?} {} → {} on {:?}: {:?}", strategy, objective, wi, wt, ground, result);
+                }
+                match &result {
+                    Ok(c) => {
+                        check_control_on(c, wi, wt, &ground, &limits)?;
+                        match strategy {
+                            Controller::PushOff => prop_assert_eq!(c.step.half_angle, nominal.half_angle),
+                            Controller::StepLength => prop_assert_eq!(c.step.push_off, nominal.push_off),
+                            Controller::Switching => {
+                                let used = if wi < wt { Controller::PushOff } else { Controller::StepLength };
+                                prop_assert_eq!(c.strategy_used, used);
+                            }
+                            Controller::Optimal => prop_assert_eq!(c.strategy_used, Controller::Optimal),
+                        }
+                    }
+                    Err(e) => check_error(e)?,
+                }
+            }
+        }
+        // Push-off control is too steep exactly when θ₀ is.
+        if sane && valid_speed(wi) && valid_target(wt) {
+            let r = control_on(&nominal, wi, wt, &ground, Controller::PushOff, Objective::default(), &limits);
+            let steep = r.as_ref().err().and_then(GaitError::reason) == Some(Reason::StepTooSteep);
+            prop_assert_eq!(steep, too_steep(nominal.half_angle, &ground), "{:?}", r);
+        }
+    }
+
+    #[test]
+    fn the_optimal_controller_on_terrain_succeeds_whenever_another_does(
+        nominal in feasible_nominal(), (wi, wt) in speed_pair(), ground in ground(), limits in limits(),
+    ) {
+        let run = |strategy, objective| control_on(&nominal, wi, wt, &ground, strategy, objective, &limits);
+        let least_work = run(Controller::Optimal, Objective::LeastWork);
+        let nearest = run(Controller::Optimal, Objective::NearestNominal);
+        for strategy in [Controller::PushOff, Controller::StepLength] {
+            let Ok(other) = run(strategy, Objective::default()) else { continue };
+            prop_assert!(least_work.is_ok(), "{strategy:?} reaches {wt} from {wi} on {ground:?} ({:?}) but least work fails: {least_work:?}", other.step);
+            prop_assert!(nearest.is_ok(), "{strategy:?} reaches {wt} from {wi} on {ground:?} ({:?}) but nearest-nominal fails: {nearest:?}", other.step);
+            let nn = nearest.as_ref().unwrap();
+            let (best, theirs) = (nominal_cost(nn.step.half_angle, nn.step.push_off, &nominal), nominal_cost(other.step.half_angle, other.step.push_off, &nominal));
+            prop_assert!(best <= theirs + 1e-9, "nearest nominal costs {best}, {strategy:?} only {theirs}");
+        }
+        let reach = reachability_on(wi, wt, &ground, &limits);
+        if let Ok(reach) = reach {
+            prop_assert_eq!(reach.reachable(), nearest.is_ok(), "{:?} vs {:?}", reach, nearest);
+            prop_assert_eq!(reach.reachable(), reach.choice.is_some());
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config(300))]
+
+    /// The intervals of a step on terrain are exactly the half-angles a dense scan of the
+    /// step map finds feasible (away from the intervals' ends by 1e-7 relative, where
+    /// rounding decides).
+    #[test]
+    fn reachability_on_terrain_agrees_with_a_dense_scan(
+        wi in 0.01..0.99f64, wt in 0.01..0.99f64, ground in ground(), limits in limits(),
+    ) {
+        let reach = reachability_on(wi, wt, &ground, &limits).unwrap();
+        if ground.is_level() {
+            prop_assert_eq!(&reach, &reachability(wi, wt, &limits).unwrap());
+        }
+        let steps_or_level = ground.slope_angle().is_none_or(|g| g <= 0.0);
+        prop_assert!(reach.intervals.len() <= if steps_or_level { 2 } else { 3 }, "{:?}", reach.intervals);
+        let top = limits.max_push_off().unwrap_or(f64::INFINITY).min(tol::INPUT_CEILING);
+        let lo = ground.min_half_angle().max(tol::MIN_HALF_ANGLE);
+        let n = 600;
+        for k in 0..=n {
+            let u = f64::from(k) / f64::from(n);
+            let theta = lo + (MAX_FEASIBLE_HALF_ANGLE - lo) * u * u;
+            let near_end = reach.intervals.iter().any(|i| {
+                (theta - i.min_half_angle).abs() <= 1e-7 * theta || (theta - i.max_half_angle).abs() <= 1e-7 * theta
+            }) || (theta - lo).abs() <= 1e-7 * theta;
+            if near_end {
+                continue;
+            }
+            let inside = reach.intervals.iter().any(|i| i.min_half_angle <= theta && theta <= i.max_half_angle);
+            let works = required_push_off_on(wi, wt, theta, &ground).is_ok_and(|p| {
+                (0.0..=top).contains(&p) && take_step_on(wi, theta, p, &ground, &limits).is_ok()
+            });
+            prop_assert_eq!(inside, works, "θ = {} ({} → {} on {:?}): intervals {:?}", theta, wi, wt, ground, reach.intervals);
+        }
+        if let Some(s) = &reach.choice {
+            check_step_on(s, &ground, &limits)?;
+            prop_assert!((s.next_speed - wt).abs() <= landing_tolerance(s, wt));
+        }
+    }
+
+    /// For a step height P(θ) is increasing or falls to one minimum and rises (as on level
+    /// ground); on a slope it may also rise to a maximum first: never more turns.
+    #[test]
+    fn the_terrain_push_off_family_has_the_documented_shape(
+        wi in 0.001..0.999f64, wt in 0.001..0.999f64, near in any::<bool>(), ground in ground(),
+    ) {
+        let wt = if near { wi * (1.0 + 1e-7) } else { wt };
+        let lo = ground.min_half_angle().max(tol::MIN_HALF_ANGLE);
+        let top = MAX_FEASIBLE_HALF_ANGLE;
+        if !(lo < top) {
+            return Ok(());
+        }
+        let mut thetas: Vec<f64> = (0..300).map(|k| lo + (top - lo) * 10f64.powf(-9.0 + 9.0 * f64::from(k) / 300.0)).collect();
+        thetas.extend((1..1500).map(|k| lo + (top - lo) * f64::from(k) / 1500.0));
+        thetas.sort_by(f64::total_cmp);
+        let ps: Vec<f64> = thetas.iter().filter_map(|&t| required_push_off_on(wi, wt, t, &ground).ok()).collect();
+        prop_assert!(ps.iter().all(|p| p.is_finite()));
+        let mut turns: Vec<i8> = Vec::new();
+        for pair in ps.windows(2) {
+            let noise = 1e-11 * pair[0].abs().max(pair[1].abs()) + 1e-300;
+            let d = pair[1] - pair[0];
+            let dir = if d > noise { 1 } else if d < -noise { -1 } else { 0 };
+            if dir != 0 && turns.last() != Some(&dir) {
+                turns.push(dir);
+            }
+        }
+        let allowed: &[&[i8]] = if ground.slope_angle().is_some_and(|g| g != 0.0) {
+            &[&[], &[1], &[-1], &[-1, 1], &[1, -1, 1], &[1, -1]]
+        } else {
+            &[&[], &[1], &[-1], &[-1, 1]]
+        };
+        prop_assert!(allowed.contains(&turns.as_slice()), "P turns {:?} ({} → {} on {:?})", turns, wi, wt, ground);
+    }
+
+    #[test]
+    fn steady_gaits_on_slopes_are_feasible_fixed_points_of_the_terrain_map(
+        a in quantity(), b in prop_oneof![4 => quantity(), 1 => Just(Quantity::PushOff(0.0))], slope in slope(),
+    ) {
+        let spec = GaitSpec::with_slope(a, b, slope);
+        let passive = |q: Quantity| matches!(q, Quantity::PushOff(x) if x == 0.0) && slope != 0.0 && slope.abs() < MAX_FEASIBLE_HALF_ANGLE;
+        let in_domain = |q| quantity_in_domain(q) || passive(q);
+        let angle = |q: Quantity| matches!(q, Quantity::HalfAngle(_) | Quantity::InterlegAngle(_) | Quantity::StepLength(_));
+        let distinct = !(angle(a) && angle(b)) && std::mem::discriminant(&a) != std::mem::discriminant(&b);
+        let valid = in_domain(a) && in_domain(b) && distinct && slope.abs() < MAX_FEASIBLE_HALF_ANGLE;
+        prop_assert_eq!(spec.is_ok(), valid, "with_slope({:?}, {:?}, {}): {:?}", a, b, slope, spec);
+        let Ok(spec) = spec else { return Ok(()) };
+        if slope == 0.0 {
+            prop_assert_eq!(format!("{:?}", spec.solve()), format!("{:?}", GaitSpec::new(a, b).unwrap().solve()));
+        }
+        let result = spec.solve();
+        prop_assert!(!is_invalid_input(&result), "{result:?}");
+        let g = match result {
+            Ok(g) => g,
+            Err(e) => return check_error(&e),
+        };
+        prop_assert_eq!(g.slope, slope);
+        let e = &g.energy;
+        let values = [g.half_angle, g.midstance_speed, g.push_off, g.heel_strike_speed, g.after_heel_strike_speed,
+            g.step_length, g.rise, g.step_time, g.speed, e.push_off_work, e.collision_loss, e.cost_of_transport, e.height_gain];
+        prop_assert!(values.iter().all(|x| x.is_finite()), "non-finite gait {g:?}");
+        check_within(g.half_angle, g.push_off, &g.ground_force, &Limits::NONE)?;
+        prop_assert!(g.midstance_speed > 0.0 && g.midstance_speed < 1.0);
+        for q in [a, b] {
+            let (want, got) = (q.value(), q.of(&g));
+            prop_assert!((got - want).abs() <= tol::SOLVE_CHECK * want, "{q:?}: the gait has {got}");
+        }
+        let ground = Ground::slope(slope).unwrap();
+        prop_assert_eq!(Some(g.rise), ground.rise(g.half_angle));
+        // The books of a steady step: Wₚ − C − h = 0.
+        let scale = g.heel_strike_speed.powi(2) + g.after_heel_strike_speed.powi(2) + g.push_off.powi(2) + g.rise.abs();
+        prop_assert!((e.push_off_work - e.collision_loss - e.height_gain).abs() <= tol::ENERGY_BALANCE * scale, "{e:?}");
+        // v⁺² − v⁻² = 4 sin θ sin γ.
+        let d = g.after_heel_strike_speed.powi(2) - g.heel_strike_speed.powi(2);
+        prop_assert!((d - 4.0 * g.half_angle.sin() * slope.sin()).abs() <= 1e-14, "{d} in {g:?}");
+        // A fixed point of the terrain map.
+        match take_step_on(g.midstance_speed, g.half_angle, g.push_off, &ground, &Limits::NONE) {
+            Ok(s) => {
+                let tol = landing_tolerance(&s, g.midstance_speed);
+                prop_assert!((s.next_speed - g.midstance_speed).abs() <= tol, "{} → {}", g.midstance_speed, s.next_speed);
+                // T½ moves by at most T½ Δw/w when w does.
+                let dw = (s.next_speed - g.midstance_speed).abs() / g.midstance_speed;
+                prop_assert!((s.step_time - g.step_time).abs() <= (1e-12 + 2.0 * dw) * g.step_time);
+            }
+            Err(err) => {
+                let slow = g.midstance_speed.powi(2) <= 16.0 * f64::EPSILON * g.heel_strike_speed.powi(2);
+                let on_floor = g.ground_force.min() < 2.0 * tol::FORCE_FLOOR;
+                prop_assert!(slow || on_floor, "{g:?}: {err}");
+            }
+        }
+    }
+
+    /// Every route to a gait on a slope (on the branch of (θ₀, P₀) the solver reports, and off
+    /// the edges where a route is ill-conditioned) gives it back.
+    #[test]
+    fn every_route_to_a_gait_on_a_slope_agrees_with_the_others(
+        theta in 0.1..0.7f64, w in 0.05..0.8f64, slope in -0.1..0.1f64,
+    ) {
+        let Ok(g) = GaitSpec::with_slope(Quantity::HalfAngle(theta), Quantity::MidstanceSpeed(w), slope).and_then(|s| s.solve()) else {
+            return Ok(());
+        };
+        let (sin2, cos2) = (2.0 * theta).sin_cos();
+        let stable = g.heel_strike_speed * sin2 >= g.push_off * cos2 * (1.0 + 1e-3);
+        if !(stable && g.ground_force.min() > 0.02 && g.push_off > 0.02 && theta > slope.abs() + 0.02) {
+            return Ok(());
+        }
+        let quantities = [
+            Quantity::HalfAngle(g.half_angle), Quantity::StepLength(g.step_length), Quantity::MidstanceSpeed(g.midstance_speed),
+            Quantity::PushOff(g.push_off), Quantity::Speed(g.speed), Quantity::StepTime(g.step_time),
+        ];
+        for (i, &a) in quantities.iter().enumerate() {
+            for &b in &quantities[i + 1..] {
+                let Ok(spec) = GaitSpec::with_slope(a, b, slope) else { continue };
+                let h = spec.solve();
+                prop_assert!(h.is_ok(), "γ = {slope}: {a:?} {b:?}: {h:?} (gait {g:?})");
+                let h = h.unwrap();
+                for (x, y, what) in [(h.half_angle, g.half_angle, "θ₀"), (h.midstance_speed, g.midstance_speed, "w₀"), (h.push_off, g.push_off, "P₀")] {
+                    prop_assert!(((x - y) / y).abs() < 1e-8, "γ = {slope}: {a:?} {b:?}: {what} {x} vs {y}");
+                }
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(config(150))]
+
+    #[test]
+    fn plans_over_terrain_chain_feasible_steps_each_on_its_ground(
+        nominal in feasible_nominal(),
+        start in prop_oneof![4 => 0.05..0.95f64, 1 => speed()],
+        target in prop_oneof![3 => 0.05..0.95f64, 1 => target()],
+        max_steps in max_steps(), objective in objective(), limits in limits(),
+        heights in proptest::collection::vec(prop_oneof![4 => -0.1..0.1f64, 1 => Just(0.0), 1 => -0.5..0.5f64], 0..6),
+    ) {
+        let terrain: Vec<Ground> = heights.iter().map(|&h| Ground::step(h).unwrap()).collect();
+        let result = compass_gait::gait::plan::plan_on(&nominal, start, target, max_steps, objective, &limits, &terrain);
+        if terrain.iter().all(Ground::is_level) {
+            prop_assert_eq!(format!("{result:?}"), format!("{:?}", plan(&nominal, start, target, max_steps, objective, &limits)));
+        }
+        let valid = valid_speed(start) && valid_target(target) && (1..=MAX_PLAN_STEPS).contains(&max_steps);
+        prop_assert_eq!(is_invalid_input(&result), !valid);
+        let Ok(p) = result else { return Ok(()) };
+        prop_assert!(p.steps.len() <= max_steps);
+        let mut w = start;
+        for (k, c) in p.steps.iter().enumerate() {
+            let ground = terrain.get(k).copied().unwrap_or(Ground::LEVEL);
+            check_control_on(c, w, c.target_speed, &ground, &limits)?;
+            prop_assert_eq!(c.step.step_height, ground.step_height().unwrap_or(f64::NAN));
+            w = c.step.next_speed;
+        }
+        prop_assert_eq!(p.reached, p.shortfall.is_none());
+        if p.reached {
+            let last = &p.steps.last().unwrap().step;
+            prop_assert!((w - target).abs() <= landing_tolerance(last, target));
+        } else if let Some(e) = &p.shortfall {
+            check_error(e)?;
+            prop_assert!(e.reason().is_some(), "{e:?}");
+        }
+    }
+}
+
+/// Level ground through the terrain entry points is the level code, bit for bit (Debug
+/// prints every f64 in its shortest round-trip form, −0.0 included).
+mod level_is_bit_identical {
+    use super::*;
+    use compass_gait::gait::table::{control_table, control_table_on};
+
+    /// Every way to say "level ground".
+    fn levels() -> [Ground; 4] {
+        [
+            Ground::LEVEL,
+            Ground::step(0.0).unwrap(),
+            Ground::step(-0.0).unwrap(),
+            Ground::slope(0.0).unwrap(),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(config(1500))]
+
+        #[test]
+        fn every_level_entry_point_is_its_terrain_twin_at_zero_height(
+            nominal in nominal(), (wi, wt) in speed_pair(), theta in angle(), p in push_off(),
+            limits in limits(), strategy in controller(), objective in objective(),
+        ) {
+            let same = |a: String, b: String| if a == b { Ok(()) } else { Err(TestCaseError::fail(format!("{a}\n  vs\n{b}"))) };
+            for ground in levels() {
+                prop_assert!(ground.is_level());
+                same(format!("{:?}", take_step_on(wi, theta, p, &ground, &limits)), format!("{:?}", take_step(wi, theta, p, &limits)))?;
+                same(format!("{:?}", required_push_off_on(wi, wt, theta, &ground)), format!("{:?}", Ok::<f64, GaitError>(required_push_off(wi, wt, theta))))?;
+                same(format!("{:?}", control_on(&nominal, wi, wt, &ground, strategy, objective, &limits)),
+                     format!("{:?}", control(&nominal, wi, wt, strategy, objective, &limits)))?;
+                same(format!("{:?}", reachability_on(wi, wt, &ground, &limits)), format!("{:?}", reachability(wi, wt, &limits)))?;
+                same(format!("{:?}", capture_on(wi, &ground, &limits)), format!("{:?}", capture(wi, &limits)))?;
+            }
+            let speeds = [wi, 0.3, 0.5];
+            same(format!("{:?}", control_table_on(&nominal, &speeds, wt, &Ground::LEVEL, strategy, objective, &limits)),
+                 format!("{:?}", control_table(&nominal, &speeds, wt, strategy, objective, &limits)))?;
+        }
+
+        #[test]
+        fn steady_gaits_and_walks_on_level_ground_are_the_level_ones(
+            a in quantity(), b in quantity(), sim in simulation(),
+        ) {
+            if let (Ok(x), Ok(y)) = (GaitSpec::new(a, b), GaitSpec::with_slope(a, b, 0.0)) {
+                prop_assert_eq!(x, y);
+                prop_assert_eq!(format!("{:?}", x.solve()), format!("{:?}", y.on_slope(-0.0).unwrap().solve()));
+            }
+            // The same walk over no terrain and over explicit zeros.
+            let zeros = vec![0.0; sim.schedule.step_count() + 2];
+            let pushes: Vec<(usize, f64)> = (0..sim.schedule.step_count()).filter(|&k| sim.schedule.push_at(k) != 0.0).map(|k| (k, sim.schedule.push_at(k))).collect();
+            let targets: Vec<(usize, f64)> = (0..sim.schedule.step_count()).filter_map(|k| sim.schedule.target_change_at(k).map(|t| (k, t))).collect();
+            let flat = Simulation { schedule: Schedule::new(sim.schedule.step_count(), &pushes, &targets, &[]).unwrap(), ..sim.clone() };
+            let zero = Simulation { schedule: Schedule::new(sim.schedule.step_count(), &pushes, &targets, &zeros).unwrap(), ..sim.clone() };
+            let (a, b) = (simulate(&flat), simulate(&zero));
+            prop_assert_eq!(format!("{a:?}"), format!("{b:?}"));
+            if let Ok(walk) = a {
+                let (ta, tb) = (trajectory(&walk.steps, 0.1, 2000), trajectory(&b.unwrap().steps, 0.1, 2000));
+                prop_assert_eq!(format!("{ta:?}"), format!("{tb:?}"));
+            }
+        }
+    }
+
+    #[test]
+    fn the_figures_on_level_ground_are_the_level_figures() {
+        use compass_gait::gait::figures::{self, SpeedRange};
+        let g = figures::paper_nominal().unwrap();
+        let level = figures::controllers(&g, SpeedRange::FULL, 41).unwrap();
+        let twin = figures::controllers_on(&g, SpeedRange::FULL, 41, &Ground::LEVEL).unwrap();
+        assert_eq!(format!("{level:?}"), format!("{twin:?}"));
+        let f = figures::feasible_region(&g, SpeedRange::FULL, 41).unwrap();
+        let fs = figures::feasible_region_on_slope(&g, SpeedRange::FULL, 41, 0.0).unwrap();
+        assert_eq!(format!("{f:?}"), format!("{fs:?}"));
+    }
 }
 
 // ---------------------------------------------------------------------------------------
