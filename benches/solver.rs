@@ -1,13 +1,23 @@
-//! Criterion benchmarks of every solver entry point, on the §5.1 human gait.
+//! Criterion benchmarks of every solver entry point, on the §5.1 human gait; beside each
+//! one-step entry point its terrain twin onto a 2 cm step up (`…/step_up`, the same inputs),
+//! and steady gaits on a slope of 0.05 rad (`steady_gait_on_slope`).
 
 use std::hint::black_box;
 
-use compass_gait::gait::plan::plan;
+use compass_gait::gait::plan::{plan, plan_on};
 use compass_gait::gait::table::{control_table, speed_grid};
 use compass_gait::gait::{
-    GaitSpec, Limits, Objective, Quantity, Strategy, Units, capture, control, half_step_time,
-    reachability, required_push_off, take_step,
+    GaitSpec, Ground, Limits, Objective, Quantity, Strategy, Units, capture, capture_on, control,
+    control_on, half_step_time, reachability, reachability_on, required_push_off,
+    required_push_off_on, take_step, take_step_on,
 };
+
+/// The step height of the terrain benches: a 2 cm curb for a 1 m leg.
+const STEP_UP: f64 = 0.02;
+
+fn step_up() -> Ground {
+    Ground::step(STEP_UP).unwrap()
+}
 use criterion::{Criterion, criterion_group, criterion_main};
 
 /// The paper's human gait (1.3 m/s, ℓ = 1 m, g = 10 m/s²).
@@ -33,6 +43,22 @@ fn kernels(c: &mut Criterion) {
     });
     c.bench_function("required_push_off", |b| {
         b.iter(|| required_push_off(black_box(0.9 * w0), black_box(w0), black_box(th0)))
+    });
+    let up = step_up();
+    assert!(take_step_on(0.9 * w0, th0, p0, &up, &Limits::NONE).is_ok());
+    c.bench_function("take_step/step_up", |b| {
+        b.iter(|| {
+            take_step_on(
+                black_box(0.9 * w0),
+                black_box(th0),
+                black_box(p0),
+                &up,
+                &Limits::NONE,
+            )
+        })
+    });
+    c.bench_function("required_push_off/step_up", |b| {
+        b.iter(|| required_push_off_on(black_box(0.9 * w0), black_box(w0), black_box(th0), &up))
     });
 }
 
@@ -101,6 +127,50 @@ fn steady(c: &mut Criterion) {
         b.iter(|| GaitSpec::human(black_box(1.3), &units).and_then(|s| s.solve()))
     });
     group.finish();
+    // The same gait's quantities on a slope of 0.05 rad (each route on its own gait).
+    let on_slope = |a: Quantity, b: Quantity| GaitSpec::with_slope(a, b, 0.05).unwrap();
+    let s = on_slope(
+        Quantity::StepLength(g.step_length),
+        Quantity::Speed(g.speed),
+    )
+    .solve()
+    .unwrap();
+    let mut group = c.benchmark_group("steady_gait_on_slope");
+    for (name, a, b) in [
+        (
+            "half_angle+midstance_speed",
+            Quantity::HalfAngle(s.half_angle),
+            Quantity::MidstanceSpeed(s.midstance_speed),
+        ),
+        (
+            "half_angle+push_off",
+            Quantity::HalfAngle(s.half_angle),
+            Quantity::PushOff(s.push_off),
+        ),
+        (
+            "step_length+speed",
+            Quantity::StepLength(s.step_length),
+            Quantity::Speed(s.speed),
+        ),
+        (
+            "midstance_speed+push_off",
+            Quantity::MidstanceSpeed(s.midstance_speed),
+            Quantity::PushOff(s.push_off),
+        ),
+        (
+            "push_off+speed",
+            Quantity::PushOff(s.push_off),
+            Quantity::Speed(s.speed),
+        ),
+    ] {
+        assert!(on_slope(a, b).solve().is_ok(), "{name}");
+        group.bench_function(name, |bench| {
+            bench.iter(|| {
+                GaitSpec::with_slope(black_box(a), black_box(b), 0.05).and_then(|s| s.solve())
+            })
+        });
+    }
+    group.finish();
 }
 
 fn controllers(c: &mut Criterion) {
@@ -144,6 +214,63 @@ fn controllers(c: &mut Criterion) {
             })
         });
     }
+    let up = step_up();
+    for (name, strategy, objective, wi) in [
+        (
+            "push_off",
+            Strategy::PushOff,
+            Objective::default(),
+            0.9 * w0,
+        ),
+        (
+            "step_length",
+            Strategy::StepLength,
+            Objective::default(),
+            1.1 * w0,
+        ),
+        (
+            "switching_below",
+            Strategy::Switching,
+            Objective::default(),
+            0.9 * w0,
+        ),
+        (
+            "switching_above",
+            Strategy::Switching,
+            Objective::default(),
+            1.1 * w0,
+        ),
+        (
+            "optimal_nearest_nominal",
+            Strategy::Optimal,
+            Objective::NearestNominal,
+            1.1 * w0,
+        ),
+        (
+            "optimal_least_work",
+            Strategy::Optimal,
+            Objective::LeastWork,
+            1.1 * w0,
+        ),
+    ] {
+        assert!(
+            control_on(&g, wi, w0, &up, strategy, objective, &Limits::NONE).is_ok(),
+            "{name}"
+        );
+        group.bench_function(format!("{name}/step_up"), |b| {
+            b.iter(|| {
+                control_on(
+                    &g,
+                    black_box(wi),
+                    w0,
+                    &up,
+                    strategy,
+                    objective,
+                    &Limits::NONE,
+                )
+            })
+        });
+    }
     let limits = Limits::new(Some(0.3), Some(0.1), Some(0.6), Some(0.05)).unwrap();
     group.bench_function("optimal_nearest_nominal_limited", |b| {
         b.iter(|| {
@@ -178,6 +305,20 @@ fn multi_step(c: &mut Criterion) {
             })
         });
     }
+    let stairs = [step_up(); 3];
+    group.bench_function("recovery_from_0.9/three_steps_up", |b| {
+        b.iter(|| {
+            plan_on(
+                &g,
+                black_box(0.9),
+                w0,
+                10,
+                Objective::NearestNominal,
+                &Limits::NONE,
+                &stairs,
+            )
+        })
+    });
     let weak = Limits::new(Some(0.1), None, None, None).unwrap();
     group.bench_function("ten_weak_steps_from_0.05", |b| {
         b.iter(|| {
@@ -243,6 +384,17 @@ fn one_step(c: &mut Criterion) {
     });
     c.bench_function("capture", |b| {
         b.iter(|| capture(black_box(0.5), &Limits::NONE))
+    });
+    let up = step_up();
+    c.bench_function("reachability/step_up", |b| {
+        b.iter(|| reachability_on(black_box(0.3), black_box(0.5), &up, &Limits::NONE))
+    });
+    c.bench_function("capture/step_up", |b| {
+        b.iter(|| capture_on(black_box(0.5), &up, &Limits::NONE))
+    });
+    let hill = Ground::slope(0.05).unwrap();
+    c.bench_function("reachability/slope", |b| {
+        b.iter(|| reachability_on(black_box(0.3), black_box(0.5), &hill, &Limits::NONE))
     });
 }
 
