@@ -292,8 +292,10 @@ pub fn feasible_half_angle_bound_on_slope(w: f64, slope: f64) -> f64 {
 /// ```
 /// use compass_gait::gait::figures::{feasible_region_on_slope, paper_nominal, SpeedRange};
 /// let f = feasible_region_on_slope(&paper_nominal().unwrap(), SpeedRange::FULL, 11, -0.05).unwrap();
-/// // Downhill, slow gaits need long steps (else they brake); none is shorter than |γ|.
-/// assert!(f.lower.iter().all(|p| p.half_angle >= 0.05));
+/// // Downhill, slow gaits need long steps (else they brake); none is shorter than |γ|
+/// // (where the bounds meet, at w₀ = 1, there is no gait).
+/// let pairs = f.lower.iter().zip(&f.boundary);
+/// assert!(pairs.clone().all(|(l, u)| l.half_angle >= 0.05 || l.half_angle == u.half_angle));
 /// assert!(f.lower[1].half_angle > f.lower[8].half_angle);
 /// ```
 pub fn feasible_region_on_slope(

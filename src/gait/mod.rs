@@ -31,7 +31,7 @@
 //! validated [`Ground`]; steady gaits take a slope through [`GaitSpec::on_slope`], simulations
 //! per-step heights through [`simulate::Schedule`]. On level ground (h = 0, γ = 0) each terrain
 //! entry point calls the level one: the same code, the same bits, the same cost. The terrain
-//! code is [`terrain::Tilt`] (the stance angles from θ and the ground, without an `asin`) and the
+//! code is `terrain::Tilt` (the stance angles from θ and the ground, without an `asin`) and the
 //! `*_tilted` twins of the level kernels in [`step`] and [`family`].
 
 pub mod capture;

@@ -246,6 +246,12 @@ fn farthest_toward_on(w: f64, target: f64, ground: &Ground, limits: &Limits) -> 
 /// [`plan`] over terrain: step k of the plan lands on `terrain[k]` (level past the list).
 /// Over level ground (every entry level, or none) it is [`plan`] itself.
 ///
+/// # Formula
+/// Greedy: step k goes from wₖ to the speed nearest the target that one step on `terrain[k]`
+/// reaches (bisection on reachability between a reachable speed and the target), until a step
+/// lands on the target; then the same number of steps through evenly spaced speeds when each
+/// of those is feasible on its ground (see the module's "Over terrain").
+///
 /// # Errors
 /// As [`plan`].
 ///

@@ -21,7 +21,7 @@ pub enum Recovery {
     /// It does not: the walk ends there (`fell`).
     #[default]
     None,
-    /// It re-plans every step (the fewest-step plan of [`plan`]) and takes the plan's first step.
+    /// It re-plans every step (the fewest-step plan of [`plan_on`]) and takes the plan's first step.
     Plan {
         /// The longest plan considered ([`super::plan::DEFAULT_MAX_STEPS`] unless said).
         max_steps: usize,
@@ -180,6 +180,14 @@ impl Schedule {
     }
 
     /// The height of step `k`'s landing foot above its stance foot (0 past the terrain).
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::simulate::Schedule;
+    /// let s = Schedule::new(4, &[], &[], &[0.1, 0.0, -0.1]).unwrap();
+    /// assert_eq!([s.height_at(0), s.height_at(2), s.height_at(3)], [0.1, -0.1, 0.0]);
+    /// assert!(s.ground_at(1).is_level() && s.terrain_from(2).len() == 1);
+    /// ```
     #[must_use]
     pub fn height_at(&self, k: usize) -> f64 {
         self.ground_at(k).step_height().unwrap_or(0.0)

@@ -179,6 +179,13 @@ impl GaitSpec {
     /// The pair on a uniform slope γ (rad, uphill positive). On a slope `PushOff(0.0)` is
     /// allowed: a passive gait walks down a slope with no push-off at all.
     ///
+    /// # Formula
+    /// See [`Self::solve`] and the module's "On a slope": δ = γ every step,
+    /// `v⁺² − v⁻² = 4 sin θ₀ sin γ`, `P₀ = (v⁺ − v⁻ cos 2θ₀) / sin 2θ₀`; with P₀ = 0 downhill
+    /// `v⁺² = cot² 2θ₀ · 4 sin θ₀ sin|γ|`. Where (θ₀, P₀) has two gaits (uphill, when
+    /// `P₀ sin 2θ₀ < √(2h)`) the one stable with θ and P fixed is taken:
+    /// `v⁻ = (P₀ cos 2θ₀ + √(P₀² − 2h)) / sin 2θ₀`.
+    ///
     /// # Errors
     /// As [`Self::new`]; [`GaitError::InvalidInput`] naming `slope` unless |γ| < arccos(2/3)
     /// ([`tol::MAX_SLOPE`]: every step needs |γ| < θ₀ < arccos(2/3)). A slope of 0 is
@@ -240,6 +247,13 @@ impl GaitSpec {
     }
 
     /// The slope γ, rad (0 on level ground).
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::{GaitSpec, Quantity};
+    /// let spec = GaitSpec::new(Quantity::HalfAngle(0.3), Quantity::MidstanceSpeed(0.3)).unwrap();
+    /// assert_eq!((spec.slope(), spec.on_slope(-0.02).unwrap().slope()), (0.0, -0.02));
+    /// ```
     #[must_use]
     pub fn slope(&self) -> f64 {
         self.slope

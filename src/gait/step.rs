@@ -2,7 +2,7 @@
 //!
 //! [`take_step`] is the level step map; [`take_step_on`] takes a [`Ground`] and, off level
 //! ground, evaluates the same map with the two stance angles θ − δ and θ + δ of a
-//! [`Tilt`] (`take_step_tilted`, `half_step_times_tilted`).
+//! `Tilt` (`take_step_tilted`, `half_step_times_tilted`).
 
 use super::numeric::{carlson_rf_from_roots, carlson_rf_pair_from_roots, rf_from_roots_unchecked};
 use super::terrain::{Ground, Tilt};
@@ -86,6 +86,10 @@ impl Energy {
 
     /// The books of a step that also rises `height_gain` (h, per ℓ) over a horizontal length
     /// `d`: [`Self::of`] with the potential term.
+    ///
+    /// # Formula
+    /// `Wₚ = P²/2`, `C = ½(v⁻² + P² − v⁺²)`, height gain h, cost of transport `Wₚ / D`
+    /// (per horizontal distance): `½(wᵢ₊₁² − wᵢ²) = Wₚ − C − h`.
     ///
     /// # Examples
     /// ```

@@ -82,6 +82,12 @@ pub fn control_table(
 /// a stair, each row the controller's answer for a step onto `ground`. On level ground it is
 /// [`control_table`] (the same rows, bit for bit).
 ///
+/// # Formula
+/// Row k is [`control_on`] at `speeds[k]` (in parallel from [`PARALLEL_ROWS`] rows).
+///
+/// # Errors
+/// None for the table; each row is the controller's answer or its error.
+///
 /// # Examples
 /// ```
 /// use compass_gait::gait::{GaitSpec, Ground, Limits, Objective, Quantity, Strategy};

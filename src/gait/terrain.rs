@@ -7,7 +7,7 @@
 //! forward θ − δ at heel-strike and the new one back θ + δ. Each leg must stay on its own side
 //! of the vertical, |δ| < θ, which for a step height is |h| < 2 sin²θ (so also |h| < 2 sin θ).
 //!
-//! [`Ground`] is validated once, where it is made; [`Tilt`] holds the two stance angles of one
+//! [`Ground`] is validated once, where it is made; `Tilt` holds the two stance angles of one
 //! step as the sines and cosines of their halves, from which the step map needs no `asin`.
 
 use super::step::Angle;
@@ -100,6 +100,13 @@ impl Ground {
     }
 
     /// Whether the ground is level (every step height 0).
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Ground;
+    /// assert!(Ground::LEVEL.is_level() && Ground::slope(0.0).unwrap().is_level());
+    /// assert!(!Ground::step(-0.01).unwrap().is_level());
+    /// ```
     #[must_use]
     pub fn is_level(&self) -> bool {
         matches!(self.kind, Kind::Level)
@@ -107,6 +114,13 @@ impl Ground {
 
     /// The step height, for the ground of one step (`Some(0.0)` on level ground; `None` on a
     /// slope, where it depends on the step: see [`Self::rise`]).
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Ground;
+    /// assert_eq!(Ground::step(-0.1).unwrap().step_height(), Some(-0.1));
+    /// assert_eq!(Ground::slope(0.1).unwrap().step_height(), None);
+    /// ```
     #[must_use]
     pub fn step_height(&self) -> Option<f64> {
         match self.kind {
@@ -117,6 +131,13 @@ impl Ground {
     }
 
     /// The slope, rad (`Some(0.0)` on level ground; `None` for a step height).
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Ground;
+    /// assert_eq!(Ground::slope(0.1).unwrap().slope_angle(), Some(0.1));
+    /// assert_eq!(Ground::step(0.1).unwrap().slope_angle(), None);
+    /// ```
     #[must_use]
     pub fn slope_angle(&self) -> Option<f64> {
         match self.kind {
@@ -129,6 +150,17 @@ impl Ground {
     /// How much higher a step of half-angle `theta` lands: h for a step height,
     /// 2 sin θ sin γ on a slope; `None` when the step is too steep for θ (or θ is not in
     /// [1e-12, π/2)).
+    ///
+    /// # Formula
+    /// `h = 2 sin θ sin δ = cos(θ − δ) − cos(θ + δ)`.
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::Ground;
+    /// assert_eq!(Ground::step(0.05).unwrap().rise(0.3), Some(0.05));
+    /// assert_eq!(Ground::step(0.05).unwrap().rise(0.1), None);
+    /// assert_eq!(Ground::LEVEL.rise(0.3), Some(0.0));
+    /// ```
     #[must_use]
     pub fn rise(&self, theta: f64) -> Option<f64> {
         self.tilt_at(theta).map(|t| t.rise)
@@ -156,6 +188,9 @@ impl Ground {
 
     /// The shortest half-angle the ground allows, below which a step is too steep:
     /// `asin(√(|h|/2))` for a step height, |γ| on a slope, 0 on level ground.
+    ///
+    /// # Formula
+    /// |δ| < θ ⇔ |h| < 2 sin²θ for a step height; |γ| < θ on a slope.
     ///
     /// # Examples
     /// ```
