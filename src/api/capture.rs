@@ -25,6 +25,6 @@ pub async fn post_capture(
     ApiJson(req): ApiJson<CaptureRequest>,
 ) -> Result<Json<CaptureOut>, ApiError> {
     let input = CaptureInput::try_from(req)?;
-    let c = gait::capture(input.speed, &input.limits)?;
-    Ok(Json(CaptureOut::new(&c, input.units.as_ref())))
+    let c = gait::capture_on(input.speed, &input.ground, &input.limits)?;
+    Ok(Json(CaptureOut::new(&c, input.extras)))
 }

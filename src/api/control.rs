@@ -8,7 +8,7 @@ use super::extract::{ApiJson, JsonOnly};
 use super::input::{ControlInput, Measured};
 use super::state::AppState;
 use crate::gait;
-use crate::wire::{BatchEntry, BatchOut, ControlOut, ControlRequest, Problem, StepOut};
+use crate::wire::{BatchEntry, BatchOut, ControlOut, ControlRequest, Extras, Problem, StepOut};
 
 /// One-step (dead-beat) control: the foot placement and push-off that take the walker from
 /// the measured mid-stance speed to the target at the next mid-stance.
@@ -31,18 +31,26 @@ pub async fn post_control(
 ) -> Result<Json<ControlOut>, ApiError> {
     let input = ControlInput::try_from((req, &state.config))?;
     let c = &input.controller;
-    let units = c.units.as_ref();
+    let extras = c.extras;
     let solve = |w: f64| {
-        let (strategy, objective) = (input.strategy, input.objective);
-        gait::control(&c.nominal, w, input.target, strategy, objective, &c.limits)
+        let (ground, strategy, objective) = (&input.ground, input.strategy, input.objective);
+        gait::control_on(
+            &c.nominal,
+            w,
+            input.target,
+            ground,
+            strategy,
+            objective,
+            &c.limits,
+        )
     };
     Ok(Json(match &input.measured {
-        Measured::One(w) => ControlOut::Step(Box::new(StepOut::new(&solve(*w)?, units))),
+        Measured::One(w) => ControlOut::Step(Box::new(StepOut::new(&solve(*w)?, extras))),
         Measured::Many(ws) => ControlOut::Batch(BatchOut {
             results: ws
                 .iter()
                 .enumerate()
-                .map(|(i, &w)| batch_entry(solve(w), i, units))
+                .map(|(i, &w)| batch_entry(solve(w), i, extras))
                 .collect(),
         }),
     }))
@@ -53,11 +61,11 @@ pub async fn post_control(
 fn batch_entry(
     answer: Result<gait::Control, gait::GaitError>,
     index: usize,
-    units: Option<&gait::Units>,
+    extras: Extras,
 ) -> BatchEntry {
     match answer {
         Ok(c) => BatchEntry {
-            step: Some(StepOut::new(&c, units)),
+            step: Some(StepOut::new(&c, extras)),
             problem: None,
         },
         Err(e) => {

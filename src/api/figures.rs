@@ -17,10 +17,12 @@ use super::error::ApiError;
 use super::extract::ApiQuery;
 use super::input::{BasinInput, CurveInput};
 use super::state::blocking;
+use crate::gait::Ground;
 use crate::gait::figures::{self, Basin, CaptureCurve, Controllers, FeasibleRegion};
 use crate::plot::{self, PlotError};
 use crate::wire::{
     BasinOut, BasinQuery, CaptureFigureOut, ControllersOut, CurveQuery, FeasibleRegionOut,
+    FieldError,
 };
 
 /// A figure: its name, query, data, and how they are written and drawn.
@@ -93,10 +95,18 @@ impl Drawn for FeasibleRegion {
 
     fn compute(query: CurveQuery, _: bool) -> Result<Self, ApiError> {
         let i = CurveInput::try_from(query)?;
-        Ok(figures::feasible_region(
+        if i.step.is_some() {
+            return Err(ApiError::Invalid(vec![FieldError::new(
+                "/step_height",
+                "the feasible region is of steady gaits: on level ground or a slope (slope)",
+            )]));
+        }
+        let slope = i.nominal.slope;
+        Ok(figures::feasible_region_on_slope(
             &i.nominal,
             i.speeds,
             i.resolution,
+            slope,
         )?)
     }
     fn csv(out: &FeasibleRegionOut) -> String {
@@ -117,12 +127,24 @@ impl Drawn for Controllers {
 
     fn compute(query: CurveQuery, _: bool) -> Result<Self, ApiError> {
         let i = CurveInput::try_from(query)?;
-        Ok(figures::controllers(&i.nominal, i.speeds, i.resolution)?)
+        let slope = Ground::slope(i.nominal.slope)?;
+        let ground = i.step.unwrap_or(slope);
+        Ok(figures::controllers_on(
+            &i.nominal,
+            i.speeds,
+            i.resolution,
+            &ground,
+        )?)
     }
     fn csv(out: &ControllersOut) -> String {
         out.csv()
     }
+    /// With a step ahead, beside the same controllers on level ground.
     fn draw(&self) -> Result<String, PlotError> {
+        if self.ground.step_height().is_some_and(|h| h != 0.0) {
+            let level = figures::controllers(&self.nominal, self.speeds, self.samples.len())?;
+            return plot::controllers_on_step(&level, self);
+        }
         plot::controllers(self)
     }
 }
@@ -165,7 +187,7 @@ impl Drawn for CaptureCurve {
     type Out = CaptureFigureOut;
 
     fn compute(query: CurveQuery, _: bool) -> Result<Self, ApiError> {
-        let i = CurveInput::try_from(query)?;
+        let i = CurveInput::try_from(query)?.level("capture")?;
         Ok(figures::capture_curve(&i.nominal, i.speeds, i.resolution)?)
     }
     fn csv(out: &CaptureFigureOut) -> String {

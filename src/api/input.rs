@@ -14,11 +14,12 @@ use crate::gait::plan::{DEFAULT_MAX_STEPS, MAX_PLAN_STEPS};
 use crate::gait::simulate::{Schedule, Simulation};
 use crate::gait::table::speed_grid;
 use crate::gait::{
-    self, GaitError, GaitSpec, Limits, Objective, Quantity, SteadyGait, Strategy, Units,
+    self, GaitError, GaitSpec, Ground, Limits, Objective, Quantity, SteadyGait, Strategy, Units,
 };
 use crate::wire::{
-    BasinQuery, CaptureRequest, ControlRequest, CurveQuery, FieldError, GaitIn, GaitRequest,
-    LimitsIn, PlanRequest, ReachabilityRequest, SimulateRequest, TableRequest, UnitsIn,
+    BasinQuery, CaptureRequest, ControlRequest, CurveQuery, Extras, FieldError, GaitIn,
+    GaitRequest, LimitsIn, PlanRequest, ReachabilityRequest, SimulateRequest, TableRequest,
+    UnitsIn,
 };
 
 /// What is wrong with a request, collected while it is converted: field errors, and the first
@@ -103,6 +104,7 @@ fn limits(input: Option<&LimitsIn>, errors: &mut Errors) -> Limits {
 /// an angle, or `human_speed_mps` alone (with `units`).
 fn gait_spec(gait: &GaitIn, units: &Units, at: &str, errors: &mut Errors) -> Option<GaitSpec> {
     let quantities = gait.quantities();
+    let slope = gait.slope.unwrap_or(0.0);
     if let Some(human) = gait.human_speed_mps {
         if !quantities.is_empty() {
             errors.push(
@@ -111,7 +113,8 @@ fn gait_spec(gait: &GaitIn, units: &Units, at: &str, errors: &mut Errors) -> Opt
             );
             return None;
         }
-        return errors.solver(at, GaitSpec::human(human, units));
+        let spec = GaitSpec::human(human, units).and_then(|s| s.on_slope(slope));
+        return errors.solver(at, spec);
     }
     let angles = quantities
         .iter()
@@ -144,12 +147,91 @@ fn gait_spec(gait: &GaitIn, units: &Units, at: &str, errors: &mut Errors) -> Opt
         );
         return None;
     };
+    if gait.slope.is_some() {
+        // On a slope P₀ = 0 is a gait (a passive one): the slope's constructor says which
+        // values are valid there.
+        return errors.solver(at, GaitSpec::with_slope(a, b, slope));
+    }
     // Validate each on its own first, so that both bad values are reported.
     let (a, b) = (
         errors.solver(at, a.validate()),
         errors.solver(at, b.validate()),
     );
     errors.solver(at, GaitSpec::new(a?, b?))
+}
+
+/// The ground of one step: `step_height` (per ℓ) or `step_height_m` (in m, with units), at
+/// most one; level when neither is given.
+fn step_ground(
+    (h, h_m): (Option<f64>, Option<f64>),
+    units: Option<&Units>,
+    errors: &mut Errors,
+) -> Option<Ground> {
+    let h = match (h, h_m, units) {
+        (None, None, _) => return Some(Ground::LEVEL),
+        (Some(h), None, _) => h,
+        (None, Some(m), Some(u)) => m / u.leg_length_m(),
+        (None, Some(_), None) => {
+            errors.push(
+                "/step_height_m",
+                "give units with it (or step_height, per leg length)",
+            );
+            return None;
+        }
+        (Some(_), Some(_), _) => {
+            errors.push(
+                "/step_height_m",
+                "give step_height or step_height_m, not both",
+            );
+            return None;
+        }
+    };
+    let at = if h_m.is_some() {
+        "/step_height_m"
+    } else {
+        "/step_height"
+    };
+    errors.at(at, Ground::step(h))
+}
+
+/// A list of step heights, per ℓ: `terrain` or `terrain_m` (in m, with units), at most one,
+/// and at most `max` long; with the name of the list given (for pointers into it).
+fn heights(
+    (list, list_m): (Option<&Vec<f64>>, Option<&Vec<f64>>),
+    units: Option<&Units>,
+    max: usize,
+    errors: &mut Errors,
+) -> Option<(Vec<f64>, &'static str)> {
+    let (heights, name) = match (list, list_m, units) {
+        (None, None, _) => return Some((Vec::new(), "terrain")),
+        (Some(h), None, _) => (h.clone(), "terrain"),
+        (None, Some(m), Some(u)) => {
+            let per_leg = m.iter().map(|x| x / u.leg_length_m()).collect();
+            (per_leg, "terrain_m")
+        }
+        (None, Some(_), None) => {
+            errors.push(
+                "/terrain_m",
+                "give units with it (or terrain, per leg length)",
+            );
+            return None;
+        }
+        (Some(_), Some(_), _) => {
+            errors.push("/terrain_m", "give terrain or terrain_m, not both");
+            return None;
+        }
+    };
+    if heights.len() > max {
+        errors.push(
+            format!("/{name}"),
+            format!(
+                "holds {} heights; at most {max} (one a step)",
+                heights.len()
+            ),
+        );
+        return None;
+    }
+    Some((heights, name))
 }
 
 /// The nominal gait of a controller request, solved and remembered per worker thread: a
@@ -191,31 +273,47 @@ pub struct Controller {
     pub nominal: SteadyGait,
     /// The limits on every step.
     pub limits: Limits,
-    /// The units, when given.
-    pub units: Option<Units>,
+    /// What the answer shows: SI values with units, the terrain's keys when the nominal gait
+    /// is on a slope or the request gives a terrain.
+    pub extras: Extras,
 }
 
 /// Validates a request's nominal gait, limits and units with `rest` (the request's own checks,
 /// run on the same `errors`), then solves the nominal (its failure located at `/nominal`).
 fn controller<T>(
     (nominal, l, u): (&GaitIn, Option<&LimitsIn>, Option<&UnitsIn>),
-    rest: impl FnOnce(&mut Errors) -> Option<T>,
+    rest: impl FnOnce(&mut Errors, Option<&Units>) -> Option<T>,
 ) -> Result<(Controller, T), ApiError> {
     let mut errors = Errors::default();
     let units = units(u, &mut errors);
     let limits = limits(l, &mut errors);
+    let nominal_slope = nominal.slope;
     let spec = gait_spec(nominal, &units.unwrap_or_default(), "/nominal", &mut errors);
-    let rest = rest(&mut errors);
+    let rest = rest(&mut errors, units.as_ref());
     let (spec, rest) = errors.finish(spec.zip(rest))?;
     let nominal = nominal_gait(&spec).map_err(|e| ApiError::Solver(e, "/nominal".to_owned()))?;
+    let extras = Extras {
+        units,
+        terrain: nominal_slope.is_some(),
+    };
     Ok((
         Controller {
             nominal,
             limits,
-            units,
+            extras,
         },
         rest,
     ))
+}
+
+/// The ground of a controller's step: the step height asked for, or else the nominal gait's
+/// slope (level on level ground); either shows the terrain's keys.
+fn step_or_slope(step: Ground, controller: &mut Controller, asked: Option<f64>) -> Ground {
+    if asked.is_some() {
+        controller.extras.terrain = true;
+        return step;
+    }
+    Ground::slope(controller.nominal.slope).unwrap_or(Ground::LEVEL)
 }
 
 /// A speed to start from (in (0, 1e6]) at `pointer`.
@@ -237,8 +335,8 @@ fn target(w: Option<f64>, pointer: &str, errors: &mut Errors) -> Option<Option<f
 pub struct GaitInput {
     /// The gait named.
     pub spec: GaitSpec,
-    /// The units, when given.
-    pub units: Option<Units>,
+    /// SI values with units; the slope's keys when it was given.
+    pub extras: Extras,
 }
 
 impl TryFrom<GaitRequest> for GaitInput {
@@ -249,7 +347,10 @@ impl TryFrom<GaitRequest> for GaitInput {
         let spec = gait_spec(&req.gait(), &units.unwrap_or_default(), "", &mut errors);
         Ok(GaitInput {
             spec: errors.finish(spec)?,
-            units,
+            extras: Extras {
+                units,
+                terrain: req.slope.is_some(),
+            },
         })
     }
 }
@@ -270,6 +371,8 @@ pub struct ControlInput {
     pub measured: Measured,
     /// The target: the request's, or the nominal w₀.
     pub target: f64,
+    /// The ground of the step asked about.
+    pub ground: Ground,
     /// The controller.
     pub strategy: Strategy,
     /// What the optimal controller minimises.
@@ -281,7 +384,8 @@ impl TryFrom<(ControlRequest, &Config)> for ControlInput {
     fn try_from((req, config): (ControlRequest, &Config)) -> Result<Self, ApiError> {
         let max_batch = config.max_batch;
         let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
-        let (controller, (measured, target)) = controller(common, |errors| {
+        let (mut controller, (measured, target, ground)) = controller(common, |errors, units| {
+            let ground = step_ground((req.step_height, req.step_height_m), units, errors);
             let target = target(req.target_speed, "/target_speed", errors);
             let measured = match (req.measured_speed, &req.measured_speeds) {
                 (Some(w), None) => speed(w, "/measured_speed", errors).map(Measured::One),
@@ -313,12 +417,18 @@ impl TryFrom<(ControlRequest, &Config)> for ControlInput {
                     None
                 }
             };
-            measured.zip(target)
+            Some((measured?, target?, ground?))
         })?;
+        let ground = step_or_slope(
+            ground,
+            &mut controller,
+            req.step_height_m.or(req.step_height),
+        );
         Ok(ControlInput {
             target: target.unwrap_or(controller.nominal.midstance_speed),
             controller,
             measured,
+            ground,
             strategy: req.strategy,
             objective: req.objective,
         })
@@ -331,10 +441,12 @@ pub struct ReachInput {
     pub from: f64,
     /// wᵢ₊₁.
     pub to: f64,
+    /// The ground of the step.
+    pub ground: Ground,
     /// The limits.
     pub limits: Limits,
-    /// The units, when given.
-    pub units: Option<Units>,
+    /// SI values with units; the terrain's keys with a step height.
+    pub extras: Extras,
 }
 
 impl TryFrom<ReachabilityRequest> for ReachInput {
@@ -345,12 +457,18 @@ impl TryFrom<ReachabilityRequest> for ReachInput {
         let limits = limits(req.limits.as_ref(), &mut errors);
         let from = speed(req.from_speed, "/from_speed", &mut errors);
         let to = errors.at("/to_speed", gait::target("to_speed", req.to_speed));
-        let (from, to) = errors.finish(from.zip(to))?;
+        let asked = (req.step_height, req.step_height_m);
+        let ground = step_ground(asked, units.as_ref(), &mut errors);
+        let ((from, to), ground) = errors.finish(from.zip(to).zip(ground))?;
         Ok(ReachInput {
             from,
             to,
+            ground,
             limits,
-            units,
+            extras: Extras {
+                units,
+                terrain: asked.0.or(asked.1).is_some(),
+            },
         })
     }
 }
@@ -359,10 +477,12 @@ impl TryFrom<ReachabilityRequest> for ReachInput {
 pub struct CaptureInput {
     /// wᵢ.
     pub speed: f64,
+    /// The ground of the capture step.
+    pub ground: Ground,
     /// The limits.
     pub limits: Limits,
-    /// The units, when given.
-    pub units: Option<Units>,
+    /// SI values with units; the terrain's keys with a step height.
+    pub extras: Extras,
 }
 
 impl TryFrom<CaptureRequest> for CaptureInput {
@@ -372,10 +492,17 @@ impl TryFrom<CaptureRequest> for CaptureInput {
         let units = units(req.units.as_ref(), &mut errors);
         let limits = limits(req.limits.as_ref(), &mut errors);
         let speed = speed(req.speed, "/speed", &mut errors);
+        let asked = (req.step_height, req.step_height_m);
+        let ground = step_ground(asked, units.as_ref(), &mut errors);
+        let (speed, ground) = errors.finish(speed.zip(ground))?;
         Ok(CaptureInput {
-            speed: errors.finish(speed)?,
+            speed,
+            ground,
             limits,
-            units,
+            extras: Extras {
+                units,
+                terrain: asked.0.or(asked.1).is_some(),
+            },
         })
     }
 }
@@ -390,6 +517,8 @@ pub struct PlanInput {
     pub target: f64,
     /// The most steps.
     pub max_steps: usize,
+    /// The ground of each coming step (level past the list).
+    pub terrain: Vec<Ground>,
     /// How each step is chosen.
     pub objective: Objective,
 }
@@ -398,23 +527,36 @@ impl TryFrom<PlanRequest> for PlanInput {
     type Error = ApiError;
     fn try_from(req: PlanRequest) -> Result<Self, ApiError> {
         let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
-        let (controller, (start, target, max_steps)) = controller(common, |errors| {
-            let start = speed(req.measured_speed, "/measured_speed", errors);
-            let target = target(req.target_speed, "/target_speed", errors);
-            let max_steps = req.max_steps.map_or(DEFAULT_MAX_STEPS, |n| n as usize);
-            if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
-                errors.push(
-                    "/max_steps",
-                    format!("must be an integer in [1, {MAX_PLAN_STEPS}]"),
-                );
-            }
-            Some((start?, target?, max_steps))
-        })?;
+        let (mut controller, (start, target, max_steps, terrain)) =
+            controller(common, |errors, units| {
+                let start = speed(req.measured_speed, "/measured_speed", errors);
+                let lists = (req.terrain.as_ref(), req.terrain_m.as_ref());
+                let terrain =
+                    heights(lists, units, MAX_PLAN_STEPS, errors).and_then(|(hs, name)| {
+                        let grounds: Vec<Option<Ground>> = hs
+                            .iter()
+                            .enumerate()
+                            .map(|(i, &h)| errors.at(&format!("/{name}/{i}"), Ground::step(h)))
+                            .collect();
+                        grounds.into_iter().collect::<Option<Vec<Ground>>>()
+                    });
+                let target = target(req.target_speed, "/target_speed", errors);
+                let max_steps = req.max_steps.map_or(DEFAULT_MAX_STEPS, |n| n as usize);
+                if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
+                    errors.push(
+                        "/max_steps",
+                        format!("must be an integer in [1, {MAX_PLAN_STEPS}]"),
+                    );
+                }
+                Some((start?, target?, max_steps, terrain?))
+            })?;
+        controller.extras.terrain |= req.terrain.is_some() || req.terrain_m.is_some();
         Ok(PlanInput {
             target: target.unwrap_or(controller.nominal.midstance_speed),
             controller,
             start,
             max_steps,
+            terrain,
             objective: req.objective,
         })
     }
@@ -428,6 +570,8 @@ pub struct TableInput {
     pub grid: Vec<f64>,
     /// The target of every row: the request's, or the nominal w₀.
     pub target: f64,
+    /// The ground of every row's step.
+    pub ground: Ground,
     /// The controller.
     pub strategy: Strategy,
     /// What the optimal controller minimises.
@@ -439,7 +583,8 @@ impl TryFrom<(TableRequest, &Config)> for TableInput {
     fn try_from((req, config): (TableRequest, &Config)) -> Result<Self, ApiError> {
         let max_rows = config.max_table_rows;
         let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
-        let (controller, (grid, target)) = controller(common, |errors| {
+        let (mut controller, (grid, target, ground)) = controller(common, |errors, units| {
+            let ground = step_ground((req.step_height, req.step_height_m), units, errors);
             let target = target(req.target_speed, "/target_speed", errors);
             let count = req.count as usize;
             // The grid only within the bound: a count of 4e9 must not be allocated to be refused.
@@ -449,12 +594,18 @@ impl TryFrom<(TableRequest, &Config)> for TableInput {
             } else {
                 errors.solver("", speed_grid(req.from_speed, req.to_speed, count))
             };
-            grid.zip(target)
+            Some((grid?, target?, ground?))
         })?;
+        let ground = step_or_slope(
+            ground,
+            &mut controller,
+            req.step_height_m.or(req.step_height),
+        );
         Ok(TableInput {
             target: target.unwrap_or(controller.nominal.midstance_speed),
             controller,
             grid,
+            ground,
             strategy: req.strategy,
             objective: req.objective,
         })
@@ -469,8 +620,8 @@ pub struct SimulateInput {
     pub dt: Option<f64>,
     /// The most hip-path samples.
     pub max_samples: usize,
-    /// The units, when given.
-    pub units: Option<Units>,
+    /// SI values with units; the terrain's keys with a terrain.
+    pub extras: Extras,
 }
 
 impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
@@ -478,7 +629,7 @@ impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
     fn try_from((req, config): (SimulateRequest, &Config)) -> Result<Self, ApiError> {
         let max = config.max_simulation_steps;
         let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
-        let (controller, (start, schedule, dt)) = controller(common, |errors| {
+        let (mut controller, (start, schedule, dt)) = controller(common, |errors, units| {
             let start = speed(req.initial_speed, "/initial_speed", errors);
             let step_count = req.step_count as usize;
             if step_count > max {
@@ -503,10 +654,18 @@ impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
                 .collect();
             entries("/disturbances", pushes.len(), errors);
             entries("/target_changes", targets.len(), errors);
-            let schedule = Schedule::new(step_count, &pushes, &targets)
+            let lists = (req.terrain.as_ref(), req.terrain_m.as_ref());
+            let (terrain, name) = heights(lists, units, step_count, errors)?;
+            let schedule = Schedule::new(step_count, &pushes, &targets, &terrain)
                 .map_err(|list| {
                     for e in list {
-                        errors.push(format!("/{}/{}/{}", e.list, e.index, e.field), e.detail);
+                        let list = if e.list == "terrain" { name } else { e.list };
+                        let field = if e.field.is_empty() {
+                            String::new()
+                        } else {
+                            format!("/{}", e.field)
+                        };
+                        errors.push(format!("/{list}/{}{field}", e.index), e.detail);
                     }
                 })
                 .ok();
@@ -518,6 +677,7 @@ impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
             };
             Some((start?, schedule?, dt?))
         })?;
+        controller.extras.terrain |= req.terrain.is_some() || req.terrain_m.is_some();
         Ok(SimulateInput {
             simulation: Simulation {
                 nominal: controller.nominal,
@@ -530,7 +690,7 @@ impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
             },
             dt,
             max_samples: config.max_trajectory_samples,
-            units: controller.units,
+            extras: controller.extras,
         })
     }
 }
@@ -561,12 +721,34 @@ fn figure_nominal(
 
 /// A validated query of Figs 4, 3 and 6.
 pub struct CurveInput {
-    /// The nominal gait, solved.
+    /// The nominal gait, solved (on its slope, when `slope` was given).
     pub nominal: SteadyGait,
     /// The speed axis.
     pub speeds: SpeedRange,
     /// Samples along it.
     pub resolution: usize,
+    /// The step ahead of every step (Fig 3), when `step_height` was given.
+    pub step: Option<Ground>,
+}
+
+impl CurveInput {
+    /// 422 unless the query is on level ground: the figures that have no terrain.
+    ///
+    /// # Errors
+    /// [`ApiError::Invalid`] at `/slope` or `/step_height`.
+    pub fn level(self, figure: &str) -> Result<Self, ApiError> {
+        let at = if self.nominal.slope != 0.0 {
+            "/slope"
+        } else if self.step.is_some() {
+            "/step_height"
+        } else {
+            return Ok(self);
+        };
+        Err(ApiError::Invalid(vec![FieldError::new(
+            at,
+            format!("the {figure} figure is drawn on level ground"),
+        )]))
+    }
 }
 
 impl TryFrom<CurveQuery> for CurveInput {
@@ -582,11 +764,21 @@ impl TryFrom<CurveQuery> for CurveInput {
         let speeds = errors.solver("", range);
         let n = q.resolution.unwrap_or(DEFAULT_RESOLUTION);
         let resolution = errors.solver("", figures::resolution(n, MAX_CURVE_RESOLUTION));
-        let (nominal, (speeds, resolution)) = errors.finish(nominal.zip(speeds.zip(resolution)))?;
+        let step = match q.step_height {
+            None => Some(None),
+            Some(_) if q.slope.is_some() => {
+                errors.push("/step_height", "give a slope or a step height, not both");
+                None
+            }
+            Some(h) => errors.at("/step_height", Ground::step(h)).map(Some),
+        };
+        let (nominal, ((speeds, resolution), step)) =
+            errors.finish(nominal.zip(speeds.zip(resolution).zip(step)))?;
         Ok(CurveInput {
             nominal: nominal.solve()?,
             speeds,
             resolution,
+            step,
         })
     }
 }
@@ -636,6 +828,9 @@ impl TryFrom<BasinQuery> for BasinInput {
         };
         let n = q.resolution.unwrap_or(DEFAULT_RESOLUTION);
         let resolution = errors.solver("", figures::resolution(n, max));
+        if q.slope.is_some() {
+            errors.push("/slope", "the basin figure is drawn on level ground");
+        }
         let (nominal, ((from, to), resolution)) =
             errors.finish(nominal.zip(from.zip(to).zip(resolution)))?;
         Ok(BasinInput {

@@ -6,7 +6,7 @@ use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::{ApiJson, JsonOnly};
 use super::input::PlanInput;
 use super::state::blocking;
-use crate::gait::plan::plan;
+use crate::gait::plan::plan_on;
 use crate::wire::{PlanOut, PlanRequest};
 
 /// The fewest feasible steps (up to `max_steps`) that bring the walker to the target within the
@@ -30,15 +30,11 @@ pub async fn post_plan(
     // Up to 1000 steps of bisection on reachability: milliseconds, off the async runtime.
     blocking(move || {
         let c = &i.controller;
-        let p = plan(
-            &c.nominal,
-            i.start,
-            i.target,
-            i.max_steps,
-            i.objective,
-            &c.limits,
+        let (start, target, steps, objective) = (i.start, i.target, i.max_steps, i.objective);
+        let p = plan_on(
+            &c.nominal, start, target, steps, objective, &c.limits, &i.terrain,
         )?;
-        Ok(Json(PlanOut::new(&p, i.start, i.target, c.units.as_ref())))
+        Ok(Json(PlanOut::new(&p, start, target, c.extras)))
     })
     .await
 }

@@ -26,11 +26,7 @@ pub async fn post_reachability(
     ApiJson(req): ApiJson<ReachabilityRequest>,
 ) -> Result<Json<ReachabilityOut>, ApiError> {
     let input = ReachInput::try_from(req)?;
-    let r = gait::reachability(input.from, input.to, &input.limits)?;
-    Ok(Json(ReachabilityOut::new(
-        input.from,
-        input.to,
-        &r,
-        input.units.as_ref(),
-    )))
+    let (from, to) = (input.from, input.to);
+    let r = gait::reachability_on(from, to, &input.ground, &input.limits)?;
+    Ok(Json(ReachabilityOut::new(from, to, &r, input.extras)))
 }

@@ -11,7 +11,7 @@ use super::extract::ApiJson;
 use super::input::TableInput;
 use super::state::AppState;
 use super::state::blocking;
-use crate::gait::table::control_table;
+use crate::gait::table::control_table_on;
 use crate::wire::{TableOut, TableRequest, TableRow};
 
 /// A controller tabulated over evenly spaced measured speeds, as an embedded controller
@@ -42,21 +42,14 @@ pub async fn post_table(
     // The rows and their encoding (10000 rows of CSV take milliseconds) off the async runtime.
     blocking(move || {
         let c = &i.controller;
-        let answers = control_table(
-            &c.nominal,
-            &i.grid,
-            i.target,
-            i.strategy,
-            i.objective,
-            &c.limits,
+        let (ground, strategy, objective) = (&i.ground, i.strategy, i.objective);
+        let answers = control_table_on(
+            &c.nominal, &i.grid, i.target, ground, strategy, objective, &c.limits,
         );
-        let units = c.units.as_ref();
-        let rows = i
-            .grid
-            .iter()
-            .zip(&answers)
-            .map(|(&w, r)| TableRow::new(w, r, units));
-        let table = TableOut::new(i.target, rows.collect(), units);
+        let height = ground.step_height().unwrap_or(0.0);
+        let rows = i.grid.iter().zip(&answers);
+        let rows = rows.map(|(&w, r)| TableRow::new(w, r, height, c.extras));
+        let table = TableOut::new(i.target, rows.collect(), c.extras);
         Ok(match format {
             Format::Csv => (
                 [(header::CONTENT_TYPE, Format::Csv.content_type())],

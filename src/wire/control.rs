@@ -21,6 +21,14 @@ pub struct ControlRequest {
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(min_items = 1, max_items = 1024)]
     pub measured_speeds: Option<Vec<f64>>,
+    /// How much higher the landing foot is than the stance foot for the step asked about, per
+    /// ℓ (default 0: level; negative a step down): a curb ahead.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = -2.0, exclusive_maximum = 2.0, example = 0.075)]
+    pub step_height: Option<f64>,
+    /// The step height in m (with `units`), instead of `step_height`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub step_height_m: Option<f64>,
     /// w*, the speed to reach at the next mid-stance (default: the nominal w₀); at least 1e-6.
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 1e-6, maximum = 1e6)]

@@ -9,11 +9,11 @@ use std::fmt::Write as _;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::gait_quantities;
+use super::common::{Extras, gait_quantities};
 use super::gait::GaitOut;
 use super::table::cell;
 use crate::gait::figures::{
-    self, Basin, BasinEdge, CaptureCurve, Controllers, Coverage, FeasibleRegion,
+    self, Basin, BasinEdge, CaptureCurve, Controllers, Coverage, FeasibleRegion, GaitPoint,
 };
 use crate::gait::{Reason, Strategy};
 
@@ -42,6 +42,11 @@ gait_quantities!(
         #[serde(skip_serializing_if = "Option::is_none")]
         #[schema(minimum = 2, maximum = 10001)]
         pub resolution: Option<usize>,
+        /// Fig 3 only: the controllers with a step of this height (per ℓ) ahead of every step,
+        /// around the level nominal gait; its drawing shows level ground beside it.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        #[schema(exclusive_minimum = -2.0, exclusive_maximum = 2.0, example = 0.075)]
+        pub step_height: Option<f64>,
     }
 );
 
@@ -106,22 +111,39 @@ pub struct FeasibleRegionOut {
     pub max_speed: f64,
     /// The boundary θ₀(w₀) at each sampled w₀; the feasible gaits lie below it.
     pub boundary: Vec<GaitPointOut>,
+    /// On a slope: γ, rad.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slope: Option<f64>,
+    /// On a slope: the lower boundary at each sampled w₀ (the shortest steady step: downhill a
+    /// short step brakes, uphill it cannot push hard enough); the feasible gaits lie between.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lower: Option<Vec<GaitPointOut>>,
 }
 
 impl From<&FeasibleRegion> for FeasibleRegionOut {
     fn from(f: &FeasibleRegion) -> Self {
-        FeasibleRegionOut {
-            nominal: GaitOut::new(&f.nominal, None),
-            min_speed: f.speeds.min(),
-            max_speed: f.speeds.max(),
-            boundary: f
-                .boundary
-                .iter()
+        let on_slope = f.slope != 0.0;
+        let points = |ps: &[GaitPoint]| {
+            ps.iter()
                 .map(|p| GaitPointOut {
                     midstance_speed: p.midstance_speed,
                     half_angle: p.half_angle,
                 })
-                .collect(),
+                .collect()
+        };
+        FeasibleRegionOut {
+            nominal: GaitOut::new(
+                &f.nominal,
+                Extras {
+                    units: None,
+                    terrain: on_slope,
+                },
+            ),
+            min_speed: f.speeds.min(),
+            max_speed: f.speeds.max(),
+            boundary: points(&f.boundary),
+            slope: on_slope.then_some(f.slope),
+            lower: on_slope.then(|| points(&f.lower)),
         }
     }
 }
@@ -226,12 +248,25 @@ pub struct ControllersOut {
     pub step_length_control: CoverageOut,
     /// The switching controller (§5.3.3): push-off control below w₀, step-length at or above.
     pub switching: CoverageOut,
+    /// On a slope: γ, rad (every step on it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slope: Option<f64>,
+    /// With a step ahead: its height, per ℓ (every step onto it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_height: Option<f64>,
 }
 
 impl From<&Controllers> for ControllersOut {
     fn from(c: &Controllers) -> Self {
+        let (level, slope) = (c.ground.is_level(), c.ground.slope_angle());
         ControllersOut {
-            nominal: GaitOut::new(&c.nominal, None),
+            nominal: GaitOut::new(
+                &c.nominal,
+                Extras {
+                    units: None,
+                    terrain: c.nominal.slope != 0.0,
+                },
+            ),
             target_speed: c.target_speed,
             min_speed: c.speeds.min(),
             max_speed: c.speeds.max(),
@@ -248,6 +283,8 @@ impl From<&Controllers> for ControllersOut {
             push_off_control: (&c.push_off).into(),
             step_length_control: (&c.step_length).into(),
             switching: (&c.switching).into(),
+            slope: slope.filter(|_| !level),
+            step_height: c.ground.step_height().filter(|_| !level),
         }
     }
 }
@@ -328,7 +365,7 @@ pub struct BasinOut {
 impl From<&Basin> for BasinOut {
     fn from(b: &Basin) -> Self {
         BasinOut {
-            nominal: GaitOut::new(&b.nominal, None),
+            nominal: GaitOut::new(&b.nominal, Extras::default()),
             min_from_speed: b.from_speeds.min(),
             max_from_speed: b.from_speeds.max(),
             min_to_speed: b.to_speeds.min(),
@@ -422,7 +459,7 @@ pub struct CaptureFigureOut {
 impl From<&CaptureCurve> for CaptureFigureOut {
     fn from(c: &CaptureCurve) -> Self {
         CaptureFigureOut {
-            nominal: GaitOut::new(&c.nominal, None),
+            nominal: GaitOut::new(&c.nominal, Extras::default()),
             min_speed: c.speeds.min(),
             max_speed: c.speeds.max(),
             samples: c

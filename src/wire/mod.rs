@@ -33,8 +33,8 @@ pub mod table;
 
 pub use capture::{CaptureOut, CaptureRequest};
 pub use common::{
-    AttemptOut, EnergyOut, FieldError, GaitIn, GroundForceOut, LimitsIn, OtherRootOut, Problem,
-    StepOut, TotalsOut, UnitsIn,
+    AttemptOut, EnergyOut, Extras, FieldError, GaitIn, GroundForceOut, LimitsIn, OtherRootOut,
+    Problem, StepOut, TotalsOut, UnitsIn,
 };
 pub use control::{BatchEntry, BatchOut, ControlOut, ControlRequest};
 pub use figures::{

@@ -3,11 +3,11 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::{GaitIn, LimitsIn, StepOut, TotalsOut, UnitsIn, is_default};
+use super::common::{Extras, GaitIn, LimitsIn, StepOut, TotalsOut, UnitsIn, is_default};
 use super::si::{Dimension, Dimensional, Si, Sink};
 use crate::gait::plan::Plan;
 use crate::gait::simulate::Totals;
-use crate::gait::{GaitError, Objective, Reason, Units};
+use crate::gait::{GaitError, Objective, Reason};
 
 /// `POST /control/plan` body.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, ToSchema)]
@@ -22,6 +22,15 @@ pub struct PlanRequest {
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 1e-6, maximum = 1e6)]
     pub target_speed: Option<f64>,
+    /// The step heights of the coming steps, per ℓ (step k lands `terrain[k]` above its stance
+    /// foot; level past the list).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(max_items = 1000)]
+    pub terrain: Option<Vec<f64>>,
+    /// The step heights in m (with `units`), instead of `terrain`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(max_items = 1000)]
+    pub terrain_m: Option<Vec<f64>>,
     /// The most steps the plan may take (default 10).
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 1, maximum = 1000, example = 10)]
@@ -66,18 +75,18 @@ pub struct PlanOut {
 impl PlanOut {
     /// The answer for plan `p` from `start` to `target`.
     #[must_use]
-    pub fn new(p: &Plan, start: f64, target: f64, units: Option<&Units>) -> Self {
+    pub fn new(p: &Plan, start: f64, target: f64, extras: Extras) -> Self {
         let mut out = PlanOut {
             reached: p.reached,
             target_speed: target,
             final_speed: p.final_speed(start),
-            steps: p.steps.iter().map(|s| StepOut::new(s, units)).collect(),
-            totals: TotalsOut::new(&Totals::of(p.steps.iter()), units),
+            steps: p.steps.iter().map(|s| StepOut::new(s, extras)).collect(),
+            totals: TotalsOut::new(&Totals::of(p.steps.iter()), extras),
             reason: p.shortfall.as_ref().and_then(GaitError::reason),
             detail: p.shortfall.as_ref().map(ToString::to_string),
             si: None,
         };
-        out.si = units.map(|u| Si::of(&out, u));
+        out.si = extras.si(&out);
         out
     }
 }

@@ -5,10 +5,10 @@ use std::fmt::Write as _;
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::{GaitIn, LimitsIn, UnitsIn, is_default};
+use super::common::{Extras, GaitIn, LimitsIn, UnitsIn, is_default};
 use super::si::{Dimension, Dimensional, Si, SiValue, Sink};
 use crate::gait::control::Control;
-use crate::gait::{GaitError, Objective, Reason, Strategy, Units};
+use crate::gait::{GaitError, Objective, Reason, Strategy};
 
 /// `POST /control/table` body.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, ToSchema)]
@@ -25,6 +25,13 @@ pub struct TableRequest {
     /// Rows, evenly spaced from `from_speed` to `to_speed` (at most 10000 by default).
     #[schema(minimum = 1, maximum = 10000, example = 81)]
     pub count: u32,
+    /// One step height for every row, per ℓ (default 0: level): a robot's table for a stair.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = -2.0, exclusive_maximum = 2.0, example = 0.15)]
+    pub step_height: Option<f64>,
+    /// The step height in m (with `units`), instead of `step_height`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub step_height_m: Option<f64>,
     /// The speed each row's step aims at (default: the nominal w₀); at least 1e-6.
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(minimum = 1e-6, maximum = 1e6)]
@@ -60,6 +67,12 @@ pub struct TableRow {
     pub next_speed: Option<f64>,
     /// D.
     pub step_length: Option<f64>,
+    /// On terrain: the step height of every row, as asked (also where a row has no step).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_height: Option<f64>,
+    /// On terrain: the rise of the row's step (null where it has none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rise: Option<Option<f64>>,
     /// T.
     pub step_time: Option<f64>,
     /// T½(wᵢ, θ), mid-stance to heel-strike.
@@ -68,6 +81,9 @@ pub struct TableRow {
     pub push_off_work: Option<f64>,
     /// C.
     pub collision_loss: Option<f64>,
+    /// On terrain: the potential energy gained, h (null where the row has no step).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height_gain: Option<Option<f64>>,
     /// The least of the three ground-force margins.
     pub min_ground_force: Option<f64>,
     /// The controller that chose the step.
@@ -82,9 +98,17 @@ pub struct TableRow {
 }
 
 impl TableRow {
-    /// The row for measured speed `w` and the controller's answer there.
+    /// The row for measured speed `w` and the controller's answer there, over ground of
+    /// `step_height`.
     #[must_use]
-    pub fn new(w: f64, answer: &Result<Control, GaitError>, units: Option<&Units>) -> Self {
+    pub fn new(
+        w: f64,
+        answer: &Result<Control, GaitError>,
+        step_height: f64,
+        extras: Extras,
+    ) -> Self {
+        let step = answer.as_ref().ok().map(|c| &c.step);
+        let terrain = |x: Option<f64>| extras.terrain.then_some(x);
         let mut row = match answer {
             Ok(c) => {
                 let s = &c.step;
@@ -111,14 +135,17 @@ impl TableRow {
                 ..TableRow::default()
             },
         };
-        row.si = units.map(|u| Si::of(&row, u));
+        row.step_height = extras.terrain(step_height);
+        row.rise = terrain(step.map(|s| s.rise));
+        row.height_gain = terrain(step.map(|s| s.energy.height_gain));
+        row.si = extras.si(&row);
         row
     }
 
     fn csv_line(&self, out: &mut String) {
         let _ = write!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{}",
             self.measured_speed,
             self.ok,
             cell(self.half_angle),
@@ -126,10 +153,24 @@ impl TableRow {
             cell(self.push_off),
             cell(self.next_speed),
             cell(self.step_length),
+        );
+        if let (Some(h), Some(rise)) = (self.step_height, self.rise) {
+            let _ = write!(out, ",{h},{}", cell(rise));
+        }
+        let _ = write!(
+            out,
+            ",{},{},{},{}",
             cell(self.step_time),
             cell(self.first_half_time),
             cell(self.push_off_work),
             cell(self.collision_loss),
+        );
+        if let Some(gain) = self.height_gain {
+            let _ = write!(out, ",{}", cell(gain));
+        }
+        let _ = write!(
+            out,
+            ",{},{},{}",
             cell(self.min_ground_force),
             self.strategy_used.map_or("", Strategy::code),
             self.reason.map_or("", Reason::code),
@@ -151,10 +192,17 @@ impl Dimensional for TableRow {
         si.maybe("push_off_ns", Impulse, self.push_off);
         si.maybe("next_speed_mps", Speed, self.next_speed);
         si.maybe("step_length_m", Length, self.step_length);
+        si.optional("step_height_m", Length, self.step_height);
+        if let Some(rise) = self.rise {
+            si.maybe("rise_m", Length, rise);
+        }
         si.maybe("step_time_s", Time, self.step_time);
         si.maybe("first_half_time_s", Time, self.first_half_time);
         si.maybe("push_off_work_j", Energy, self.push_off_work);
         si.maybe("collision_loss_j", Energy, self.collision_loss);
+        if let Some(gain) = self.height_gain {
+            si.maybe("height_gain_j", Energy, gain);
+        }
         si.maybe("min_ground_force_n", Force, self.min_ground_force);
     }
 }
@@ -172,34 +220,53 @@ pub struct TableOut {
     pub si: Option<Si>,
 }
 
-/// The CSV columns of a table, before its SI columns.
-const COLUMNS: &str = "measured_speed,ok,half_angle,interleg_angle,push_off,next_speed,step_length,step_time,first_half_time,push_off_work,collision_loss,min_ground_force,strategy_used,reason";
+/// The CSV columns of a table, before its SI columns (the terrain's only on terrain).
+const COLUMNS: [(&str, bool); 17] = [
+    ("measured_speed", false),
+    ("ok", false),
+    ("half_angle", false),
+    ("interleg_angle", false),
+    ("push_off", false),
+    ("next_speed", false),
+    ("step_length", false),
+    ("step_height", true),
+    ("rise", true),
+    ("step_time", false),
+    ("first_half_time", false),
+    ("push_off_work", false),
+    ("collision_loss", false),
+    ("height_gain", true),
+    ("min_ground_force", false),
+    ("strategy_used", false),
+    ("reason", false),
+];
 
 impl TableOut {
     /// The table of `rows`, each aimed at `target`.
     #[must_use]
-    pub fn new(target: f64, rows: Vec<TableRow>, units: Option<&Units>) -> Self {
+    pub fn new(target: f64, rows: Vec<TableRow>, extras: Extras) -> Self {
         let mut out = TableOut {
             target_speed: target,
             rows,
             si: None,
         };
-        out.si = units.map(|u| Si::of(&out, u));
+        out.si = extras.si(&out);
         out
     }
 
-    /// The table as CSV: a header, then a line per row; with units, the rows' SI values as
-    /// extra columns (named by their keys), empty cells where a row has no step.
+    /// The table as CSV: a header, then a line per row (the columns of a JSON row, the
+    /// terrain's only on terrain); with units, the rows' SI values as extra columns (named by
+    /// their keys), empty cells where a row has no step.
     #[must_use]
     pub fn csv(&self) -> String {
         let mut out = String::with_capacity(64 + self.rows.len() * 300);
-        out.push_str(COLUMNS);
-        if self.si.is_some() {
-            for (key, _) in Si::keys_of::<TableRow>() {
-                out.push(',');
-                out.push_str(key);
-            }
-        }
+        let first = self.rows.first();
+        let terrain = first.is_some_and(|r| r.step_height.is_some());
+        let columns = COLUMNS.iter().filter(|(_, t)| terrain || !t);
+        let si = first.and_then(|r| r.si.as_ref());
+        let si_columns = si.into_iter().flat_map(Si::iter).map(|(k, _)| k);
+        let header: Vec<&str> = columns.map(|(c, _)| *c).chain(si_columns).collect();
+        out.push_str(&header.join(","));
         out.push('\n');
         self.rows.iter().for_each(|r| r.csv_line(&mut out));
         out

@@ -678,10 +678,17 @@ async fn the_committed_figures_are_the_served_ones() {
     if std::env::var_os("UPDATE_FIGURES").is_some() {
         compass_gait::write_figures(std::path::Path::new(dir)).unwrap();
     }
-    for name in ["feasible-region", "controllers", "basin", "capture"] {
+    let curb = format!("controllers.svg?step_height={}", compass_gait::CURB_HEIGHT);
+    for (name, path) in [
+        ("feasible-region", "feasible-region.svg"),
+        ("controllers", "controllers.svg"),
+        ("basin", "basin.svg"),
+        ("capture", "capture.svg"),
+        ("controllers-step-up", curb.as_str()),
+    ] {
         let file = std::fs::read_to_string(format!("{dir}/{name}.svg"))
             .unwrap_or_else(|e| panic!("docs/figures/{name}.svg: {e}"));
-        let (_, _, served) = get_as(&s, &format!("/figures/{name}.svg"), "*/*").await;
+        let (_, _, served) = get_as(&s, &format!("/figures/{path}"), "*/*").await;
         assert!(
             file == served,
             "docs/figures/{name}.svg is stale: regenerate with `cargo run -- figures docs/figures` (or UPDATE_FIGURES=1 cargo test)"
