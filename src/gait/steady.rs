@@ -344,6 +344,7 @@ impl GaitSpec {
     }
 
     /// The level routes (the code of every release before slopes).
+    #[inline]
     fn solve_level(&self) -> Result<SteadyGait, GaitError> {
         let (mut theta, mut w, mut p, mut v, mut t) = (None, None, None, None, None);
         for q in [self.first, self.second] {
@@ -375,7 +376,9 @@ impl GaitSpec {
         }
     }
 
-    /// The routes on a slope γ ≠ 0 (see the module's "On a slope").
+    /// The routes on a slope γ ≠ 0 (see the module's "On a slope"). Kept out of line, so
+    /// that the level routes in [`Self::solve`] are laid out (and inlined) as before slopes.
+    #[inline(never)]
     fn solve_on_slope(&self) -> Result<SteadyGait, GaitError> {
         let slope = Slope::new(self.slope)?;
         let (mut theta, mut w, mut p, mut v, mut t) = (None, None, None, None, None);
