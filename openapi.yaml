@@ -334,13 +334,13 @@ paths:
           minimum: 0
       - name: push_off
         in: query
-        description: P₀, the push-off impulse.
+        description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
         required: false
         schema:
           type: number
           format: double
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
       - name: resolution
         in: query
         description: |-
@@ -351,6 +351,18 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: slope
+        in: query
+        description: |-
+          The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+          it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
       - name: speed
         in: query
         description: V₀ = D₀/T₀, the average forward speed.
@@ -505,13 +517,13 @@ paths:
           minimum: 0
       - name: push_off
         in: query
-        description: P₀, the push-off impulse.
+        description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
         required: false
         schema:
           type: number
           format: double
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
       - name: resolution
         in: query
         description: |-
@@ -522,6 +534,18 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: slope
+        in: query
+        description: |-
+          The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+          it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
       - name: speed
         in: query
         description: V₀ = D₀/T₀, the average forward speed.
@@ -645,13 +669,13 @@ paths:
           minimum: 0
       - name: push_off
         in: query
-        description: P₀, the push-off impulse.
+        description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
         required: false
         schema:
           type: number
           format: double
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -660,6 +684,18 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: slope
+        in: query
+        description: |-
+          The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+          it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
       - name: speed
         in: query
         description: V₀ = D₀/T₀, the average forward speed.
@@ -670,6 +706,18 @@ paths:
           example: 0.41
           maximum: 1000000
           exclusiveMinimum: 0
+      - name: step_height
+        in: query
+        description: |-
+          Fig 3 only: the controllers with a step of this height (per ℓ) ahead of every step,
+          around the level nominal gait; its drawing shows level ground beside it.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.075
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
       - name: step_length
         in: query
         description: D₀ = 2 sin θ₀, the step length (leg lengths).
@@ -788,13 +836,13 @@ paths:
           minimum: 0
       - name: push_off
         in: query
-        description: P₀, the push-off impulse.
+        description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
         required: false
         schema:
           type: number
           format: double
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -803,6 +851,18 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: slope
+        in: query
+        description: |-
+          The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+          it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
       - name: speed
         in: query
         description: V₀ = D₀/T₀, the average forward speed.
@@ -813,6 +873,18 @@ paths:
           example: 0.41
           maximum: 1000000
           exclusiveMinimum: 0
+      - name: step_height
+        in: query
+        description: |-
+          Fig 3 only: the controllers with a step of this height (per ℓ) ahead of every step,
+          around the level nominal gait; its drawing shows level ground beside it.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.075
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
       - name: step_length
         in: query
         description: D₀ = 2 sin θ₀, the step length (leg lengths).
@@ -926,13 +998,13 @@ paths:
           minimum: 0
       - name: push_off
         in: query
-        description: P₀, the push-off impulse.
+        description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
         required: false
         schema:
           type: number
           format: double
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -941,6 +1013,18 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: slope
+        in: query
+        description: |-
+          The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+          it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
       - name: speed
         in: query
         description: V₀ = D₀/T₀, the average forward speed.
@@ -951,6 +1035,18 @@ paths:
           example: 0.41
           maximum: 1000000
           exclusiveMinimum: 0
+      - name: step_height
+        in: query
+        description: |-
+          Fig 3 only: the controllers with a step of this height (per ℓ) ahead of every step,
+          around the level nominal gait; its drawing shows level ground beside it.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.075
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
       - name: step_length
         in: query
         description: D₀ = 2 sin θ₀, the step length (leg lengths).
@@ -1069,13 +1165,13 @@ paths:
           minimum: 0
       - name: push_off
         in: query
-        description: P₀, the push-off impulse.
+        description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
         required: false
         schema:
           type: number
           format: double
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -1084,6 +1180,18 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: slope
+        in: query
+        description: |-
+          The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+          it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
       - name: speed
         in: query
         description: V₀ = D₀/T₀, the average forward speed.
@@ -1094,6 +1202,18 @@ paths:
           example: 0.41
           maximum: 1000000
           exclusiveMinimum: 0
+      - name: step_height
+        in: query
+        description: |-
+          Fig 3 only: the controllers with a step of this height (per ℓ) ahead of every step,
+          around the level nominal gait; its drawing shows level ground beside it.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.075
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
       - name: step_length
         in: query
         description: D₀ = 2 sin θ₀, the step length (leg lengths).
@@ -1207,13 +1327,13 @@ paths:
           minimum: 0
       - name: push_off
         in: query
-        description: P₀, the push-off impulse.
+        description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
         required: false
         schema:
           type: number
           format: double
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -1222,6 +1342,18 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: slope
+        in: query
+        description: |-
+          The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+          it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
       - name: speed
         in: query
         description: V₀ = D₀/T₀, the average forward speed.
@@ -1232,6 +1364,18 @@ paths:
           example: 0.41
           maximum: 1000000
           exclusiveMinimum: 0
+      - name: step_height
+        in: query
+        description: |-
+          Fig 3 only: the controllers with a step of this height (per ℓ) ahead of every step,
+          around the level nominal gait; its drawing shows level ground beside it.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.075
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
       - name: step_length
         in: query
         description: D₀ = 2 sin θ₀, the step length (leg lengths).
@@ -1350,13 +1494,13 @@ paths:
           minimum: 0
       - name: push_off
         in: query
-        description: P₀, the push-off impulse.
+        description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
         required: false
         schema:
           type: number
           format: double
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
       - name: resolution
         in: query
         description: Samples along the axis, both ends included (default 201).
@@ -1365,6 +1509,18 @@ paths:
           type: integer
           maximum: 10001
           minimum: 2
+      - name: slope
+        in: query
+        description: |-
+          The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+          it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
       - name: speed
         in: query
         description: V₀ = D₀/T₀, the average forward speed.
@@ -1375,6 +1531,18 @@ paths:
           example: 0.41
           maximum: 1000000
           exclusiveMinimum: 0
+      - name: step_height
+        in: query
+        description: |-
+          Fig 3 only: the controllers with a step of this height (per ℓ) ahead of every step,
+          around the level nominal gait; its drawing shows level ground beside it.
+        required: false
+        schema:
+          type: number
+          format: double
+          example: 0.075
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
       - name: step_length
         in: query
         description: D₀ = 2 sin θ₀, the step length (leg lengths).
@@ -1865,6 +2033,12 @@ components:
           type: number
           format: double
           description: P = 0.
+        rise:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On terrain: the rise of the step, 2 sin θ sin δ.'
         si:
           type: object
           description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
@@ -1900,6 +2074,9 @@ components:
                 midstance_n:
                   type: number
                   description: In N.
+            height_gain_j:
+              type: number
+              description: In J.
             measured_speed_mps:
               type: number
               description: In m/s.
@@ -1912,13 +2089,25 @@ components:
             push_off_work_j:
               type: number
               description: In J.
+            rise_m:
+              type: number
+              description: In m.
+            step_height_m:
+              type: number
+              description: In m.
             step_length_m:
               type: number
               description: In m.
+        step_height:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On terrain: h, as asked.'
         step_length:
           type: number
           format: double
-          description: 'D = 2 sin θ: where to step, ahead of the stance foot.'
+          description: 'D = 2 sin θ cos δ: where to step, ahead of the stance foot (horizontally).'
     CaptureRequest:
       type: object
       description: '`POST /capture` body.'
@@ -1937,6 +2126,23 @@ components:
           example: 0.5
           maximum: 1000000
           exclusiveMinimum: 0
+        step_height:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            How much higher the landing foot is than the stance foot, per ℓ (default 0: level):
+            stopping on a step up or down.
+          example: 0.05
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
+        step_height_m:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The step height in m (with `units`), instead of `step_height`.
         units:
           oneOf:
           - $ref: '#/components/schemas/UnitsIn'
@@ -2013,6 +2219,23 @@ components:
             description: |-
               For `optimal`: what to minimise (default `nearest_nominal`); the other strategies have
               nothing to choose and take no notice of it.
+          step_height:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: |-
+              How much higher the landing foot is than the stance foot for the step asked about, per
+              ℓ (default 0: level; negative a step down): a curb ahead.
+            example: 0.075
+            exclusiveMaximum: 2
+            exclusiveMinimum: -2
+          step_height_m:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: The step height in m (with `units`), instead of `step_height`.
           strategy:
             $ref: '#/components/schemas/Strategy'
             description: The controller (default `switching`).
@@ -2106,6 +2329,18 @@ components:
           items:
             $ref: '#/components/schemas/ControllerSampleOut'
           description: Each sampled wᵢ.
+        slope:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On a slope: γ, rad (every step on it).'
+        step_height:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'With a step ahead: its height, per ℓ (every step onto it).'
         step_length_control:
           $ref: '#/components/schemas/CoverageOut'
           description: Step-length control (§5.3.2).
@@ -2198,7 +2433,15 @@ components:
         cost_of_transport:
           type: number
           format: double
-          description: 'Wₚ / D: positive work per weight per distance.'
+          description: 'Wₚ / D: positive work per weight per (horizontal) distance.'
+        height_gain:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            On terrain: the potential energy gained, cos(θ − δ) − cos(θ + δ) = h, so that
+            ½(wᵢ₊₁² − wᵢ²) = push_off_work − collision_loss − height_gain.
         push_off_work:
           type: number
           format: double
@@ -2269,10 +2512,19 @@ components:
             measured_speed_mps:
               type: number
               description: In m/s.
+            step_height_m:
+              type: number
+              description: In m.
         step:
           type: integer
           description: The step at whose mid-stance no feasible step existed.
           minimum: 0
+        step_height:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On terrain: the height of the step it could not take.'
     FeasibleRegionOut:
       type: object
       description: |-
@@ -2289,6 +2541,15 @@ components:
           items:
             $ref: '#/components/schemas/GaitPointOut'
           description: The boundary θ₀(w₀) at each sampled w₀; the feasible gaits lie below it.
+        lower:
+          type:
+          - array
+          - 'null'
+          items:
+            $ref: '#/components/schemas/GaitPointOut'
+          description: |-
+            On a slope: the lower boundary at each sampled w₀ (the shortest steady step: downhill a
+            short step brakes, uphill it cannot push hard enough); the feasible gaits lie between.
         max_speed:
           type: number
           format: double
@@ -2300,6 +2561,12 @@ components:
         nominal:
           $ref: '#/components/schemas/GaitOut'
           description: 'The gait marked (the paper''s: human walking, §5.1).'
+        slope:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On a slope: γ, rad.'
     FieldError:
       type: object
       description: |-
@@ -2322,6 +2589,7 @@ components:
         `half_angle`, `interleg_angle`, `step_length`, and one or two of `midstance_speed`,
         `push_off`, `speed`, `step_time`. Or `human_speed_mps` alone. (A key given as null
         counts as absent.) The server checks the rule and answers 422 for any other choice.
+        `slope` puts the gait on a uniform slope (with either way of naming it).
       properties:
         half_angle:
           type:
@@ -2361,9 +2629,20 @@ components:
           - number
           - 'null'
           format: double
-          description: P₀, the push-off impulse.
+          description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
+        slope:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+            it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
         speed:
           type:
           - number
@@ -2407,7 +2686,9 @@ components:
       properties:
         energy:
           $ref: '#/components/schemas/EnergyOut'
-          description: The energy per step (collision loss = push-off work).
+          description: |-
+            The energy per step (collision loss = push-off work on level ground; on a slope
+            push-off work = collision loss + height gain).
         ground_force:
           $ref: '#/components/schemas/GroundForceOut'
           description: The margins (before and after heel-strike are equal in a steady gait).
@@ -2427,6 +2708,12 @@ components:
           type: number
           format: double
           description: P₀ = tan θ₀ √(w₀² + 4 sin²(θ₀/2)) (Eqn 13).
+        rise:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On a slope: the rise of each step, 2 sin θ₀ sin γ.'
         si:
           type: object
           description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
@@ -2465,6 +2752,9 @@ components:
                 midstance_n:
                   type: number
                   description: In N.
+            height_gain_j:
+              type: number
+              description: In J.
             leg_length_m:
               type: number
               description: ℓ used, m.
@@ -2480,6 +2770,9 @@ components:
             push_off_work_j:
               type: number
               description: In J.
+            rise_m:
+              type: number
+              description: In m.
             speed_mps:
               type: number
               description: In m/s.
@@ -2489,6 +2782,12 @@ components:
             step_time_s:
               type: number
               description: In s.
+        slope:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On a slope (when `slope` was given): γ, rad, uphill positive.'
         speed:
           type: number
           format: double
@@ -2496,11 +2795,11 @@ components:
         step_length:
           type: number
           format: double
-          description: D₀ = 2 sin θ₀.
+          description: 'D₀ = 2 sin θ₀ cos γ: the horizontal distance a step covers.'
         step_time:
           type: number
           format: double
-          description: T₀ = 2 T½(w₀, θ₀).
+          description: T₀ = T½(w₀, θ₀ − γ) + T½(w₀, θ₀ + γ) (2 T½(w₀, θ₀) on level ground).
     GaitPointOut:
       type: object
       description: A point of Fig 4's boundary.
@@ -2558,9 +2857,20 @@ components:
           - number
           - 'null'
           format: double
-          description: P₀, the push-off impulse.
+          description: 'P₀, the push-off impulse (0 only down a slope: a passive gait).'
           maximum: 1000000
-          exclusiveMinimum: 0
+          minimum: 0
+        slope:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+            it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+          example: -0.05
+          exclusiveMaximum: 0.8411
+          exclusiveMinimum: -0.8411
         speed:
           type:
           - number
@@ -2844,6 +3154,26 @@ components:
           description: 'The speed to reach (default: the nominal w₀); at least 1e-6.'
           maximum: 1000000
           minimum: 1e-6
+        terrain:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: |-
+            The step heights of the coming steps, per ℓ (step k lands `terrain[k]` above its stance
+            foot; level past the list).
+          maxItems: 1000
+        terrain_m:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: The step heights in m (with `units`), instead of `terrain`.
+          maxItems: 1000
         units:
           oneOf:
           - $ref: '#/components/schemas/UnitsIn'
@@ -2974,6 +3304,21 @@ components:
           - $ref: '#/components/schemas/LimitsIn'
             description: Actuator and safety limits.
           - type: 'null'
+        step_height:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'How much higher the landing foot is than the stance foot, per ℓ (default 0: level).'
+          example: 0.05
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
+        step_height_m:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The step height in m (with `units`), instead of `step_height`.
         to_speed:
           type: number
           format: double
@@ -2998,6 +3343,7 @@ components:
       - at_rest
       - outside_limits
       - no_solution
+      - step_too_steep
     Recovery:
       type: string
       description: 'What a simulated walker does when its controller has no one-step answer: `none`, the walk ends (`fell`); `plan`, it re-plans every step (the fewest steps, up to 10) and takes the plan''s first step.'
@@ -3106,6 +3452,27 @@ components:
             $ref: '#/components/schemas/TargetChangeIn'
           description: Target changes (gait switches), at most one a step.
           maxItems: 10000
+        terrain:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: |-
+            The step heights of the walk's first steps, per ℓ (step k lands `terrain[k]` above its
+            stance foot; level past the list; at most `step_count` entries). Each step's controller
+            sees its own step's height.
+          maxItems: 10000
+        terrain_m:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: The step heights in m (with `units`), instead of `terrain`.
+          maxItems: 10000
         trajectory:
           oneOf:
           - $ref: '#/components/schemas/TrajectoryIn'
@@ -3172,7 +3539,7 @@ components:
         first_half_time:
           type: number
           format: double
-          description: 'T½(wᵢ, θ): mid-stance to heel-strike, when to push off.'
+          description: 'T½(wᵢ, θ − δ): mid-stance to heel-strike, when to push off.'
         ground_force:
           $ref: '#/components/schemas/GroundForceOut'
           description: The margins.
@@ -3201,10 +3568,16 @@ components:
           type: number
           format: double
           description: P, the push-off impulse just before heel-strike.
+        rise:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On terrain: the rise the step makes, 2 sin θ sin δ (h itself for a step height).'
         second_half_time:
           type: number
           format: double
-          description: 'T½(wᵢ₊₁, θ): heel-strike to the next mid-stance.'
+          description: 'T½(wᵢ₊₁, θ + δ): heel-strike to the next mid-stance.'
         si:
           type: object
           description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
@@ -3244,6 +3617,9 @@ components:
                 midstance_n:
                   type: number
                   description: In N.
+            height_gain_j:
+              type: number
+              description: In J.
             measured_speed_mps:
               type: number
               description: In m/s.
@@ -3256,12 +3632,18 @@ components:
             push_off_work_j:
               type: number
               description: In J.
+            rise_m:
+              type: number
+              description: In m.
             second_half_time_s:
               type: number
               description: In s.
             speed_mps:
               type: number
               description: In m/s.
+            step_height_m:
+              type: number
+              description: In m.
             step_length_m:
               type: number
               description: In m.
@@ -3275,14 +3657,22 @@ components:
           type: number
           format: double
           description: V = D/T.
+        step_height:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            On terrain: h, how much higher the landing foot is than the stance foot (per ℓ), as
+            asked.
         step_length:
           type: number
           format: double
-          description: D = 2 sin θ.
+          description: 'D = 2 sin θ cos δ: the horizontal distance the step covers (2 sin θ on level ground).'
         step_time:
           type: number
           format: double
-          description: T = T½(wᵢ, θ) + T½(wᵢ₊₁, θ).
+          description: T = T½(wᵢ, θ − δ) + T½(wᵢ₊₁, θ + δ) (δ = 0 on level ground).
         strategy_used:
           $ref: '#/components/schemas/Strategy'
           description: |-
@@ -3359,6 +3749,21 @@ components:
         objective:
           $ref: '#/components/schemas/Objective'
           description: For `optimal` (default `nearest_nominal`); the other strategies take no notice of it.
+        step_height:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'One step height for every row, per ℓ (default 0: level): a robot''s table for a stair.'
+          example: 0.15
+          exclusiveMaximum: 2
+          exclusiveMinimum: -2
+        step_height_m:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: The step height in m (with `units`), instead of `step_height`.
         strategy:
           $ref: '#/components/schemas/Strategy'
           description: The controller (default `switching`).
@@ -3408,6 +3813,12 @@ components:
           - 'null'
           format: double
           description: θ, rad.
+        height_gain:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On terrain: the potential energy gained, h (null where the row has no step).'
         interleg_angle:
           type:
           - number
@@ -3450,6 +3861,12 @@ components:
           - $ref: '#/components/schemas/Reason'
             description: Why there is no step, when there is none.
           - type: 'null'
+        rise:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On terrain: the rise of the row''s step (null where it has none).'
         si:
           type: object
           description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
@@ -3497,6 +3914,9 @@ components:
               - number
               - 'null'
               description: In J (null where the answer has none).
+            step_height_m:
+              type: number
+              description: In m.
             step_length_m:
               type:
               - number
@@ -3507,6 +3927,12 @@ components:
               - number
               - 'null'
               description: In s (null where the answer has none).
+        step_height:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On terrain: the step height of every row, as asked (also where a row has no step).'
         step_length:
           type:
           - number
@@ -3576,6 +4002,12 @@ components:
             Energy the disturbances added, Σ ½((wᵢ + Δw)² − wᵢ²) (simulations; 0 for plans). The books
             balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work, with
             w_end the last step's next speed, or the speed it fell from (the push there included).
+        height_gain:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'On terrain: Σ h, the potential energy gained.'
         push_off_work:
           type: number
           format: double
@@ -3648,6 +4080,14 @@ components:
             type: number
             format: double
           description: Where each stance foot stood, and the foot after the last heel-strike.
+        foot_heights:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: double
+          description: 'On terrain: the height of each foot of `feet` (the first at 0).'
         si:
           type: object
           description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
