@@ -4031,6 +4031,9 @@ components:
             disturbance_work_j:
               type: number
               description: In J.
+            height_gain_j:
+              type: number
+              description: In J.
             push_off_work_j:
               type: number
               description: In J.

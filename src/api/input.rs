@@ -708,10 +708,11 @@ fn figure_nominal(
         1.0,
     );
     let units = errors.solver("", units)?;
-    let gait = if gait == GaitIn::default() {
+    // No quantity named: the paper's gait (on the slope asked for, if any).
+    let gait = if gait.quantities().is_empty() && gait.human_speed_mps.is_none() {
         GaitIn {
             human_speed_mps: Some(figures::PAPER_HUMAN_SPEED_MPS),
-            ..GaitIn::default()
+            ..gait
         }
     } else {
         gait

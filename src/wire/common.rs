@@ -451,6 +451,7 @@ impl Dimensional for TotalsOut {
         si.number("distance_m", Dimension::Length, self.distance);
         si.number("push_off_work_j", Dimension::Energy, self.push_off_work);
         si.number("collision_loss_j", Dimension::Energy, self.collision_loss);
+        si.optional("height_gain_j", Dimension::Energy, self.height_gain);
         si.number(
             "disturbance_work_j",
             Dimension::Energy,

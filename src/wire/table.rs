@@ -71,7 +71,11 @@ pub struct TableRow {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub step_height: Option<f64>,
     /// On terrain: the rise of the row's step (null where it has none).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "present"
+    )]
     pub rise: Option<Option<f64>>,
     /// T.
     pub step_time: Option<f64>,
@@ -82,7 +86,11 @@ pub struct TableRow {
     /// C.
     pub collision_loss: Option<f64>,
     /// On terrain: the potential energy gained, h (null where the row has no step).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "present"
+    )]
     pub height_gain: Option<Option<f64>>,
     /// The least of the three ground-force margins.
     pub min_ground_force: Option<f64>,
@@ -277,6 +285,11 @@ impl Dimensional for TableOut {
     fn quantities(&self, si: &mut impl Sink) {
         si.number("target_speed_mps", Dimension::Speed, self.target_speed);
     }
+}
+
+/// A key that is there, even as null (`Some(None)`); an absent one is `None` by `default`.
+fn present<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Option<Option<f64>>, D::Error> {
+    Option::<f64>::deserialize(d).map(Some)
 }
 
 /// An optional number as a CSV cell (empty when absent).

@@ -315,6 +315,21 @@ pub mod model {
         0.5 * (a + b)
     }
 
+    /// The terrain step map (MODEL.md, "Terrain"): a step of half-angle θ onto a foot `h`
+    /// higher, δ = asin(h / (2 sin θ)); the stance angles θ − δ before and θ + δ after
+    /// heel-strike. `(v⁻, v⁺, next speed)`, the next speed `None` when it is not reached.
+    pub fn terrain_step(w: f64, theta: f64, p: f64, h: f64) -> (f64, f64, Option<f64>) {
+        let delta = (h / (2.0 * theta.sin())).asin();
+        let v_minus = (w * w + 2.0 * (1.0 - (theta - delta).cos())).sqrt();
+        let v_plus = p * (2.0 * theta).sin() + v_minus * (2.0 * theta).cos();
+        let sq = v_plus * v_plus - 2.0 * (1.0 - (theta + delta).cos());
+        (
+            v_minus,
+            v_plus,
+            (v_plus > 0.0 && sq > 0.0).then(|| sq.sqrt()),
+        )
+    }
+
     /// The half-step time by composite Simpson quadrature (n even), an independent check.
     pub fn half_step_time(w: f64, theta: f64, n: usize) -> f64 {
         let f = |x: f64| 1.0 / (w * w + 4.0 * (x / 2.0).sin().powi(2)).sqrt();

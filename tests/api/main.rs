@@ -18,5 +18,6 @@ mod readme;
 mod reference;
 mod resilience;
 mod service;
+mod terrain_http;
 mod units_http;
 mod walk_http;

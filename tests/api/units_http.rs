@@ -25,7 +25,7 @@ fn units() -> Option<UnitsIn> {
 }
 
 /// The keys that have a dimension, and so an SI twin wherever they appear.
-const DIMENSIONAL: [&str; 27] = [
+const DIMENSIONAL: [&str; 31] = [
     "measured_speed",
     "target_speed",
     "next_speed",
@@ -53,6 +53,10 @@ const DIMENSIONAL: [&str; 27] = [
     "x",
     "y",
     "feet",
+    "step_height",
+    "rise",
+    "height_gain",
+    "foot_heights",
 ];
 
 /// The scale of an SI suffix, and the base key it belongs to.
@@ -330,6 +334,62 @@ async fn every_answer_with_units_carries_every_quantity_in_si() {
             }]),
             units: u,
             ..SimulateRequest::default()
+        }),
+        // Terrain: a gait on a slope, a curb ahead, a stair table, a walk over steps, a plan
+        // over a curb; their steps' heights, rises and height gains have SI twins too.
+        Call::Gait(GaitRequest {
+            half_angle: Some(0.3),
+            push_off: Some(0.0),
+            slope: Some(-0.05),
+            units: u,
+            ..GaitRequest::default()
+        }),
+        Call::Control(ControlRequest {
+            nominal: human(),
+            measured_speed: Some(0.35),
+            step_height: Some(0.075),
+            strategy: Strategy::Optimal,
+            units: u,
+            ..ControlRequest::default()
+        }),
+        Call::Capture(CaptureRequest {
+            speed: 0.4,
+            step_height: Some(-0.05),
+            units: u,
+            ..CaptureRequest::default()
+        }),
+        Call::Reachability(ReachabilityRequest {
+            from_speed: 0.35,
+            to_speed: 0.37,
+            step_height: Some(0.05),
+            units: u,
+            ..ReachabilityRequest::default()
+        }),
+        Call::Table(TableRequest {
+            nominal: human(),
+            from_speed: 0.1,
+            to_speed: 0.95,
+            count: 12,
+            step_height: Some(0.1),
+            units: u,
+            ..TableRequest::default()
+        }),
+        Call::Simulate(SimulateRequest {
+            nominal: human(),
+            initial_speed: 0.37,
+            step_count: 5,
+            strategy: Strategy::Optimal,
+            terrain: Some(vec![0.0, 0.05, 0.05]),
+            trajectory: Some(TrajectoryIn { dt: 0.2 }),
+            units: u,
+            ..SimulateRequest::default()
+        }),
+        Call::Plan(PlanRequest {
+            nominal: human(),
+            measured_speed: 0.37,
+            terrain: Some(vec![0.075]),
+            units: u,
+            ..PlanRequest::default()
         }),
     ];
     for call in cases {
