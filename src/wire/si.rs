@@ -145,15 +145,6 @@ impl Si {
     pub fn iter(&self) -> impl Iterator<Item = (&str, &SiValue)> {
         self.0.iter().map(|(k, v)| (k.as_ref(), v))
     }
-
-    /// The SI keys of `T`'s answers, in order, with their dimensions (`None` for a nested
-    /// object or a given value): e.g. a CSV table's SI columns.
-    #[must_use]
-    pub fn keys_of<T: Dimensional>() -> Vec<(&'static str, Option<Dimension>)> {
-        let mut keys = Keys(Vec::new());
-        T::default().quantities(&mut keys);
-        keys.0
-    }
 }
 
 /// The keys of the units in an `si` object, and what they are.
@@ -202,37 +193,10 @@ impl Sink for Writer<'_> {
 
     fn units(&mut self) {
         let u = self.units;
-        for (key, x) in [
-            ("leg_length_m", u.leg_length_m()),
-            ("gravity_mps2", u.gravity_mps2()),
-            ("mass_kg", u.mass_kg()),
-        ] {
+        let values = [u.leg_length_m(), u.gravity_mps2(), u.mass_kg()];
+        for ((key, _), x) in UNITS.into_iter().zip(values) {
             self.si.0.push((Cow::Borrowed(key), SiValue::Number(x)));
         }
-    }
-}
-
-/// Lists the keys.
-struct Keys(Vec<(&'static str, Option<Dimension>)>);
-
-impl Sink for Keys {
-    fn number(&mut self, key: &'static str, dimension: Dimension, _: f64) {
-        self.0.push((key, Some(dimension)));
-    }
-    fn maybe(&mut self, key: &'static str, dimension: Dimension, _: Option<f64>) {
-        self.0.push((key, Some(dimension)));
-    }
-    fn optional(&mut self, key: &'static str, dimension: Dimension, _: Option<f64>) {
-        self.0.push((key, Some(dimension)));
-    }
-    fn list(&mut self, key: &'static str, dimension: Dimension, _: &[f64]) {
-        self.0.push((key, Some(dimension)));
-    }
-    fn nested<T: Dimensional>(&mut self, key: &'static str, _: Option<&T>) {
-        self.0.push((key, None));
-    }
-    fn units(&mut self) {
-        self.0.extend(UNITS.map(|(key, _)| (key, None)));
     }
 }
 
@@ -384,5 +348,103 @@ impl<'de> Visitor<'de> for SiVisitor {
             si.0.push((Cow::Owned(k), v));
         }
         Ok(SiValue::Object(si))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wire::simulate::SimStepOut;
+    use crate::wire::{
+        CaptureOut, FallOut, GaitOut, GroundForceOut, IntervalOut, PlanOut, ReachabilityOut,
+        StepOut, TableOut, TableRow, TotalsOut, TrajectoryOut,
+    };
+
+    /// Checks every key of a declaration against its dimension: the suffix says the unit.
+    struct Suffixes(Vec<String>);
+
+    impl Sink for Suffixes {
+        fn number(&mut self, key: &'static str, dimension: Dimension, _: f64) {
+            self.check(key, dimension);
+        }
+        fn maybe(&mut self, key: &'static str, dimension: Dimension, _: Option<f64>) {
+            self.check(key, dimension);
+        }
+        fn optional(&mut self, key: &'static str, dimension: Dimension, _: Option<f64>) {
+            self.check(key, dimension);
+        }
+        fn list(&mut self, key: &'static str, dimension: Dimension, _: &[f64]) {
+            self.check(key, dimension);
+        }
+        fn nested<T: Dimensional>(&mut self, key: &'static str, _: Option<&T>) {
+            self.check(key, Dimension::Force);
+            T::default().quantities(self);
+        }
+        fn units(&mut self) {}
+    }
+
+    impl Suffixes {
+        fn check(&mut self, key: &str, dimension: Dimension) {
+            if !key.ends_with(dimension.suffix()) {
+                self.0.push(format!("{key} is not in {}", dimension.unit()));
+            }
+        }
+    }
+
+    fn wrong<T: Dimensional>() -> Vec<String> {
+        let mut s = Suffixes(Vec::new());
+        T::default().quantities(&mut s);
+        s.0
+    }
+
+    #[test]
+    fn every_si_key_ends_in_its_unit() {
+        let all = [
+            wrong::<GaitOut>(),
+            wrong::<StepOut>(),
+            wrong::<SimStepOut>(),
+            wrong::<CaptureOut>(),
+            wrong::<TotalsOut>(),
+            wrong::<PlanOut>(),
+            wrong::<TableRow>(),
+            wrong::<TableOut>(),
+            wrong::<FallOut>(),
+            wrong::<TrajectoryOut>(),
+            wrong::<IntervalOut>(),
+            wrong::<ReachabilityOut>(),
+            wrong::<GroundForceOut>(),
+        ];
+        let wrong: Vec<&String> = all.iter().flatten().collect();
+        assert!(wrong.is_empty(), "{wrong:?}");
+    }
+
+    #[test]
+    fn si_values_are_the_answer_s_scaled_and_keep_their_order() {
+        let units = Units::new(0.9, 9.81, 70.0).unwrap();
+        let step = StepOut {
+            measured_speed: 0.4,
+            step_length: 0.7,
+            step_height: Some(0.05),
+            ..StepOut::default()
+        };
+        let si = Si::of(&step, &units);
+        let keys: Vec<&str> = si.iter().map(|(k, _)| k).collect();
+        assert_eq!(
+            &keys[..5],
+            [
+                "measured_speed_mps",
+                "target_speed_mps",
+                "next_speed_mps",
+                "step_length_m",
+                "step_height_m"
+            ]
+        );
+        assert_eq!(si.number("step_length_m"), Some(0.7 * 0.9));
+        assert_eq!(si.number("measured_speed_mps"), Some(units.speed_mps(0.4)));
+        // Only what the answer has: no rise there, no rise here.
+        assert_eq!(si.get("rise_m"), None);
+        let json = serde_json::to_string(&si).unwrap();
+        let back: Si = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, si);
     }
 }
