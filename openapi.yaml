@@ -1658,11 +1658,11 @@ paths:
       operationId: openapi_yaml
       responses:
         '200':
-          description: The OpenAPI 3.1 document, as YAML
+          description: The OpenAPI 3.1 document, as YAML (a mapping)
           content:
             application/yaml:
               schema:
-                type: string
+                type: object
   /reachability:
     post:
       tags:
