@@ -1658,11 +1658,11 @@ paths:
       operationId: openapi_yaml
       responses:
         '200':
-          description: The OpenAPI 3.1 document, as YAML (a mapping)
+          description: The OpenAPI 3.1 document, as YAML
           content:
             application/yaml:
               schema:
-                type: object
+                type: string
   /reachability:
     post:
       tags:

@@ -72,7 +72,7 @@ pub async fn metrics(State(state): State<AppState>) -> impl IntoResponse {
     path = "/openapi.yaml",
     tag = "operations",
     description = "This OpenAPI 3.1 document, as YAML: byte for byte the repository's `openapi.yaml`.",
-    responses((status = 200, description = "The OpenAPI 3.1 document, as YAML (a mapping)", body = Object, content_type = "application/yaml"))
+    responses((status = 200, description = "The OpenAPI 3.1 document, as YAML", body = String, content_type = "application/yaml"))
 )]
 pub async fn openapi_yaml() -> impl IntoResponse {
     (
