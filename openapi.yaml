@@ -24,6 +24,10 @@ paths:
             text/html; charset=utf-8:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /capture:
     post:
       tags:
@@ -61,10 +65,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /control:
     post:
       tags:
@@ -122,10 +130,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /control/plan:
     post:
       tags:
@@ -170,10 +182,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /control/table:
@@ -219,10 +235,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/basin:
@@ -392,8 +412,12 @@ paths:
                 type: string
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/basin.svg:
@@ -558,8 +582,12 @@ paths:
             image/svg+xml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/capture:
@@ -701,8 +729,12 @@ paths:
                 type: string
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/capture.svg:
@@ -839,8 +871,12 @@ paths:
             image/svg+xml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/controllers:
@@ -982,8 +1018,12 @@ paths:
                 type: string
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/controllers.svg:
@@ -1120,8 +1160,12 @@ paths:
             image/svg+xml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/feasible-region:
@@ -1263,8 +1307,12 @@ paths:
                 type: string
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/feasible-region.svg:
@@ -1401,8 +1449,12 @@ paths:
             image/svg+xml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /gait:
@@ -1447,10 +1499,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /healthz:
     get:
       tags:
@@ -1465,6 +1521,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /metrics:
     get:
       tags:
@@ -1481,6 +1541,10 @@ paths:
             text/plain; version=0.0.4; charset=utf-8:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /openapi.yaml:
     get:
       tags:
@@ -1495,6 +1559,10 @@ paths:
             application/yaml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /reachability:
     post:
       tags:
@@ -1536,10 +1604,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /readyz:
     get:
       tags:
@@ -1554,6 +1626,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           description: Shutting down
           content:
@@ -1623,10 +1699,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
 components:
@@ -3746,6 +3826,12 @@ components:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
+    HeaderFieldsTooLarge:
+      description: The request's header fields are larger than 32 KiB together; the server closes the connection.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
     NotAcceptable:
       description: The `Accept` header asks for a media type this resource does not offer.
       content:
@@ -3783,7 +3869,13 @@ components:
           schema:
             $ref: '#/components/schemas/Problem'
     UnsupportedMediaType:
-      description: 'The body is not JSON (send `Content-Type: application/json`).'
+      description: 'The body is not JSON (send `Content-Type: application/json`), or it is sent with a `Content-Encoding` other than `identity` (`/problems/unsupported-content-encoding`, with `Accept-Encoding: identity`): no content coding is decoded.'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    UriTooLong:
+      description: The request target (path and query) is longer than 8 KiB; the server closes the connection.
       content:
         application/problem+json:
           schema:

@@ -29,6 +29,15 @@ pub enum ApiError {
     PayloadTooLarge(usize),
     /// 415: the body is not `application/json`.
     UnsupportedMediaType,
+    /// 415: the body is sent with a `Content-Encoding` other than `identity` (the service
+    /// decodes none); the answer says `Accept-Encoding: identity` (RFC 9110 §15.5.16).
+    UnsupportedEncoding,
+    /// 414: the request target (path and query) is longer than this many bytes; the
+    /// connection is closed after the answer.
+    UriTooLong(usize),
+    /// 431: the request's header fields together are larger than this many bytes; the
+    /// connection is closed after the answer.
+    HeadersTooLarge(usize),
     /// 404: no such route.
     NotFound(String),
     /// 405: the route exists but not with this method.
@@ -84,6 +93,24 @@ impl ApiError {
                 "unsupported-media-type",
                 "Unsupported media type",
                 "the body must be JSON, sent with Content-Type: application/json",
+            ),
+            ApiError::UnsupportedEncoding => Problem::new(
+                415,
+                "unsupported-content-encoding",
+                "Unsupported content encoding",
+                "the body must be sent as it is (Content-Encoding: identity, or none); no content coding is decoded",
+            ),
+            ApiError::UriTooLong(limit) => Problem::new(
+                414,
+                "uri-too-long",
+                "URI too long",
+                format!("the request target is longer than {limit} bytes"),
+            ),
+            ApiError::HeadersTooLarge(limit) => Problem::new(
+                431,
+                "headers-too-large",
+                "Request header fields too large",
+                format!("the header fields are larger than {limit} bytes"),
             ),
             ApiError::NotFound(path) => Problem::new(
                 404,
@@ -151,9 +178,16 @@ impl IntoResponse for ApiError {
             ApiError::Timeout => {
                 headers.insert(header::RETRY_AFTER, HeaderValue::from_static("1"));
             }
+            ApiError::UnsupportedEncoding => {
+                headers.insert(
+                    header::ACCEPT_ENCODING,
+                    HeaderValue::from_static("identity"),
+                );
+            }
             // RFC 9110 §15.5.9: the server closes the connection; hyper does so once it has
-            // sent an answer that says `close`.
-            ApiError::RequestTimeout => {
+            // sent an answer that says `close`. A head over a limit is not read on either:
+            // what follows it cannot be trusted to be the next request.
+            ApiError::RequestTimeout | ApiError::UriTooLong(_) | ApiError::HeadersTooLarge(_) => {
                 headers.insert(header::CONNECTION, HeaderValue::from_static("close"));
             }
             _ => {}
@@ -187,7 +221,7 @@ pub fn problem_response(problem: &Problem) -> Response {
 }
 
 /// The error answers of the spec, by name (its `components/responses`): status and description.
-pub const RESPONSES: [(&str, &str, &str); 7] = [
+pub const RESPONSES: [(&str, &str, &str); 9] = [
     (
         "BadRequest",
         "400",
@@ -209,14 +243,24 @@ pub const RESPONSES: [(&str, &str, &str); 7] = [
         "The body is larger than the configured limit.",
     ),
     (
+        "UriTooLong",
+        "414",
+        "The request target (path and query) is longer than 8 KiB; the server closes the connection.",
+    ),
+    (
         "UnsupportedMediaType",
         "415",
-        "The body is not JSON (send `Content-Type: application/json`).",
+        "The body is not JSON (send `Content-Type: application/json`), or it is sent with a `Content-Encoding` other than `identity` (`/problems/unsupported-content-encoding`, with `Accept-Encoding: identity`): no content coding is decoded.",
     ),
     (
         "Unprocessable",
         "422",
         "Invalid input (`errors` lists each offending value by JSON pointer), or a valid request with no physical answer (`reason`, with the margins of the step tried).",
+    ),
+    (
+        "HeaderFieldsTooLarge",
+        "431",
+        "The request's header fields are larger than 32 KiB together; the server closes the connection.",
     ),
     (
         "Overloaded",
@@ -245,8 +289,10 @@ macro_rules! error_set {
 }
 
 error_set! {
+    /// The errors of any request's head: a target or header fields over the limits.
+    HeadErrors: ["UriTooLong", "HeaderFieldsTooLarge"];
     /// The errors of a light endpoint with a JSON body.
-    BodyErrors: ["BadRequest", "NotAcceptable", "RequestTimeout", "PayloadTooLarge", "UnsupportedMediaType", "Unprocessable"];
+    BodyErrors: ["BadRequest", "NotAcceptable", "RequestTimeout", "PayloadTooLarge", "UriTooLong", "UnsupportedMediaType", "HeaderFieldsTooLarge", "Unprocessable"];
     /// The errors of a heavy endpoint with a JSON body: those of a light one, and shedding.
-    HeavyBodyErrors: ["BadRequest", "NotAcceptable", "RequestTimeout", "PayloadTooLarge", "UnsupportedMediaType", "Unprocessable", "Overloaded"];
+    HeavyBodyErrors: ["BadRequest", "NotAcceptable", "RequestTimeout", "PayloadTooLarge", "UriTooLong", "UnsupportedMediaType", "HeaderFieldsTooLarge", "Unprocessable", "Overloaded"];
 }

@@ -16,7 +16,8 @@ use crate::wire::FieldError;
 #[derive(Debug, Clone, Copy)]
 pub struct BodyLimit(pub usize);
 
-/// A JSON body decoded into `T` ([`decode::json`]): 415 when it is not JSON, 413 when it is
+/// A JSON body decoded into `T` ([`decode::json`]): 415 when it is not JSON or comes with a
+/// content coding (`Content-Encoding` other than `identity`), 413 when it is
 /// too large, 400 when it is malformed, 422 when it does not fit `T` or a query string comes
 /// with it (the input is the body alone: a query would be ignored).
 #[derive(Debug, Clone, Copy, Default)]
@@ -28,6 +29,9 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for ApiJson<T> {
     async fn from_request(req: Request, state: &S) -> Result<Self, ApiError> {
         if !is_json(req.headers()) {
             return Err(ApiError::UnsupportedMediaType);
+        }
+        if !is_identity(req.headers()) {
+            return Err(ApiError::UnsupportedEncoding);
         }
         if let Some(query) = req.uri().query().filter(|q| !q.is_empty()) {
             let name = query
@@ -65,6 +69,19 @@ fn is_json(headers: &HeaderMap) -> bool {
         .to_ascii_lowercase();
     essence == "application/json"
         || (essence.starts_with("application/") && essence.ends_with("+json"))
+}
+
+/// Whether the body is sent as it is: no `Content-Encoding`, or only `identity` codings
+/// (RFC 9110 §8.4; a list may come in several fields, with empty elements). Anything else
+/// (`gzip`, `br`, a value that is not text) is a coding this service does not decode.
+fn is_identity(headers: &HeaderMap) -> bool {
+    headers.get_all(header::CONTENT_ENCODING).iter().all(|v| {
+        v.to_str().is_ok_and(|v| {
+            v.split(',')
+                .map(str::trim)
+                .all(|coding| coding.is_empty() || coding.eq_ignore_ascii_case("identity"))
+        })
+    })
 }
 
 /// A query string decoded into `T` ([`decode::query`]); `T` should refuse unknown keys.

@@ -163,7 +163,7 @@ fn figure<F: Drawn>(doc: &mut Document) {
     };
     let name = F::NAME.replace('-', "_");
     let string = || ObjectBuilder::new().schema_type(Type::String);
-    let mut data_responses = errors(&["406", "422", "503"]);
+    let mut data_responses = errors(&["406", "414", "422", "431", "503"]);
     data_responses.responses.insert(
         "200".to_owned(),
         ResponseBuilder::new()
@@ -188,7 +188,7 @@ fn figure<F: Drawn>(doc: &mut Document) {
         .description(Some(format!("{} {NOMINAL}", F::DATA)))
         .parameters(Some(parameters.clone()))
         .responses(data_responses);
-    let mut svg_responses = errors(&["422", "503"]);
+    let mut svg_responses = errors(&["414", "422", "431", "503"]);
     svg_responses.responses.insert(
         "200".to_owned(),
         ResponseBuilder::new()

@@ -7,6 +7,7 @@ use axum::extract::State;
 use axum::http::{StatusCode, header};
 use axum::response::IntoResponse;
 
+use super::error::HeadErrors;
 use super::state::AppState;
 use crate::wire::Health;
 
@@ -22,7 +23,7 @@ pub const YAML_CONTENT_TYPE: &str = "application/yaml";
     path = "/healthz",
     tag = "operations",
     description = "Liveness: 200 while the process serves requests.",
-    responses((status = 200, description = "Alive", body = Health))
+    responses((status = 200, description = "Alive", body = Health), HeadErrors)
 )]
 pub async fn healthz() -> Json<Health> {
     Json(Health::of("ok"))
@@ -37,6 +38,7 @@ pub async fn healthz() -> Json<Health> {
     responses(
         (status = 200, description = "Ready", body = Health),
         (status = 503, description = "Shutting down", body = Health),
+        HeadErrors,
     )
 )]
 pub async fn readyz(State(state): State<AppState>) -> (StatusCode, Json<Health>) {
@@ -57,7 +59,7 @@ pub async fn readyz(State(state): State<AppState>) -> (StatusCode, Json<Health>)
     path = "/metrics",
     tag = "operations",
     description = "Prometheus metrics in the text exposition format: `compass_gait_http_requests_total` and `compass_gait_http_request_duration_seconds` by method, route and status, `compass_gait_solver_failures_total` by reason.",
-    responses((status = 200, description = "Prometheus text exposition format", body = String, content_type = "text/plain; version=0.0.4; charset=utf-8"))
+    responses((status = 200, description = "Prometheus text exposition format", body = String, content_type = "text/plain; version=0.0.4; charset=utf-8"), HeadErrors)
 )]
 pub async fn metrics(State(state): State<AppState>) -> impl IntoResponse {
     (
@@ -72,7 +74,7 @@ pub async fn metrics(State(state): State<AppState>) -> impl IntoResponse {
     path = "/openapi.yaml",
     tag = "operations",
     description = "This OpenAPI 3.1 document, as YAML: byte for byte the repository's `openapi.yaml`.",
-    responses((status = 200, description = "The OpenAPI 3.1 document, as YAML", body = String, content_type = "application/yaml"))
+    responses((status = 200, description = "The OpenAPI 3.1 document, as YAML", body = String, content_type = "application/yaml"), HeadErrors)
 )]
 pub async fn openapi_yaml() -> impl IntoResponse {
     (

@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 
-use super::error::ApiError;
+use super::error::{ApiError, HeadErrors};
 use super::state::blocking;
 use crate::gait::figures::Figure;
 use crate::plot;
@@ -34,6 +34,7 @@ pub fn render() -> Result<String, plot::PlotError> {
 /// The home page.
 #[utoipa::path(get, path = "/", tag = "operations", description = "A self-contained HTML page: what the service does, the four figures inline, a form that solves a steady gait through `POST /gait`, and curl examples.", responses(
     (status = 200, description = "An HTML page: the service, its figures, a steady-gait form", body = String, content_type = "text/html; charset=utf-8"),
+    HeadErrors,
 ))]
 pub async fn index() -> Result<Response, ApiError> {
     let page = match PAGE.get() {

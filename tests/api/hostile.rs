@@ -55,6 +55,37 @@ async fn a_body_that_is_not_json_is_415() {
 }
 
 #[tokio::test]
+async fn a_body_with_a_content_coding_is_415_not_400() {
+    // Before: `Content-Encoding: gzip` on a JSON body was read as JSON and answered 400.
+    let s = Server::start().await;
+    let gait = r#"{"step_length": 0.7, "speed": 0.4}"#;
+    let sent = |encoding: &'static str, path: &'static str| {
+        s.client
+            .post(format!("{}{path}", s.base))
+            .header("content-type", "application/json")
+            .header("content-encoding", encoding)
+            .body(gait)
+            .send()
+    };
+    for encoding in ["gzip", "br", "deflate", "identity, gzip", "x-custom"] {
+        for path in ["/gait", "/simulate"] {
+            let r = sent(encoding, path).await.expect("request");
+            assert_eq!(r.status(), 415, "{encoding} on {path}");
+            assert_eq!(r.headers()["accept-encoding"], "identity");
+            assert_eq!(r.headers()["content-type"], "application/problem+json");
+            let p: Value = r.json().await.expect("json");
+            assert_eq!(p["type"], "/problems/unsupported-content-encoding", "{p}");
+            assert_eq!(p["status"], 415);
+        }
+    }
+    // `identity` is no coding at all: the body is read as ever.
+    for encoding in ["identity", "IDENTITY", "identity, identity"] {
+        let r = sent(encoding, "/gait").await.expect("request");
+        assert_eq!(r.status(), 200, "{encoding}");
+    }
+}
+
+#[tokio::test]
 async fn unknown_keys_are_rejected_with_the_key_as_pointer() {
     let s = Server::start().await;
     let cases = [

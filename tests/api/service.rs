@@ -140,3 +140,25 @@ async fn a_stopped_server_refuses_new_connections() {
     s.stop().await;
     assert!(tokio::net::TcpStream::connect(&addr).await.is_err());
 }
+
+#[test]
+fn every_operation_documents_the_head_limits_414_and_431_as_problems() {
+    let doc = compass_gait::api::openapi::openapi();
+    let mut operations = 0;
+    for (path, item) in &doc.paths.paths {
+        for operation in [&item.get, &item.post].into_iter().flatten() {
+            operations += 1;
+            for status in ["414", "431"] {
+                assert!(
+                    operation.responses.responses.contains_key(status),
+                    "{path} does not document {status}"
+                );
+            }
+        }
+    }
+    assert!(operations >= 20, "only {operations} operations");
+    let components = doc.components.expect("components");
+    for name in ["UriTooLong", "HeaderFieldsTooLarge", "UnsupportedMediaType"] {
+        assert!(components.responses.contains_key(name), "no {name}");
+    }
+}

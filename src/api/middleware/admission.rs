@@ -5,12 +5,12 @@ use std::task::{Context, Poll};
 
 use axum::body::HttpBody;
 use axum::extract::{DefaultBodyLimit, Request};
-use axum::http::{HeaderValue, StatusCode, header};
+use axum::http::{HeaderValue, header};
 use axum::response::{IntoResponse, Response};
 use tower::{Layer, Service};
 
 use super::OrAnswer;
-use crate::api::error::{ApiError, PROBLEM_JSON};
+use crate::api::error::ApiError;
 use crate::api::extract::BodyLimit;
 
 /// The longest request target (path and query) served; longer ones get 414 problem+json.
@@ -65,12 +65,7 @@ where
         let target = uri.path_and_query().map_or(0, |pq| pq.as_str().len())
             + uri.authority().map_or(0, |a| a.as_str().len());
         if target > MAX_URI_BYTES {
-            return OrAnswer::answer(head_problem(
-                StatusCode::URI_TOO_LONG,
-                "uri-too-long",
-                "URI too long",
-                format!("the request target is longer than {MAX_URI_BYTES} bytes"),
-            ));
+            return OrAnswer::answer(ApiError::UriTooLong(MAX_URI_BYTES).into_response());
         }
         let fields: usize = req
             .headers()
@@ -78,12 +73,7 @@ where
             .map(|(name, value)| name.as_str().len() + value.len() + 4)
             .sum();
         if fields > MAX_HEADER_BYTES {
-            return OrAnswer::answer(head_problem(
-                StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE,
-                "headers-too-large",
-                "Request header fields too large",
-                format!("the header fields are larger than {MAX_HEADER_BYTES} bytes"),
-            ));
+            return OrAnswer::answer(ApiError::HeadersTooLarge(MAX_HEADER_BYTES).into_response());
         }
         if !req.body().is_end_stream() {
             let limit = self.body_limit;
@@ -106,24 +96,4 @@ where
             future: self.inner.call(req),
         }
     }
-}
-
-/// A problem+json answer about the request's head (its own kinds: the error type has no
-/// variant for limits that only this layer enforces).
-fn head_problem(status: StatusCode, slug: &str, title: &str, detail: String) -> Response {
-    let body = serde_json::json!({
-        "type": format!("/problems/{slug}"),
-        "title": title,
-        "status": status.as_u16(),
-        "detail": detail,
-    });
-    (
-        status,
-        [
-            (header::CONTENT_TYPE, HeaderValue::from_static(PROBLEM_JSON)),
-            (header::CONNECTION, HeaderValue::from_static("close")),
-        ],
-        body.to_string(),
-    )
-        .into_response()
 }
