@@ -80,7 +80,7 @@ paths:
       summary: |-
         One-step (dead-beat) control: the foot placement and push-off that take the walker from
         the measured mid-stance speed to the target at the next mid-stance.
-      description: 'Given the measured mid-stance speed and a nominal gait, the step (θ, P) that makes the next mid-stance speed equal `target_speed` (default the nominal w₀), chosen by `strategy`, within `limits`. `measured_speeds` instead of `measured_speed` asks for a batch: one answer or one problem per entry, in order.'
+      description: 'Given the measured mid-stance speed and a nominal gait, the step (θ, P) that makes the next mid-stance speed equal `target_speed` (default the nominal w₀), chosen by `strategy`, within `limits`. `measured_speeds` instead of `measured_speed` asks for a batch: one answer or one problem per entry, in order. A batch of more than 16 entries (`--max-light-batch`) is admitted as a heavy request: past the heavy endpoints'' limits it is shed with 503 and `Retry-After`.'
       operationId: post_control
       requestBody:
         content:
@@ -138,6 +138,8 @@ paths:
           $ref: '#/components/responses/Unprocessable'
         '431':
           $ref: '#/components/responses/HeaderFieldsTooLarge'
+        '503':
+          $ref: '#/components/responses/Overloaded'
   /control/plan:
     post:
       tags:

@@ -106,6 +106,22 @@ pub struct Config {
     /// shed with 503 and `Retry-After`. 0 means one per CPU.
     #[arg(long, env = "COMPASS_GAIT_HEAVY_CONCURRENCY", default_value_t = 0)]
     pub heavy_concurrency: usize,
+    /// Most bytes of heavy answers in flight (built, not yet all handed to the connection:
+    /// clients that read slowly or not at all hold theirs until the write timeout); while
+    /// they hold this many, further heavy requests are shed with 503 and `Retry-After`. The
+    /// default fits the Deployment's 256 MiB memory limit with headroom.
+    #[arg(
+        long,
+        env = "COMPASS_GAIT_ANSWER_BUDGET_BYTES",
+        default_value_t = 64 * 1024 * 1024,
+        value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..)
+    )]
+    pub answer_budget_bytes: usize,
+    /// Most entries of a `POST /control` batch served as a light request; a longer batch is
+    /// heavy: it takes a slot of the heavy group (or is shed with 503) and runs off the async
+    /// runtime.
+    #[arg(long, env = "COMPASS_GAIT_MAX_LIGHT_BATCH", default_value_t = 16)]
+    pub max_light_batch: usize,
     /// Seconds a shed client is told to wait (`Retry-After`).
     #[arg(long, env = "COMPASS_GAIT_RETRY_AFTER_S", default_value_t = 1)]
     pub retry_after_s: u64,

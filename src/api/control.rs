@@ -2,11 +2,12 @@
 
 use axum::Json;
 use axum::extract::State;
+use axum::response::{IntoResponse, Response};
 
-use super::error::{ApiError, BodyErrors, count_failure};
+use super::error::{ApiError, HeavyBodyErrors, count_failure};
 use super::extract::{ApiJson, JsonOnly};
 use super::input::{ControlInput, Measured};
-use super::state::AppState;
+use super::state::{AppState, HEAVY_SLOT, blocking};
 use crate::gait;
 use crate::wire::{BatchEntry, BatchOut, ControlOut, ControlRequest, Problem, StepOut};
 
@@ -16,27 +17,44 @@ use crate::wire::{BatchEntry, BatchOut, ControlOut, ControlRequest, Problem, Ste
     post,
     path = "/control",
     tag = "control",
-    description = "Given the measured mid-stance speed and a nominal gait, the step (θ, P) that makes the next mid-stance speed equal `target_speed` (default the nominal w₀), chosen by `strategy`, within `limits`. `measured_speeds` instead of `measured_speed` asks for a batch: one answer or one problem per entry, in order.",
+    description = "Given the measured mid-stance speed and a nominal gait, the step (θ, P) that makes the next mid-stance speed equal `target_speed` (default the nominal w₀), chosen by `strategy`, within `limits`. `measured_speeds` instead of `measured_speed` asks for a batch: one answer or one problem per entry, in order. A batch of more than 16 entries (`--max-light-batch`) is admitted as a heavy request: past the heavy endpoints' limits it is shed with 503 and `Retry-After`.",
     request_body(content = ControlRequest, examples(
         ("switching, after a push" = (value = json!({"nominal": {"step_length": 0.73, "speed": 0.41}, "measured_speed": 0.45}))),
         ("optimal within limits" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.8, "strategy": "optimal", "limits": {"max_push_off": 0.5, "min_ground_force": 0.02}}))),
         ("a batch" = (value = json!({"nominal": {"step_length": 0.73, "speed": 0.41}, "measured_speeds": [0.2, 0.3, 0.4, 0.9], "strategy": "push_off"}))),
     )),
-    responses((status = 200, description = "The step (or, for a batch, one entry per speed)", body = ControlOut), BodyErrors)
+    responses((status = 200, description = "The step (or, for a batch, one entry per speed)", body = ControlOut), HeavyBodyErrors)
 )]
 pub async fn post_control(
     _: JsonOnly,
     State(state): State<AppState>,
     ApiJson(req): ApiJson<ControlRequest>,
-) -> Result<Json<ControlOut>, ApiError> {
+) -> Result<Response, ApiError> {
     let input = ControlInput::try_from((req, &state.config))?;
+    match &input.measured {
+        // A long batch costs as much as a heavy request (13 µs an entry for `optimal`): it is
+        // admitted as one, by a slot of the heavy group, and computed off the async runtime,
+        // so that a flood of batches cannot slow the light routes down.
+        Measured::Many(ws) if ws.len() > state.config.max_light_batch => {
+            let slot = state.heavy.admit()?;
+            let out = HEAVY_SLOT
+                .scope(slot.clone(), blocking(move || answer(&input)))
+                .await?;
+            Ok(slot.hold(Json(out).into_response()))
+        }
+        _ => Ok(Json(answer(&input)?).into_response()),
+    }
+}
+
+/// The answer to a validated request: one step, or one entry per measured speed.
+fn answer(input: &ControlInput) -> Result<ControlOut, ApiError> {
     let c = &input.controller;
     let units = c.units.as_ref();
     let solve = |w: f64| {
         let (strategy, objective) = (input.strategy, input.objective);
         gait::control(&c.nominal, w, input.target, strategy, objective, &c.limits)
     };
-    Ok(Json(match &input.measured {
+    Ok(match &input.measured {
         Measured::One(w) => ControlOut::Step(Box::new(StepOut::new(&solve(*w)?, units))),
         Measured::Many(ws) => ControlOut::Batch(BatchOut {
             results: ws
@@ -45,7 +63,7 @@ pub async fn post_control(
                 .map(|(i, &w)| batch_entry(solve(w), i, units))
                 .collect(),
         }),
-    }))
+    })
 }
 
 /// A batch entry: the step, or the problem (counted as a failure), an invalid speed located at

@@ -10,6 +10,8 @@
 //! - [`input`]: validation, `TryFrom<Request> for Input`, once, at the border.
 //! - [`error`]: the one error type, its problem+json answer, the spec's error answers.
 //! - [`middleware`]: the layers around the routes.
+//! - [`heavy`]: admission of the heavy work (its slots, the budget of answer bytes in flight)
+//!   and answers that hold their slot until they are written.
 //! - [`state`]: what every handler may use (the configuration, readiness, metrics) and
 //!   [`blocking`], which runs heavy work off the async runtime.
 //! - [`openapi`]: the document; with this file's router, the only module that depends on the
@@ -26,6 +28,7 @@ pub mod error;
 pub mod extract;
 pub mod figures;
 pub mod gait;
+pub mod heavy;
 pub mod input;
 pub mod middleware;
 pub mod openapi;
@@ -56,12 +59,13 @@ pub fn router(state: AppState) -> Router {
         .route("/metrics", get(ops::metrics))
         .route("/openapi.yaml", get(ops::openapi_yaml))
         .route("/", get(page::index));
-    let heavy = middleware::shed_load(heavy_routes(), &state.config);
+    let heavy = middleware::shed_load(heavy_routes(), &state);
     middleware::wrap(light.merge(heavy), &state).with_state(state)
 }
 
 /// The routes whose work grows with the request (tables, plans, simulations, figures): they
-/// share one concurrency limit, and past it are shed with 503 so the light routes stay fast.
+/// share the heavy group's slots and answer budget ([`heavy`]) with the long `/control`
+/// batches, and past them are shed with 503 so the light routes stay fast.
 fn heavy_routes() -> Router<AppState> {
     let figure = |router: Router<AppState>, name: &str, data, drawing| {
         router

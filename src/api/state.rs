@@ -6,8 +6,8 @@ use std::sync::atomic::AtomicBool;
 use metrics_exporter_prometheus::PrometheusHandle;
 
 use super::error::ApiError;
+use super::heavy::{Heavy, Slot};
 use crate::config::Config;
-use tokio::sync::OwnedSemaphorePermit;
 
 /// What every handler may need; cloned for every request, so one `Arc` for all of it.
 #[derive(Clone)]
@@ -21,16 +21,21 @@ pub struct Shared {
     pub draining: Arc<AtomicBool>,
     /// The Prometheus registry's handle.
     pub metrics: PrometheusHandle,
+    /// The heavy group's admission: shared by the heavy routes and the long `/control`
+    /// batches.
+    pub heavy: Heavy,
 }
 
 impl AppState {
     /// The state for this configuration, readiness flag and metrics registry.
     #[must_use]
     pub fn new(config: Config, draining: Arc<AtomicBool>, metrics: PrometheusHandle) -> Self {
+        let heavy = Heavy::from(&config);
         AppState(Arc::new(Shared {
             config,
             draining,
             metrics,
+            heavy,
         }))
     }
 }
@@ -43,9 +48,9 @@ impl std::ops::Deref for AppState {
 }
 
 tokio::task_local! {
-    /// The heavy-group permit of the request being handled (the heavy routes' load shedding
-    /// sets it), for [`blocking`].
-    pub(super) static HEAVY_PERMIT: Arc<OwnedSemaphorePermit>;
+    /// The heavy-group slot of the request being handled (the heavy routes' load shedding and
+    /// a long `/control` batch set it), for [`blocking`].
+    pub(super) static HEAVY_SLOT: Slot;
 }
 
 /// Runs CPU-bound work (a grid, a table, a simulation) off the async runtime, so that it
@@ -56,9 +61,9 @@ tokio::task_local! {
 pub async fn blocking<T: Send + 'static>(
     work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
-    // Inside a heavy route, the work keeps a share of the request's concurrency permit until
-    // it is done, even if the request is abandoned first (see `middleware::shed_load`).
-    let permit = HEAVY_PERMIT.try_with(Arc::clone).ok();
+    // Inside a heavy request, the work keeps a share of the request's slot until it is done,
+    // even if the request is abandoned first (see `super::heavy`).
+    let permit = HEAVY_SLOT.try_with(Slot::clone).ok();
     let work = move || {
         let _permit = permit;
         work()

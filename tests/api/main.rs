@@ -10,6 +10,7 @@ mod control_http;
 mod figures;
 mod fuzz;
 mod gait_http;
+mod heavy;
 mod hostile;
 mod observability;
 mod properties;

@@ -1,0 +1,218 @@
+//! Admission by cost, through the real service: a heavy answer keeps its slot (and its bytes
+//! count against the answer budget) until it has been written, a long `/control` batch is a
+//! heavy request, and `/healthz` stays fast under a flood of batches.
+
+use std::time::{Duration, Instant};
+
+use serde_json::{Value, json};
+use tokio::io::AsyncWriteExt;
+use tokio::net::{TcpSocket, TcpStream};
+
+use crate::helpers::{Answer, Server};
+
+/// A basin grid as CSV: about 11 MB, far more than the kernel buffers of a connection whose
+/// client reads nothing.
+const BIG_ANSWER: &str = "/figures/basin?grid=true&resolution=500";
+
+/// A client that asks for `path` as CSV and never reads the answer: a small receive buffer,
+/// so the server's writes stall soon. Dropping it closes the connection.
+async fn non_reader(s: &Server, path: &str) -> TcpStream {
+    let addr = s.base.trim_start_matches("http://").parse().expect("addr");
+    let socket = TcpSocket::new_v4().expect("socket");
+    socket.set_recv_buffer_size(4096).expect("SO_RCVBUF");
+    let mut tcp = socket.connect(addr).await.expect("connect");
+    let request = format!("GET {path} HTTP/1.1\r\nHost: x\r\nAccept: text/csv\r\n\r\n");
+    tcp.write_all(request.as_bytes()).await.expect("write");
+    tcp
+}
+
+/// A `/control` batch of `n` entries.
+fn batch(n: usize) -> Value {
+    let speeds: Vec<f64> = (0..n).map(|i| 0.2 + 0.5 * i as f64 / n as f64).collect();
+    json!({"nominal": {"human_speed_mps": 1.3}, "measured_speeds": speeds, "strategy": "optimal"})
+}
+
+/// Asks `ask` every 50 ms until `until` holds of its answer, for at most `limit`.
+async fn poll<F, Fut>(limit: Duration, mut ask: F, until: impl Fn(&Answer) -> bool) -> Answer
+where
+    F: FnMut() -> Fut,
+    Fut: std::future::Future<Output = Answer>,
+{
+    let deadline = Instant::now() + limit;
+    loop {
+        let a = ask().await;
+        if until(&a) || Instant::now() > deadline {
+            return a;
+        }
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
+
+#[track_caller]
+fn assert_shed(a: &Answer, retry_after: &str) {
+    let p = a.problem(503);
+    assert_eq!(p["type"], "/problems/overloaded", "{p}");
+    assert_eq!(a.headers["retry-after"], retry_after);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_heavy_answer_its_client_does_not_read_keeps_its_slot_until_the_connection_drops() {
+    // Before: the slot was given back as soon as the answer was built, so every client that
+    // stopped reading pinned a whole answer while the next request was admitted.
+    let s = Server::with_args(&[
+        "--heavy-concurrency",
+        "1",
+        "--retry-after-s",
+        "4",
+        "--write-timeout-ms",
+        "60000",
+    ])
+    .await;
+    let reader = non_reader(&s, BIG_ANSWER).await;
+    let capture = || s.get("/figures/capture?resolution=5");
+    // Once its answer is built, the stalled client still holds the one heavy slot.
+    let a = poll(Duration::from_secs(30), capture, |a| a.status == 503).await;
+    assert_shed(&a, "4");
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    assert_shed(&capture().await, "4");
+    // A long batch is a heavy request: shed too, with the same Retry-After; a short one and
+    // the light routes are served.
+    assert_shed(&s.post("/control", &batch(17)).await, "4");
+    let short = s.post("/control", &batch(16)).await;
+    assert_eq!(short.ok()["results"].as_array().map(Vec::len), Some(16));
+    s.get("/healthz").await.ok();
+
+    // The client goes away: its slot is free again, for figures and long batches alike.
+    drop(reader);
+    let a = poll(Duration::from_secs(10), capture, |a| a.status == 200).await;
+    a.ok();
+    let long = s.post("/control", &batch(1024)).await;
+    assert_eq!(long.ok()["results"].as_array().map(Vec::len), Some(1024));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn heavy_requests_are_shed_while_unwritten_answers_hold_the_answer_budget() {
+    let s = Server::with_args(&[
+        "--heavy-concurrency",
+        "4",
+        "--answer-budget-bytes",
+        "1000000",
+        "--write-timeout-ms",
+        "60000",
+    ])
+    .await;
+    let reader = non_reader(&s, BIG_ANSWER).await;
+    let capture = || s.get("/figures/capture?resolution=5");
+    // Slots are free, but the unread answer holds more than the budget.
+    let a = poll(Duration::from_secs(30), capture, |a| a.status == 503).await;
+    assert_shed(&a, "1");
+    let metrics = s.get("/metrics").await.text;
+    assert!(
+        metrics
+            .lines()
+            .any(|l| l.starts_with("compass_gait_heavy_shed_total{cause=\"answer_bytes\"}")),
+        "{metrics}"
+    );
+    let in_flight = metrics
+        .lines()
+        .find_map(|l| l.strip_prefix("compass_gait_answer_bytes_in_flight "))
+        .and_then(|v| v.trim().parse::<f64>().ok())
+        .expect("the gauge");
+    assert!(in_flight > 1e6, "{in_flight}");
+    drop(reader);
+    let a = poll(Duration::from_secs(10), capture, |a| a.status == 200).await;
+    a.ok();
+}
+
+/// `/healthz`'s median and slowest latency while `connections` clients send 1024-entry
+/// batches as fast as they are answered, for 3 s, to a server with these flags; and how many
+/// batches were served and shed.
+async fn healthz_under_a_batch_flood(
+    args: &[&str],
+    connections: usize,
+) -> (Duration, Duration, usize, usize) {
+    let s = Server::with_args(args).await;
+    // The flood runs on a runtime (and thread) of its own, so that what slows /healthz down
+    // is the server's work, not the flooding clients'.
+    let body = serde_json::to_vec(&batch(1024)).expect("json");
+    let url = format!("{}/control", s.base);
+    let stop = Instant::now() + Duration::from_secs(3);
+    let flood = std::thread::spawn(move || {
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .expect("runtime");
+        runtime.block_on(async move {
+            let client = reqwest::Client::new();
+            let connections: Vec<_> = (0..connections)
+                .map(|_| {
+                    let (client, url, body) = (client.clone(), url.clone(), body.clone());
+                    tokio::spawn(async move {
+                        let (mut ok, mut shed) = (0, 0);
+                        while Instant::now() < stop {
+                            let r = client
+                                .post(&url)
+                                .header("content-type", "application/json")
+                                .body(body.clone())
+                                .send()
+                                .await
+                                .expect("request");
+                            match r.status().as_u16() {
+                                200 => ok += 1,
+                                503 => shed += 1,
+                                other => panic!("status {other}"),
+                            }
+                            let _ = r.bytes().await;
+                        }
+                        (ok, shed)
+                    })
+                })
+                .collect();
+            let (mut ok, mut shed) = (0, 0);
+            for c in connections {
+                let (o, sh) = c.await.expect("flood task");
+                ok += o;
+                shed += sh;
+            }
+            (ok, shed)
+        })
+    });
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let mut latencies = Vec::new();
+    while Instant::now() + Duration::from_millis(300) < stop {
+        let started = Instant::now();
+        s.get("/healthz").await.ok();
+        latencies.push(started.elapsed());
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    let (ok, shed) = flood.join().expect("flood thread");
+    latencies.sort();
+    let median = latencies[latencies.len() / 2];
+    let max = latencies[latencies.len() - 1];
+    (median, max, ok, shed)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn healthz_stays_fast_under_a_flood_of_long_batches() {
+    // Before: a 1024-entry batch was light and computed on the async runtime (13 ms of CPU in
+    // release, some 130 ms in this debug build), so a flood of them kept the runtime's
+    // workers busy and /healthz waited behind them. `--max-light-batch 1024` is that old
+    // behaviour, measured in the same run for comparison.
+    let (old_median, old_max, ..) = healthz_under_a_batch_flood(
+        &["--heavy-concurrency", "1", "--max-light-batch", "1024"],
+        16,
+    )
+    .await;
+    let (median, max, ok, shed) =
+        healthz_under_a_batch_flood(&["--heavy-concurrency", "1"], 16).await;
+    assert!(ok >= 1 && shed >= 16, "{ok} served, {shed} shed");
+    assert!(
+        median * 3 < old_median && max < Duration::from_secs(1),
+        "/healthz under the flood: median {median:?}, max {max:?}; as light work: median \
+         {old_median:?}, max {old_max:?}"
+    );
+    eprintln!(
+        "/healthz under 16 connections of 1024-entry batches: median {median:?}, max {max:?} \
+         (as light work: median {old_median:?}, max {old_max:?})"
+    );
+}
