@@ -155,21 +155,39 @@ pub async fn serve(config: Config) -> Result<(), Box<dyn std::error::Error>> {
     result
 }
 
+/// The step of the README's curb figure, per ℓ: a 7.5 cm curb for a 1 m leg.
+pub const CURB_HEIGHT: f64 = 0.075;
+
 /// `compass-gait figures DIR`: writes the paper's four figures as `DIR/{name}.svg` (creating
-/// `DIR`), and returns the paths written.
+/// `DIR`), and the controllers before a 7.5 cm curb beside level ground as
+/// `DIR/controllers-step-up.svg` (what `GET /figures/controllers.svg?step_height=0.075`
+/// draws); returns the paths written.
 ///
 /// # Errors
 /// A drawing or I/O error.
 pub fn write_figures(
     dir: &std::path::Path,
 ) -> Result<Vec<std::path::PathBuf>, Box<dyn std::error::Error>> {
+    use gait::figures::{self, DEFAULT_RESOLUTION, SpeedRange};
     std::fs::create_dir_all(dir)?;
     let mut written = Vec::new();
-    for figure in gait::figures::Figure::ALL {
-        let path = dir.join(format!("{}.svg", figure.name()));
-        std::fs::write(&path, plot::paper_figure(figure)?)?;
+    let mut write = |name: &str, svg: String| -> std::io::Result<()> {
+        let path = dir.join(format!("{name}.svg"));
+        std::fs::write(&path, svg)?;
         written.push(path);
+        Ok(())
+    };
+    for figure in figures::Figure::ALL {
+        write(figure.name(), plot::paper_figure(figure)?)?;
     }
+    let nominal = figures::paper_nominal()?;
+    let (axis, n) = (SpeedRange::FULL, DEFAULT_RESOLUTION);
+    let level = figures::controllers(&nominal, axis, n)?;
+    let curb = figures::controllers_on(&nominal, axis, n, &gait::Ground::step(CURB_HEIGHT)?)?;
+    write(
+        "controllers-step-up",
+        plot::controllers_on_step(&level, &curb)?,
+    )?;
     Ok(written)
 }
 

@@ -99,6 +99,9 @@ where
                 .json()
                 .flatten_event(true)
                 .with_current_span(true)
+                // The request's span once, under `span` (`span.request_id`): not again in
+                // `spans`, the list of every span the event is in, which here is the same one.
+                .with_span_list(false)
                 .finish(),
         ),
     }

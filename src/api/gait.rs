@@ -26,5 +26,5 @@ pub async fn post_gait(
 ) -> Result<Json<GaitOut>, ApiError> {
     let input = GaitInput::try_from(req)?;
     let gait = input.spec.solve()?;
-    Ok(Json(GaitOut::new(&gait, input.units.as_ref())))
+    Ok(Json(GaitOut::new(&gait, input.extras)))
 }

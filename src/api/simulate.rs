@@ -41,7 +41,7 @@ pub async fn post_simulate(
             )),
             None => None,
         };
-        Ok(Json(SimulateOut::new(&walk, path, i.units.as_ref())))
+        Ok(Json(SimulateOut::new(&walk, path, i.extras)))
     })
     .await
 }

@@ -1,10 +1,16 @@
-//! Walking many steps under a controller, with disturbances and target changes, and the hip's
-//! path in time.
+//! Walking many steps under a controller, with disturbances and target changes, over terrain,
+//! and the hip's path in time.
+//!
+//! Terrain is a list of step heights in the [`Schedule`]: step k lands `height_at(k)` above
+//! its stance foot (level past the list). The controller of each step sees that step's
+//! height ([`control_on`]); a recovery plan the heights from its step on ([`plan_on`]); a fall
+//! reports the height of the step it fell on; the hip's path follows the feet up and down.
 
-use super::control::{Control, Objective, Strategy, control};
+use super::control::{Control, Objective, Strategy, control_on};
 use super::numeric::brent_with;
-use super::plan::plan;
+use super::plan::plan_on;
 use super::step::Angle;
+use super::terrain::Ground;
 use std::collections::BTreeMap;
 
 use super::{GaitError, Limits, Reason, SteadyGait, positive, tol};
@@ -15,7 +21,7 @@ pub enum Recovery {
     /// It does not: the walk ends there (`fell`).
     #[default]
     None,
-    /// It re-plans every step (the fewest-step plan of [`plan`]) and takes the plan's first step.
+    /// It re-plans every step (the fewest-step plan of [`plan_on`]) and takes the plan's first step.
     Plan {
         /// The longest plan considered ([`super::plan::DEFAULT_MAX_STEPS`] unless said).
         max_steps: usize,
@@ -44,11 +50,12 @@ impl Recovery {
 /// A mistake in one entry of a list of per-step events (a push, a target change).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct EntryError {
-    /// The list, as the API names it: `disturbances` or `target_changes`.
+    /// The list, as the API names it: `disturbances`, `target_changes` or `terrain`.
     pub list: &'static str,
     /// The entry's index in its list.
     pub index: usize,
-    /// The entry's field at fault: `step`, `delta_speed` or `target_speed`.
+    /// The entry's field at fault: `step`, `delta_speed` or `target_speed`; `""` for an entry
+    /// of `terrain`, which is a bare number (its pointer is `/terrain/{index}`).
     pub field: &'static str,
     /// What is wrong.
     pub detail: String,
@@ -62,30 +69,37 @@ pub struct Schedule {
     step_count: usize,
     pushes: BTreeMap<usize, f64>,
     targets: BTreeMap<usize, f64>,
+    terrain: Vec<Ground>,
 }
 
 impl Schedule {
     /// The walk of `step_count` steps with pushes `(k, Δw)` (at mid-stance of step k the speed
-    /// jumps by Δw, |Δw| ≤ 1e6) and target changes `(k, w*)` (from step k on the target is w*,
-    /// in [1e-6, 1e6]).
+    /// jumps by Δw, |Δw| ≤ 1e6), target changes `(k, w*)` (from step k on the target is w*,
+    /// in [1e-6, 1e6]) and terrain: `terrain[k]` is the height (per ℓ) of step k's landing
+    /// foot above its stance foot, level past the list. Heights past `step_count` are kept:
+    /// they are the ground ahead, which recovery plans look at.
     ///
     /// # Errors
-    /// Every entry at fault, in list order: a step at or past `step_count`, a step already
-    /// given earlier in the same list, a push that is not a number in [-1e6, 1e6], a target
-    /// outside [1e-6, 1e6].
+    /// Every entry at fault, in list order (pushes, target changes, terrain): a step at or past
+    /// `step_count`, a step already given earlier in the same list, a push that is not a
+    /// number in [-1e6, 1e6], a target outside [1e-6, 1e6], a height that is not a number in
+    /// (−2, 2) (list `terrain`, field `""`; whether a step can take a height is the step's).
     ///
     /// # Examples
     /// ```
     /// use compass_gait::gait::simulate::Schedule;
-    /// let s = Schedule::new(10, &[(2, 0.1)], &[(5, 0.5)]).unwrap();
+    /// let s = Schedule::new(10, &[(2, 0.1)], &[(5, 0.5)], &[0.05, -0.05]).unwrap();
     /// assert_eq!((s.push_at(2), s.push_at(3), s.target_change_at(5)), (0.1, 0.0, Some(0.5)));
-    /// let errors = Schedule::new(10, &[(2, 0.1), (2, 0.2), (10, 0.1)], &[]).unwrap_err();
-    /// assert_eq!(errors.iter().map(|e| e.index).collect::<Vec<_>>(), [1, 2]);
+    /// assert_eq!((s.height_at(1), s.height_at(2)), (-0.05, 0.0));
+    /// let errors = Schedule::new(10, &[(2, 0.1), (2, 0.2), (10, 0.1)], &[], &[f64::NAN]).unwrap_err();
+    /// assert_eq!(errors.iter().map(|e| (e.list, e.index)).collect::<Vec<_>>(),
+    ///            [("disturbances", 1), ("disturbances", 2), ("terrain", 0)]);
     /// ```
     pub fn new(
         step_count: usize,
         disturbances: &[(usize, f64)],
         target_changes: &[(usize, f64)],
+        terrain: &[f64],
     ) -> Result<Self, Vec<EntryError>> {
         let mut errors = Vec::new();
         let push = |d: f64| {
@@ -113,11 +127,25 @@ impl Schedule {
             target,
             &mut errors,
         );
+        let mut grounds = Vec::with_capacity(terrain.len());
+        for (index, &h) in terrain.iter().enumerate() {
+            match Ground::step(h) {
+                Ok(g) => grounds.push(g),
+                Err(GaitError::InvalidInput { detail, .. }) => errors.push(EntryError {
+                    list: "terrain",
+                    index,
+                    field: "",
+                    detail: detail.to_owned(),
+                }),
+                Err(_) => {}
+            }
+        }
         if errors.is_empty() {
             Ok(Schedule {
                 step_count,
                 pushes,
                 targets,
+                terrain: grounds,
             })
         } else {
             Err(errors)
@@ -149,6 +177,32 @@ impl Schedule {
     #[must_use]
     pub fn target_change_at(&self, k: usize) -> Option<f64> {
         self.targets.get(&k).copied()
+    }
+
+    /// The height of step `k`'s landing foot above its stance foot (0 past the terrain).
+    ///
+    /// # Examples
+    /// ```
+    /// use compass_gait::gait::simulate::Schedule;
+    /// let s = Schedule::new(4, &[], &[], &[0.1, 0.0, -0.1]).unwrap();
+    /// assert_eq!([s.height_at(0), s.height_at(2), s.height_at(3)], [0.1, -0.1, 0.0]);
+    /// assert!(s.ground_at(1).is_level() && s.terrain_from(2).len() == 1);
+    /// ```
+    #[must_use]
+    pub fn height_at(&self, k: usize) -> f64 {
+        self.ground_at(k).step_height().unwrap_or(0.0)
+    }
+
+    /// The ground of step `k` (level past the terrain).
+    #[must_use]
+    pub fn ground_at(&self, k: usize) -> Ground {
+        self.terrain.get(k).copied().unwrap_or(Ground::LEVEL)
+    }
+
+    /// The ground of every step from `k` on, as far as the terrain goes.
+    #[must_use]
+    pub fn terrain_from(&self, k: usize) -> &[Ground] {
+        self.terrain.get(k..).unwrap_or(&[])
     }
 }
 
@@ -234,6 +288,8 @@ pub struct Fall {
     pub delta_speed: f64,
     /// The mid-stance speed the controller faced there, the disturbance included.
     pub measured_speed: f64,
+    /// The height of the step it could not take (0 on level ground).
+    pub step_height: f64,
     /// Why.
     pub error: GaitError,
 }
@@ -286,6 +342,8 @@ pub struct Totals {
     pub push_off_work: f64,
     /// Σ C.
     pub collision_loss: f64,
+    /// Σ h, the potential energy gained over terrain (0 on level ground).
+    pub height_gain: f64,
     /// Energy added by disturbances (simulations).
     pub disturbance_work: f64,
 }
@@ -299,6 +357,7 @@ impl Totals {
             distance: t.distance + c.step.step_length,
             push_off_work: t.push_off_work + c.step.energy.push_off_work,
             collision_loss: t.collision_loss + c.step.energy.collision_loss,
+            height_gain: t.height_gain + c.step.energy.height_gain,
             disturbance_work: 0.0,
         })
     }
@@ -329,7 +388,7 @@ impl Totals {
 /// let sim = Simulation {
 ///     nominal, initial_speed: w0, strategy: Strategy::Switching,
 ///     objective: Objective::default(), limits: Limits::NONE,
-///     schedule: Schedule::new(5, &[(2, 0.1)], &[]).unwrap(), recovery: Recovery::None,
+///     schedule: Schedule::new(5, &[(2, 0.1)], &[], &[]).unwrap(), recovery: Recovery::None,
 /// };
 /// let walk = simulate(&sim).unwrap();
 /// assert!(walk.fell.is_none());
@@ -364,6 +423,7 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
                         step: k,
                         delta_speed: delta,
                         measured_speed: disturbed,
+                        step_height: sim.schedule.height_at(k),
                         error,
                     }),
                 });
@@ -404,10 +464,11 @@ fn step_at(
             None,
         ));
     }
-    let one_step = control(
+    let one_step = control_on(
         &sim.nominal,
         disturbed,
         target,
+        &sim.schedule.ground_at(k),
         sim.strategy,
         sim.objective,
         &sim.limits,
@@ -416,13 +477,14 @@ fn step_at(
         (Ok(c), _) => Ok((c, false)),
         (Err(e), Recovery::None) => Err(e),
         (Err(e), Recovery::Plan { max_steps }) => {
-            let p = plan(
+            let p = plan_on(
                 &sim.nominal,
                 disturbed,
                 target,
                 max_steps,
                 sim.objective,
                 &sim.limits,
+                sim.schedule.terrain_from(k),
             )?;
             match p.steps.into_iter().next() {
                 Some(first) => Ok((first, true)),
@@ -442,12 +504,14 @@ pub struct Trajectory {
     pub t: Vec<f64>,
     /// Horizontal hip position (the first stance foot at x = 0).
     pub x: Vec<f64>,
-    /// Hip height (leg length 1: always √(1 − (x − foot)²)).
+    /// Hip height (leg length 1: always the stance foot's height + √(1 − (x − foot)²)).
     pub y: Vec<f64>,
     /// The step of each sample.
     pub step: Vec<usize>,
     /// x of the stance foot of each step, and of the foot after the last heel-strike.
     pub feet: Vec<f64>,
+    /// The height of each foot of `feet` (the first at 0; each next one a step's rise higher).
+    pub foot_heights: Vec<f64>,
 }
 
 /// The hip's path through the steps, sampled every `dt` (plus the end of the walk).
@@ -456,8 +520,9 @@ pub struct Trajectory {
 /// Between mid-stance and heel-strike of a step from wᵢ with half-angle θ, the stance angle
 /// φ(t) inverts t = T½(wᵢ, φ) (Eqn 4); after heel-strike it rises from −θ, with
 /// t − t_hs = T½(wᵢ₊₁, θ) − T½(wᵢ₊₁, |φ|) (Eqn 8 run backwards from the next mid-stance).
-/// The hip is at (foot + sin φ, cos φ), a unit circle about the stance foot; the next foot
-/// lands 2 sin θ ahead.
+/// The hip is at (foot + sin φ, foot height + cos φ), a unit circle about the stance foot; the
+/// next foot lands 2 sin θ ahead. On terrain the stance angles are θ − δ before heel-strike and
+/// θ + δ after (tan δ = rise / D), and the next foot lands D ahead and the rise higher.
 ///
 /// # Errors
 /// [`GaitError::InvalidInput`] when `dt` is not positive or the walk needs more than
@@ -493,43 +558,53 @@ pub fn trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Result<Traj
         });
     }
     let mut out = Trajectory::default();
-    let (mut t0, mut foot) = (0.0, 0.0);
+    let (mut t0, mut foot, mut foot_y) = (0.0, 0.0, 0.0);
     let mut next_sample = 0.0_f64;
     for (k, s) in steps.iter().enumerate() {
         let st = &s.control.step;
         let angle = Angle::new(st.half_angle);
         let (wi, wn, theta) = (st.measured_speed, st.next_speed, st.half_angle);
+        // The stance angles θ ∓ δ and the foot's advance (on level ground δ = 0: θ and 2 sin θ).
+        let (before, after, advance) = if st.rise == 0.0 {
+            (theta, theta, 2.0 * angle.sin())
+        } else {
+            let delta = st.rise.atan2(st.step_length);
+            (theta - delta, theta + delta, st.step_length)
+        };
         let t_hs = t0 + st.first_half_time;
         let t_end = t0 + st.step_time;
         out.feet.push(foot);
+        out.foot_heights.push(foot_y);
         while next_sample < t_end {
             let phi = if next_sample <= t_hs {
-                stance_angle(wi, theta, next_sample - t0)
+                stance_angle(wi, before, next_sample - t0)
             } else {
-                -stance_angle(wn, theta, t_end - next_sample)
+                -stance_angle(wn, after, t_end - next_sample)
             };
-            let f = if next_sample <= t_hs {
-                foot
+            let (f, f_y) = if next_sample <= t_hs {
+                (foot, foot_y)
             } else {
-                foot + 2.0 * angle.sin()
+                (foot + advance, foot_y + st.rise)
             };
             out.t.push(next_sample);
             out.x.push(f + phi.sin());
-            out.y.push(phi.cos());
+            out.y.push(f_y + phi.cos());
             out.step.push(k);
             next_sample = out.t.len() as f64 * dt;
         }
-        foot += 2.0 * angle.sin();
+        foot += advance;
+        foot_y += st.rise;
         t0 = t_end;
     }
     // The walk's last mid-stance, exactly.
     if !steps.is_empty() {
         out.t.push(t0);
         out.x.push(foot);
-        out.y.push(1.0);
+        out.y.push(foot_y + 1.0);
         out.step.push(steps.len() - 1);
     }
     out.feet.push(foot);
+    out.foot_heights.push(foot_y);
     Ok(out)
 }
 

@@ -14,6 +14,39 @@ use crate::gait::{
     Energy, GaitError, GroundForce, Margin, OtherRoot, Quantity, Reason, Step, Strategy, Units,
 };
 
+/// What an answer shows beside its numbers: SI values (with `units`), and the terrain's keys
+/// (`step_height`, `rise`, `energy.height_gain`, a gait's `slope`), shown when the request
+/// speaks of terrain, so that an answer on level ground that asked nothing of it is the same
+/// as before terrain existed.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Extras {
+    /// The units, when given: the answer has `si` objects.
+    pub units: Option<Units>,
+    /// Whether the request gave a terrain (a slope, a step height, a list of heights).
+    pub terrain: bool,
+}
+
+impl Extras {
+    /// SI values in `units`, no terrain's keys.
+    #[must_use]
+    pub fn units(units: Option<Units>) -> Self {
+        Extras {
+            units,
+            terrain: false,
+        }
+    }
+
+    /// The answer's SI values, when it has them.
+    pub(crate) fn si<T: Dimensional>(self, answer: &T) -> Option<Si> {
+        self.units.map(|u| Si::of(answer, &u))
+    }
+
+    /// `x` when the terrain's keys are shown.
+    pub(crate) fn terrain(self, x: f64) -> Option<f64> {
+        self.terrain.then_some(x)
+    }
+}
+
 /// Whether a request's value is its default (and so need not be sent).
 pub(crate) fn is_default<T: Default + PartialEq>(value: &T) -> bool {
     *value == T::default()
@@ -94,9 +127,9 @@ macro_rules! gait_quantities {
             #[serde(skip_serializing_if = "Option::is_none")]
             #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
             pub midstance_speed: Option<f64>,
-            /// P₀, the push-off impulse.
+            /// P₀, the push-off impulse (0 only down a slope: a passive gait).
             #[serde(skip_serializing_if = "Option::is_none")]
-            #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+            #[schema(minimum = 0.0, maximum = 1e6)]
             pub push_off: Option<f64>,
             /// V₀ = D₀/T₀, the average forward speed.
             #[serde(skip_serializing_if = "Option::is_none")]
@@ -110,6 +143,11 @@ macro_rules! gait_quantities {
             #[serde(skip_serializing_if = "Option::is_none")]
             #[schema(exclusive_minimum = 0.0, maximum = 1e6, example = 1.3)]
             pub human_speed_mps: Option<f64>,
+            /// The uniform slope the gait walks, rad, uphill positive (default 0: level). With
+            /// it `step_length` is the horizontal distance a step covers, 2 sin θ₀ cos γ.
+            #[serde(skip_serializing_if = "Option::is_none")]
+            #[schema(exclusive_minimum = -0.8411, exclusive_maximum = 0.8411, example = -0.05)]
+            pub slope: Option<f64>,
             $($extra)*
         }
 
@@ -126,6 +164,7 @@ macro_rules! gait_quantities {
                     speed: self.speed,
                     step_time: self.step_time,
                     human_speed_mps: self.human_speed_mps,
+                    slope: self.slope,
                 }
             }
         }
@@ -138,6 +177,7 @@ gait_quantities!(
     /// `half_angle`, `interleg_angle`, `step_length`, and one or two of `midstance_speed`,
     /// `push_off`, `speed`, `step_time`. Or `human_speed_mps` alone. (A key given as null
     /// counts as absent.) The server checks the rule and answers 422 for any other choice.
+    /// `slope` puts the gait on a uniform slope (with either way of naming it).
     GaitIn {}
 );
 
@@ -168,16 +208,23 @@ pub struct EnergyOut {
     pub push_off_work: f64,
     /// C = ½(v⁻² + P² − v⁺²), lost at heel-strike.
     pub collision_loss: f64,
-    /// Wₚ / D: positive work per weight per distance.
+    /// Wₚ / D: positive work per weight per (horizontal) distance.
     pub cost_of_transport: f64,
+    /// On terrain: the potential energy gained, cos(θ − δ) − cos(θ + δ) = h, so that
+    /// ½(wᵢ₊₁² − wᵢ²) = push_off_work − collision_loss − height_gain.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height_gain: Option<f64>,
 }
 
-impl From<&Energy> for EnergyOut {
-    fn from(e: &Energy) -> Self {
+impl EnergyOut {
+    /// The books `e`, with the height term when the terrain's keys are shown.
+    #[must_use]
+    pub fn new(e: &Energy, extras: Extras) -> Self {
         EnergyOut {
             push_off_work: e.push_off_work,
             collision_loss: e.collision_loss,
             cost_of_transport: e.cost_of_transport,
+            height_gain: extras.terrain(e.height_gain),
         }
     }
 }
@@ -260,13 +307,20 @@ pub struct StepOut {
     pub push_off: f64,
     /// wᵢ₊₁ from the step map (Eqn 9) with these controls.
     pub next_speed: f64,
-    /// D = 2 sin θ.
+    /// D = 2 sin θ cos δ: the horizontal distance the step covers (2 sin θ on level ground).
     pub step_length: f64,
-    /// T = T½(wᵢ, θ) + T½(wᵢ₊₁, θ).
+    /// On terrain: h, how much higher the landing foot is than the stance foot (per ℓ), as
+    /// asked.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_height: Option<f64>,
+    /// On terrain: the rise the step makes, 2 sin θ sin δ (h itself for a step height).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rise: Option<f64>,
+    /// T = T½(wᵢ, θ − δ) + T½(wᵢ₊₁, θ + δ) (δ = 0 on level ground).
     pub step_time: f64,
-    /// T½(wᵢ, θ): mid-stance to heel-strike, when to push off.
+    /// T½(wᵢ, θ − δ): mid-stance to heel-strike, when to push off.
     pub first_half_time: f64,
-    /// T½(wᵢ₊₁, θ): heel-strike to the next mid-stance.
+    /// T½(wᵢ₊₁, θ + δ): heel-strike to the next mid-stance.
     pub second_half_time: f64,
     /// V = D/T.
     pub speed: f64,
@@ -287,18 +341,18 @@ pub struct StepOut {
 }
 
 impl StepOut {
-    /// The answer for a controller's choice, with SI values when `units` is given.
+    /// The answer for a controller's choice.
     #[must_use]
-    pub fn new(c: &Control, units: Option<&Units>) -> Self {
-        let mut out = StepOut::of(&c.step, c.target_speed, c.strategy_used);
+    pub fn new(c: &Control, extras: Extras) -> Self {
+        let mut out = StepOut::of(&c.step, c.target_speed, c.strategy_used, extras);
         out.other_roots = c.other_roots.iter().map(Into::into).collect();
-        out.si = units.map(|u| Si::of(&out, u));
+        out.si = extras.si(&out);
         out
     }
 
-    /// The answer for `step`, aimed at `target`, chosen by `strategy` (no SI values).
+    /// The answer for `step`, aimed at `target`, chosen by `strategy`, without SI values.
     #[must_use]
-    pub fn of(step: &Step, target: f64, strategy: Strategy) -> Self {
+    pub fn of(step: &Step, target: f64, strategy: Strategy, extras: Extras) -> Self {
         StepOut {
             measured_speed: step.measured_speed,
             target_speed: target,
@@ -307,11 +361,13 @@ impl StepOut {
             push_off: step.push_off,
             next_speed: step.next_speed,
             step_length: step.step_length,
+            step_height: extras.terrain(step.step_height),
+            rise: extras.terrain(step.rise),
             step_time: step.step_time,
             first_half_time: step.first_half_time,
             second_half_time: step.second_half_time,
             speed: step.speed,
-            energy: (&step.energy).into(),
+            energy: EnergyOut::new(&step.energy, extras),
             ground_force: (&step.ground_force).into(),
             strategy_used: strategy,
             other_roots: Vec::new(),
@@ -327,6 +383,8 @@ impl Dimensional for StepOut {
         si.number("target_speed_mps", Speed, self.target_speed);
         si.number("next_speed_mps", Speed, self.next_speed);
         si.number("step_length_m", Length, self.step_length);
+        si.optional("step_height_m", Length, self.step_height);
+        si.optional("rise_m", Length, self.rise);
         si.number("push_off_ns", Impulse, self.push_off);
         si.number("step_time_s", Time, self.step_time);
         si.number("first_half_time_s", Time, self.first_half_time);
@@ -334,6 +392,7 @@ impl Dimensional for StepOut {
         si.number("speed_mps", Speed, self.speed);
         si.number("push_off_work_j", Energy, self.energy.push_off_work);
         si.number("collision_loss_j", Energy, self.energy.collision_loss);
+        si.optional("height_gain_j", Energy, self.energy.height_gain);
         si.nested("ground_force_n", Some(&self.ground_force));
     }
 }
@@ -353,6 +412,9 @@ pub struct TotalsOut {
     pub collision_loss: f64,
     /// Σ Wₚ / Σ D.
     pub cost_of_transport: f64,
+    /// On terrain: Σ h, the potential energy gained.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub height_gain: Option<f64>,
     /// Energy the disturbances added, Σ ½((wᵢ + Δw)² − wᵢ²) (simulations; 0 for plans). The books
     /// balance: ½(w_end² − w_start²) = push_off_work − collision_loss + disturbance_work, with
     /// w_end the last step's next speed, or the speed it fell from (the push there included).
@@ -366,7 +428,7 @@ pub struct TotalsOut {
 impl TotalsOut {
     /// The answer for `t`.
     #[must_use]
-    pub fn new(t: &Totals, units: Option<&Units>) -> Self {
+    pub fn new(t: &Totals, extras: Extras) -> Self {
         let mut out = TotalsOut {
             step_count: t.step_count,
             time: t.time,
@@ -374,10 +436,11 @@ impl TotalsOut {
             push_off_work: t.push_off_work,
             collision_loss: t.collision_loss,
             cost_of_transport: t.cost_of_transport(),
+            height_gain: extras.terrain(t.height_gain),
             disturbance_work: t.disturbance_work,
             si: None,
         };
-        out.si = units.map(|u| Si::of(&out, u));
+        out.si = extras.si(&out);
         out
     }
 }

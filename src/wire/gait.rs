@@ -6,9 +6,9 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::{EnergyOut, GroundForceOut, UnitsIn, gait_quantities};
+use super::common::{EnergyOut, Extras, GroundForceOut, UnitsIn, gait_quantities};
 use super::si::{Dimension, Dimensional, Si, Sink};
-use crate::gait::{SteadyGait, Units};
+use crate::gait::SteadyGait;
 
 gait_quantities!(
     /// A steady gait (as `GaitIn`), with optional units.
@@ -26,7 +26,7 @@ pub struct GaitOut {
     pub half_angle: f64,
     /// 2θ₀, rad.
     pub interleg_angle: f64,
-    /// D₀ = 2 sin θ₀.
+    /// D₀ = 2 sin θ₀ cos γ: the horizontal distance a step covers.
     pub step_length: f64,
     /// w₀.
     pub midstance_speed: f64,
@@ -34,9 +34,16 @@ pub struct GaitOut {
     pub push_off: f64,
     /// V₀ = D₀/T₀.
     pub speed: f64,
-    /// T₀ = 2 T½(w₀, θ₀).
+    /// T₀ = T½(w₀, θ₀ − γ) + T½(w₀, θ₀ + γ) (2 T½(w₀, θ₀) on level ground).
     pub step_time: f64,
-    /// The energy per step (collision loss = push-off work).
+    /// On a slope (when `slope` was given): γ, rad, uphill positive.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub slope: Option<f64>,
+    /// On a slope: the rise of each step, 2 sin θ₀ sin γ.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rise: Option<f64>,
+    /// The energy per step (collision loss = push-off work on level ground; on a slope
+    /// push-off work = collision loss + height gain).
     pub energy: EnergyOut,
     /// The margins (before and after heel-strike are equal in a steady gait).
     pub ground_force: GroundForceOut,
@@ -47,9 +54,9 @@ pub struct GaitOut {
 }
 
 impl GaitOut {
-    /// The answer for `g`, with SI values when `units` is given.
+    /// The answer for `g`.
     #[must_use]
-    pub fn new(g: &SteadyGait, units: Option<&Units>) -> Self {
+    pub fn new(g: &SteadyGait, extras: Extras) -> Self {
         let mut out = GaitOut {
             half_angle: g.half_angle,
             interleg_angle: g.interleg_angle(),
@@ -58,11 +65,13 @@ impl GaitOut {
             push_off: g.push_off,
             speed: g.speed,
             step_time: g.step_time,
-            energy: (&g.energy).into(),
+            slope: extras.terrain(g.slope),
+            rise: extras.terrain(g.rise),
+            energy: EnergyOut::new(&g.energy, extras),
             ground_force: (&g.ground_force).into(),
             si: None,
         };
-        out.si = units.map(|u| Si::of(&out, u));
+        out.si = extras.si(&out);
         out
     }
 }
@@ -76,8 +85,10 @@ impl Dimensional for GaitOut {
         si.number("push_off_ns", Impulse, self.push_off);
         si.number("speed_mps", Speed, self.speed);
         si.number("step_time_s", Time, self.step_time);
+        si.optional("rise_m", Length, self.rise);
         si.number("push_off_work_j", Energy, self.energy.push_off_work);
         si.number("collision_loss_j", Energy, self.energy.collision_loss);
+        si.optional("height_gain_j", Energy, self.energy.height_gain);
         si.nested("ground_force_n", Some(&self.ground_force));
     }
 }

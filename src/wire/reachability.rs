@@ -3,9 +3,9 @@
 use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
-use super::common::{LimitsIn, StepOut, UnitsIn};
+use super::common::{Extras, LimitsIn, StepOut, UnitsIn};
 use super::si::{Dimension, Dimensional, Si, Sink};
-use crate::gait::{GaitError, HalfAngleInterval, Reachability, Reason, Strategy, Units};
+use crate::gait::{GaitError, HalfAngleInterval, Reachability, Reason, Strategy};
 
 /// `POST /reachability` body.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, ToSchema)]
@@ -17,6 +17,13 @@ pub struct ReachabilityRequest {
     /// wᵢ₊₁, the mid-stance speed wanted at the next step (at least 1e-6).
     #[schema(minimum = 1e-6, maximum = 1e6, example = 0.5)]
     pub to_speed: f64,
+    /// How much higher the landing foot is than the stance foot, per ℓ (default 0: level).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = -2.0, exclusive_maximum = 2.0, example = 0.05)]
+    pub step_height: Option<f64>,
+    /// The step height in m (with `units`), instead of `step_height`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub step_height_m: Option<f64>,
     /// Actuator and safety limits.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub limits: Option<LimitsIn>,
@@ -78,7 +85,7 @@ pub struct ReachabilityOut {
 impl ReachabilityOut {
     /// The answer for `r`, the reachability of `to` from `from`.
     #[must_use]
-    pub fn new(from: f64, to: f64, r: &Reachability, units: Option<&Units>) -> Self {
+    pub fn new(from: f64, to: f64, r: &Reachability, extras: Extras) -> Self {
         let interval = |i: &HalfAngleInterval| {
             let mut out = IntervalOut {
                 min_half_angle: i.min_half_angle,
@@ -87,12 +94,12 @@ impl ReachabilityOut {
                 max_push_off: i.max_push_off,
                 si: None,
             };
-            out.si = units.map(|u| Si::of(&out, u));
+            out.si = extras.si(&out);
             out
         };
         let choice = |s| {
-            let mut out = StepOut::of(s, to, Strategy::Optimal);
-            out.si = units.map(|u| Si::of(&out, u));
+            let mut out = StepOut::of(s, to, Strategy::Optimal, extras);
+            out.si = extras.si(&out);
             out
         };
         let mut out = ReachabilityOut {
@@ -105,7 +112,7 @@ impl ReachabilityOut {
             detail: r.unreachable.as_ref().map(ToString::to_string),
             si: None,
         };
-        out.si = units.map(|u| Si::of(&out, u));
+        out.si = extras.si(&out);
         out
     }
 }

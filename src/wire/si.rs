@@ -87,6 +87,8 @@ pub trait Sink {
     fn number(&mut self, key: &'static str, dimension: Dimension, x: f64);
     /// A quantity that an answer may lack (null then).
     fn maybe(&mut self, key: &'static str, dimension: Dimension, x: Option<f64>);
+    /// A quantity that only some answers have (absent, not null, in the others: the terrain's).
+    fn optional(&mut self, key: &'static str, dimension: Dimension, x: Option<f64>);
     /// A list of quantities of one dimension.
     fn list(&mut self, key: &'static str, dimension: Dimension, xs: &[f64]);
     /// A part of the answer with quantities of its own, as an object (omitted when `None`).
@@ -180,6 +182,12 @@ impl Sink for Writer<'_> {
         self.si.0.push((Cow::Borrowed(key), v));
     }
 
+    fn optional(&mut self, key: &'static str, dimension: Dimension, x: Option<f64>) {
+        if let Some(x) = x {
+            self.number(key, dimension, x);
+        }
+    }
+
     fn list(&mut self, key: &'static str, dimension: Dimension, xs: &[f64]) {
         let v = SiValue::List(xs.iter().map(|&x| dimension.si(x, self.units)).collect());
         self.si.0.push((Cow::Borrowed(key), v));
@@ -212,6 +220,9 @@ impl Sink for Keys {
         self.0.push((key, Some(dimension)));
     }
     fn maybe(&mut self, key: &'static str, dimension: Dimension, _: Option<f64>) {
+        self.0.push((key, Some(dimension)));
+    }
+    fn optional(&mut self, key: &'static str, dimension: Dimension, _: Option<f64>) {
         self.0.push((key, Some(dimension)));
     }
     fn list(&mut self, key: &'static str, dimension: Dimension, _: &[f64]) {
@@ -261,6 +272,9 @@ impl Sink for SchemaSink {
     }
     fn maybe(&mut self, key: &'static str, dimension: Dimension, _: Option<f64>) {
         self.add(key, Self::number(dimension, true), true);
+    }
+    fn optional(&mut self, key: &'static str, dimension: Dimension, _: Option<f64>) {
+        self.add(key, Self::number(dimension, false), false);
     }
     fn list(&mut self, key: &'static str, dimension: Dimension, _: &[f64]) {
         let items = ArrayBuilder::new().items(Self::number(dimension, false));

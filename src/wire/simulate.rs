@@ -5,11 +5,11 @@ use serde::{Deserialize, Serialize};
 use utoipa::ToSchema;
 
 use super::common::{
-    GaitIn, GroundForceOut, LimitsIn, Problem, StepOut, TotalsOut, UnitsIn, is_default,
+    Extras, GaitIn, GroundForceOut, LimitsIn, Problem, StepOut, TotalsOut, UnitsIn, is_default,
 };
 use super::si::{Dimension, Dimensional, Si, Sink};
 use crate::gait::simulate::{Fall, Recovery, SimStep, Trajectory, Walk};
-use crate::gait::{Margin, Objective, Reason, Strategy, Units};
+use crate::gait::{Margin, Objective, Reason, Strategy};
 
 /// A push at mid-stance.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, ToSchema)]
@@ -73,6 +73,16 @@ pub struct SimulateRequest {
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(max_items = 10000)]
     pub target_changes: Option<Vec<TargetChangeIn>>,
+    /// The step heights of the walk's first steps, per ℓ (step k lands `terrain[k]` above its
+    /// stance foot; level past the list; at most `step_count` entries). Each step's controller
+    /// sees its own step's height.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(max_items = 10000)]
+    pub terrain: Option<Vec<f64>>,
+    /// The step heights in m (with `units`), instead of `terrain`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(max_items = 10000)]
+    pub terrain_m: Option<Vec<f64>>,
     /// What to do when the controller has no one-step answer (default `none`).
     #[serde(default, skip_serializing_if = "is_default")]
     pub recovery: Recovery,
@@ -101,14 +111,18 @@ pub struct SimStepOut {
 impl SimStepOut {
     /// The answer for simulated step `s`.
     #[must_use]
-    pub fn new(s: &SimStep, units: Option<&Units>) -> Self {
+    pub fn new(s: &SimStep, extras: Extras) -> Self {
+        let without_si = Extras {
+            units: None,
+            ..extras
+        };
         let mut out = SimStepOut {
             step: s.index,
             delta_speed: s.delta_speed,
             planned: s.planned,
-            answer: StepOut::new(&s.control, None),
+            answer: StepOut::new(&s.control, without_si),
         };
-        out.answer.si = units.map(|u| Si::of(&out, u));
+        out.answer.si = extras.si(&out);
         out
     }
 }
@@ -129,6 +143,9 @@ pub struct FallOut {
     pub delta_speed: f64,
     /// The mid-stance speed the controller faced there, the disturbance included.
     pub measured_speed: f64,
+    /// On terrain: the height of the step it could not take.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_height: Option<f64>,
     /// Why.
     pub reason: Reason,
     /// Why, in words.
@@ -148,19 +165,20 @@ pub struct FallOut {
 impl FallOut {
     /// The answer for fall `f`.
     #[must_use]
-    pub fn new(f: &Fall, units: Option<&Units>) -> Self {
+    pub fn new(f: &Fall, extras: Extras) -> Self {
         let problem = Problem::from_gait(&f.error, "");
         let mut out = FallOut {
             step: f.step,
             delta_speed: f.delta_speed,
             measured_speed: f.measured_speed,
+            step_height: extras.terrain(f.step_height),
             reason: problem.reason.unwrap_or(Reason::NoSolution),
             detail: problem.detail,
             ground_force: problem.ground_force,
             failed_margins: problem.failed_margins,
             si: None,
         };
-        out.si = units.map(|u| Si::of(&out, u));
+        out.si = extras.si(&out);
         out
     }
 }
@@ -169,6 +187,7 @@ impl Dimensional for FallOut {
     fn quantities(&self, si: &mut impl Sink) {
         si.number("delta_speed_mps", Dimension::Speed, self.delta_speed);
         si.number("measured_speed_mps", Dimension::Speed, self.measured_speed);
+        si.optional("step_height_m", Dimension::Length, self.step_height);
         si.nested("ground_force_n", self.ground_force.as_ref());
     }
 }
@@ -188,6 +207,9 @@ pub struct TrajectoryOut {
     pub step: Vec<usize>,
     /// Where each stance foot stood, and the foot after the last heel-strike.
     pub feet: Vec<f64>,
+    /// On terrain: the height of each foot of `feet` (the first at 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub foot_heights: Option<Vec<f64>>,
     /// The path in SI units, when `units` were given.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     #[schema(schema_with = super::si::schema::<TrajectoryOut>)]
@@ -197,7 +219,7 @@ pub struct TrajectoryOut {
 impl TrajectoryOut {
     /// The answer for path `t` sampled every `dt`.
     #[must_use]
-    pub fn new(t: Trajectory, dt: f64, units: Option<&Units>) -> Self {
+    pub fn new(t: Trajectory, dt: f64, extras: Extras) -> Self {
         let mut out = TrajectoryOut {
             dt,
             t: t.t,
@@ -205,9 +227,10 @@ impl TrajectoryOut {
             y: t.y,
             step: t.step,
             feet: t.feet,
+            foot_heights: extras.terrain.then_some(t.foot_heights),
             si: None,
         };
-        out.si = units.map(|u| Si::of(&out, u));
+        out.si = extras.si(&out);
         out
     }
 }
@@ -219,6 +242,9 @@ impl Dimensional for TrajectoryOut {
         si.list("x_m", Dimension::Length, &self.x);
         si.list("y_m", Dimension::Length, &self.y);
         si.list("feet_m", Dimension::Length, &self.feet);
+        if let Some(heights) = &self.foot_heights {
+            si.list("foot_heights_m", Dimension::Length, heights);
+        }
     }
 }
 
@@ -239,16 +265,16 @@ pub struct SimulateOut {
 impl SimulateOut {
     /// The answer for `walk` and its hip path.
     #[must_use]
-    pub fn new(walk: &Walk, path: Option<(Trajectory, f64)>, units: Option<&Units>) -> Self {
+    pub fn new(walk: &Walk, path: Option<(Trajectory, f64)>, extras: Extras) -> Self {
         SimulateOut {
             steps: walk
                 .steps
                 .iter()
-                .map(|s| SimStepOut::new(s, units))
+                .map(|s| SimStepOut::new(s, extras))
                 .collect(),
-            fell: walk.fell.as_ref().map(|f| FallOut::new(f, units)),
-            totals: TotalsOut::new(&walk.totals(), units),
-            trajectory: path.map(|(t, dt)| TrajectoryOut::new(t, dt, units)),
+            fell: walk.fell.as_ref().map(|f| FallOut::new(f, extras)),
+            totals: TotalsOut::new(&walk.totals(), extras),
+            trajectory: path.map(|(t, dt)| TrajectoryOut::new(t, dt, extras)),
         }
     }
 }

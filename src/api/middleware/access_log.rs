@@ -20,7 +20,9 @@ const MAX_LOGGED_URI: usize = 1024;
 
 /// The span and access-log layer: each request runs in an `info` span `request` with its
 /// method, target and request id (recorded once, when the span is made), and ends with one
-/// `info` line with its status and latency. With the level off, it costs a filter check.
+/// `info` line with its status and latency. Health checks (`/healthz`, `/readyz`: every few
+/// seconds from every prober) are logged at `debug`. With the level off, it costs a filter
+/// check.
 #[derive(Clone, Copy)]
 pub struct AccessLog;
 
@@ -56,16 +58,21 @@ where
             .get(REQUEST_ID)
             .and_then(|id| id.to_str().ok())
             .unwrap_or("-");
-        let span = tracing::info_span!(
-            "request",
-            method = %req.method(),
-            uri = %Bounded(req.uri()),
-            request_id = id,
-        );
+        let health = matches!(req.uri().path(), "/healthz" | "/readyz");
+        let (method, uri) = (req.method(), Bounded(req.uri()));
+        let span = if health {
+            tracing::debug_span!("request", %method, %uri, request_id = id)
+        } else {
+            tracing::info_span!("request", %method, %uri, request_id = id)
+        };
         // Timed when there is a line to write (the span can be off while its line is on, as
         // with `--log warn,tower_http=info`).
         let logged = !span.is_disabled()
-            || tracing::enabled!(target: "tower_http::trace::on_response", tracing::Level::INFO);
+            || if health {
+                tracing::enabled!(target: "tower_http::trace::on_response", tracing::Level::DEBUG)
+            } else {
+                tracing::enabled!(target: "tower_http::trace::on_response", tracing::Level::INFO)
+            };
         let started = logged.then(Instant::now);
         let future = {
             let _entered = span.enter();
@@ -78,6 +85,7 @@ where
             future,
             span,
             started,
+            health,
         }
     }
 }
@@ -91,6 +99,8 @@ pin_project! {
         span: tracing::Span,
         // Set while the request is logged and has not answered yet.
         started: Option<Instant>,
+        // A health check: its lines are at `debug`.
+        health: bool,
     }
 
     impl<F> PinnedDrop for AccessLogFuture<F> {
@@ -117,12 +127,12 @@ impl<F: Future<Output = Result<Response, Infallible>>> Future for AccessLogFutur
         let _entered = this.span.enter();
         let Ok(response) = std::task::ready!(this.future.poll(cx));
         if let Some(started) = this.started.take() {
-            tracing::info!(
-                target: "tower_http::trace::on_response",
-                latency = %Micros(started.elapsed()),
-                status = response.status().as_u16(),
-                "finished processing request"
-            );
+            let (latency, status) = (Micros(started.elapsed()), response.status().as_u16());
+            if *this.health {
+                tracing::debug!(target: "tower_http::trace::on_response", %latency, status, "finished processing request");
+            } else {
+                tracing::info!(target: "tower_http::trace::on_response", %latency, status, "finished processing request");
+            }
         }
         Poll::Ready(Ok(response))
     }
