@@ -7,8 +7,8 @@ use axum::response::{IntoResponse, Response};
 use super::error::{ApiError, HeavyBodyErrors, count_failure};
 use super::extract::{ApiJson, JsonOnly};
 use super::input::{ControlInput, Measured};
-use super::state::{AppState, HEAVY_SLOT, blocking};
-use crate::gait;
+use super::state::{AppState, HEAVY_SLOT, blocking_with};
+use crate::gait::{self, Cancel};
 use crate::wire::{BatchEntry, BatchOut, ControlOut, ControlRequest, Extras, Problem, StepOut};
 
 /// One-step (dead-beat) control: the foot placement and push-off that take the walker from
@@ -38,16 +38,17 @@ pub async fn post_control(
         Measured::Many(ws) if ws.len() > state.config.max_light_batch => {
             let slot = state.heavy.admit()?;
             let out = HEAVY_SLOT
-                .scope(slot.clone(), blocking(move || answer(&input)))
+                .scope(slot.clone(), blocking_with(move |c| answer(&input, c)))
                 .await?;
             Ok(slot.hold(Json(out).into_response()))
         }
-        _ => Ok(Json(answer(&input)?).into_response()),
+        _ => Ok(Json(answer(&input, &Cancel::never())?).into_response()),
     }
 }
 
-/// The answer to a validated request: one step, or one entry per measured speed.
-fn answer(input: &ControlInput) -> Result<ControlOut, ApiError> {
+/// The answer to a validated request: one step, or one entry per measured speed (the token
+/// looked at before each).
+fn answer(input: &ControlInput, cancel: &Cancel) -> Result<ControlOut, ApiError> {
     let c = &input.controller;
     let extras = c.extras;
     let solve = |w: f64| {
@@ -68,8 +69,11 @@ fn answer(input: &ControlInput) -> Result<ControlOut, ApiError> {
             results: ws
                 .iter()
                 .enumerate()
-                .map(|(i, &w)| batch_entry(solve(w), i, extras))
-                .collect(),
+                .map(|(i, &w)| {
+                    cancel.check()?;
+                    Ok(batch_entry(solve(w), i, extras))
+                })
+                .collect::<Result<_, gait::GaitError>>()?,
         }),
     })
 }

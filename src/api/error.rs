@@ -56,8 +56,13 @@ pub enum ApiError {
 }
 
 impl From<GaitError> for ApiError {
+    /// A solver error at the body's root; a cancelled computation is the request's time limit
+    /// (503; nobody else sees it: cancelled work is work whose request is gone or answered).
     fn from(e: GaitError) -> Self {
-        ApiError::Solver(e, String::new())
+        match e {
+            GaitError::Cancelled => ApiError::Timeout,
+            e => ApiError::Solver(e, String::new()),
+        }
     }
 }
 

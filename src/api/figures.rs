@@ -16,7 +16,8 @@ use super::accept::Format;
 use super::error::ApiError;
 use super::extract::ApiQuery;
 use super::input::{BasinInput, CurveInput};
-use super::state::blocking;
+use super::state::blocking_with;
+use crate::gait::Cancel;
 use crate::gait::Ground;
 use crate::gait::figures::{self, Basin, CaptureCurve, Controllers, FeasibleRegion};
 use crate::plot::{self, PlotError};
@@ -43,7 +44,8 @@ pub trait Drawn: Sized + Send + 'static {
     ///
     /// # Errors
     /// An invalid query, or a nominal gait with no answer.
-    fn compute(query: Self::Query, drawing: bool) -> Result<Self, ApiError>;
+    /// `cancel` stops the long ones (the basin grid) once nobody waits for the answer.
+    fn compute(query: Self::Query, drawing: bool, cancel: &Cancel) -> Result<Self, ApiError>;
     /// The answer as CSV.
     fn csv(out: &Self::Out) -> String;
     /// The figure drawn.
@@ -58,8 +60,8 @@ pub async fn data<F: Drawn>(
     format: Format,
     ApiQuery(query): ApiQuery<F::Query>,
 ) -> Result<Response, ApiError> {
-    blocking(move || {
-        let out = F::Out::from(&F::compute(query, false)?);
+    blocking_with(move |cancel| {
+        let out = F::Out::from(&F::compute(query, false, cancel)?);
         Ok(match format {
             Format::Csv => (
                 [(header::CONTENT_TYPE, Format::Csv.content_type())],
@@ -74,8 +76,8 @@ pub async fn data<F: Drawn>(
 
 /// `GET /figures/{name}.svg`: the figure drawn, off the async runtime.
 pub async fn drawing<F: Drawn>(ApiQuery(query): ApiQuery<F::Query>) -> Result<Response, ApiError> {
-    blocking(move || {
-        let svg = F::compute(query, true)?.draw().map_err(|e| {
+    blocking_with(move |cancel| {
+        let svg = F::compute(query, true, cancel)?.draw().map_err(|e| {
             tracing::error!(error = %e, "drawing a figure failed");
             ApiError::Internal
         })?;
@@ -93,7 +95,7 @@ impl Drawn for FeasibleRegion {
     type Query = CurveQuery;
     type Out = FeasibleRegionOut;
 
-    fn compute(query: CurveQuery, _: bool) -> Result<Self, ApiError> {
+    fn compute(query: CurveQuery, _: bool, _: &Cancel) -> Result<Self, ApiError> {
         let i = CurveInput::try_from(query)?;
         if i.step.is_some() {
             return Err(ApiError::Invalid(vec![FieldError::new(
@@ -125,7 +127,7 @@ impl Drawn for Controllers {
     type Query = CurveQuery;
     type Out = ControllersOut;
 
-    fn compute(query: CurveQuery, _: bool) -> Result<Self, ApiError> {
+    fn compute(query: CurveQuery, _: bool, _: &Cancel) -> Result<Self, ApiError> {
         let i = CurveInput::try_from(query)?;
         let slope = Ground::slope(i.nominal.slope)?;
         let ground = i.step.unwrap_or(slope);
@@ -157,15 +159,16 @@ impl Drawn for Basin {
     type Query = BasinQuery;
     type Out = BasinOut;
 
-    fn compute(query: BasinQuery, drawing: bool) -> Result<Self, ApiError> {
+    fn compute(query: BasinQuery, drawing: bool, cancel: &Cancel) -> Result<Self, ApiError> {
         let i = BasinInput::try_from(query)?;
         let grid = i.grid && !drawing;
-        Ok(figures::basin(
+        Ok(figures::basin_until(
             &i.nominal,
             i.from,
             i.to,
             i.resolution,
             grid,
+            cancel,
         )?)
     }
     fn csv(out: &BasinOut) -> String {
@@ -186,7 +189,7 @@ impl Drawn for CaptureCurve {
     type Query = CurveQuery;
     type Out = CaptureFigureOut;
 
-    fn compute(query: CurveQuery, _: bool) -> Result<Self, ApiError> {
+    fn compute(query: CurveQuery, _: bool, _: &Cancel) -> Result<Self, ApiError> {
         let i = CurveInput::try_from(query)?.level("capture")?;
         Ok(figures::capture_curve(&i.nominal, i.speeds, i.resolution)?)
     }

@@ -18,6 +18,7 @@ use std::pin::Pin;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::task::{Context, Poll};
+use std::time::{Duration, Instant};
 
 use axum::body::{Body, Bytes, HttpBody};
 use axum::response::Response;
@@ -37,6 +38,8 @@ pub struct Heavy {
     slots: Arc<Semaphore>,
     budget: Arc<Budget>,
     retry_after_s: u64,
+    /// The request time limit: an admitted request's work is cancelled at its end.
+    time_limit: Option<Duration>,
 }
 
 /// The answer bytes in flight, against their limit.
@@ -69,7 +72,16 @@ impl Heavy {
                 in_flight: AtomicUsize::new(0),
             }),
             retry_after_s,
+            time_limit: None,
         }
+    }
+
+    /// This admission, its requests' work given `limit` from admission to finish (then its
+    /// token is cancelled, [`super::blocking_with`]).
+    #[must_use]
+    pub fn with_time_limit(mut self, limit: Duration) -> Self {
+        self.time_limit = Some(limit);
+        self
     }
 
     /// A slot for one heavy request, or the 503 that sheds it.
@@ -89,6 +101,7 @@ impl Heavy {
                     _permit: permit,
                     budget: self.budget.clone(),
                 }),
+                deadline: self.time_limit.map(|limit| Instant::now() + limit),
             }),
             Err(_) => {
                 metrics::counter!("compass_gait_heavy_shed_total", "cause" => "slots").increment(1);
@@ -112,6 +125,7 @@ impl From<&Config> for Heavy {
             config.answer_budget_bytes,
             config.retry_after_s,
         )
+        .with_time_limit(config.request_timeout())
     }
 }
 
@@ -120,6 +134,7 @@ impl From<&Config> for Heavy {
 #[derive(Clone)]
 pub struct Slot {
     inner: Arc<SlotInner>,
+    deadline: Option<Instant>,
 }
 
 struct SlotInner {
@@ -128,6 +143,12 @@ struct SlotInner {
 }
 
 impl Slot {
+    /// When the request's time is up (admission plus the request time limit), if it has one.
+    #[must_use]
+    pub fn deadline(&self) -> Option<Instant> {
+        self.deadline
+    }
+
     /// `response` with its body holding this slot, and its size charged to the answer budget,
     /// until the last chunk of it has been handed to the connection or it is dropped.
     #[must_use]

@@ -43,7 +43,7 @@ pub mod table;
 use axum::Router;
 use axum::routing::{get, post};
 
-pub use state::{AppState, Shared, blocking};
+pub use state::{AppState, Shared, blocking, blocking_with};
 
 use crate::gait::figures::{Basin, CaptureCurve, Controllers, FeasibleRegion};
 

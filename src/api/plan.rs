@@ -5,8 +5,8 @@ use axum::Json;
 use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::{ApiJson, JsonOnly};
 use super::input::PlanInput;
-use super::state::blocking;
-use crate::gait::plan::plan_on;
+use super::state::blocking_with;
+use crate::gait::plan::plan_on_until;
 use crate::wire::{PlanOut, PlanRequest};
 
 /// The fewest feasible steps (up to `max_steps`) that bring the walker to the target within the
@@ -28,11 +28,11 @@ pub async fn post_plan(
 ) -> Result<Json<PlanOut>, ApiError> {
     let i = PlanInput::try_from(req)?;
     // Up to 1000 steps of bisection on reachability: milliseconds, off the async runtime.
-    blocking(move || {
+    blocking_with(move |cancel| {
         let c = &i.controller;
         let (start, target, steps, objective) = (i.start, i.target, i.max_steps, i.objective);
-        let p = plan_on(
-            &c.nominal, start, target, steps, objective, &c.limits, &i.terrain,
+        let p = plan_on_until(
+            &c.nominal, start, target, steps, objective, &c.limits, &i.terrain, cancel,
         )?;
         Ok(Json(PlanOut::new(&p, start, target, c.extras)))
     })

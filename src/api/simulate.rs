@@ -7,8 +7,9 @@ use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::{ApiJson, JsonOnly};
 use super::input::SimulateInput;
 use super::state::AppState;
-use super::state::blocking;
-use crate::gait::simulate::{simulate, trajectory};
+use super::state::blocking_with;
+use crate::gait::GaitError;
+use crate::gait::simulate::{simulate_until, trajectory_until};
 use crate::wire::{SimulateOut, SimulateRequest};
 
 /// Walks `step_count` steps from `initial_speed` under a controller, with pushes at mid-stance
@@ -31,12 +32,16 @@ pub async fn post_simulate(
     ApiJson(req): ApiJson<SimulateRequest>,
 ) -> Result<Json<SimulateOut>, ApiError> {
     let i = SimulateInput::try_from((req, &state.config))?;
-    blocking(move || {
-        let walk = simulate(&i.simulation)?;
+    // Checked for cancellation at every step (and every step of a recovery plan): abandoned,
+    // it stops within a millisecond and gives its slot back.
+    blocking_with(move |cancel| {
+        let walk = simulate_until(&i.simulation, cancel)?;
         let path = match i.dt {
             Some(dt) => Some((
-                trajectory(&walk.steps, dt, i.max_samples)
-                    .map_err(|e| ApiError::Solver(e, "/trajectory".to_owned()))?,
+                trajectory_until(&walk.steps, dt, i.max_samples, cancel).map_err(|e| match e {
+                    GaitError::Cancelled => ApiError::Timeout,
+                    e => ApiError::Solver(e, "/trajectory".to_owned()),
+                })?,
                 dt,
             )),
             None => None,

@@ -10,8 +10,8 @@ use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::ApiJson;
 use super::input::TableInput;
 use super::state::AppState;
-use super::state::blocking;
-use crate::gait::table::control_table_on;
+use super::state::blocking_with;
+use crate::gait::table::control_table_until;
 use crate::wire::{TableOut, TableRequest, TableRow};
 
 /// A controller tabulated over evenly spaced measured speeds, as an embedded controller
@@ -40,12 +40,12 @@ pub async fn post_table(
 ) -> Result<Response, ApiError> {
     let i = TableInput::try_from((req, &state.config))?;
     // The rows and their encoding (10000 rows of CSV take milliseconds) off the async runtime.
-    blocking(move || {
+    blocking_with(move |cancel| {
         let c = &i.controller;
         let (ground, strategy, objective) = (&i.ground, i.strategy, i.objective);
-        let answers = control_table_on(
-            &c.nominal, &i.grid, i.target, ground, strategy, objective, &c.limits,
-        );
+        let answers = control_table_until(
+            &c.nominal, &i.grid, i.target, ground, strategy, objective, &c.limits, cancel,
+        )?;
         let height = ground.step_height().unwrap_or(0.0);
         let rows = i.grid.iter().zip(&answers);
         let rows = rows.map(|(&w, r)| TableRow::new(w, r, height, c.extras));

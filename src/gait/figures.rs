@@ -14,6 +14,7 @@
 
 use rayon::prelude::*;
 
+use super::cancel::Cancel;
 use super::family::{self, Family};
 use super::numeric::brent;
 use super::terrain::{Ground, Tilt};
@@ -888,7 +889,21 @@ impl BasinGrid {
     /// # Errors
     /// [`GaitError::InvalidInput`] for a resolution outside [2, 1000].
     pub fn compute(from: SpeedRange, to: SpeedRange, resolution: usize) -> Result<Self, GaitError> {
-        Self::build(from, to, resolution, true)
+        Self::build(from, to, resolution, true, &Cancel::never())
+    }
+
+    /// [`Self::compute`], stopped with [`GaitError::Cancelled`] once `cancel` is cancelled
+    /// (each row looks at the token first: a row of 1000 cells is a fraction of a millisecond).
+    ///
+    /// # Errors
+    /// As [`Self::compute`], and [`GaitError::Cancelled`].
+    pub fn compute_until(
+        from: SpeedRange,
+        to: SpeedRange,
+        resolution: usize,
+        cancel: &Cancel,
+    ) -> Result<Self, GaitError> {
+        Self::build(from, to, resolution, true, cancel)
     }
 
     /// [`Self::compute`] on the calling thread alone (for comparison in benchmarks).
@@ -900,7 +915,7 @@ impl BasinGrid {
         to: SpeedRange,
         resolution: usize,
     ) -> Result<Self, GaitError> {
-        Self::build(from, to, resolution, false)
+        Self::build(from, to, resolution, false, &Cancel::never())
     }
 
     fn build(
@@ -908,14 +923,22 @@ impl BasinGrid {
         to: SpeedRange,
         resolution: usize,
         parallel: bool,
+        cancel: &Cancel,
     ) -> Result<Self, GaitError> {
         let n = self::resolution(resolution, MAX_GRID_RESOLUTION)?;
         let (xs, ys) = (from.samples(n), to.samples(n));
-        let row = |wt: f64| xs.iter().map(|&wi| reachable(wi, wt)).collect::<Vec<_>>();
+        let row = |wt: f64| {
+            cancel.check()?;
+            Ok(xs.iter().map(|&wi| reachable(wi, wt)).collect::<Vec<_>>())
+        };
         let reachable = if parallel {
-            ys.par_iter().map(|&wt| row(wt)).collect()
+            ys.par_iter()
+                .map(|&wt| row(wt))
+                .collect::<Result<_, GaitError>>()?
         } else {
-            ys.iter().map(|&wt| row(wt)).collect()
+            ys.iter()
+                .map(|&wt| row(wt))
+                .collect::<Result<_, GaitError>>()?
         };
         Ok(BasinGrid {
             from_speeds: xs,
@@ -954,6 +977,22 @@ pub fn basin(
     resolution: usize,
     grid: bool,
 ) -> Result<Basin, GaitError> {
+    basin_until(nominal, from, to, resolution, grid, &Cancel::never())
+}
+
+/// [`basin`], its grid stopped with [`GaitError::Cancelled`] once `cancel` is cancelled
+/// ([`BasinGrid::compute_until`]).
+///
+/// # Errors
+/// As [`basin`], and [`GaitError::Cancelled`].
+pub fn basin_until(
+    nominal: &SteadyGait,
+    from: SpeedRange,
+    to: SpeedRange,
+    resolution: usize,
+    grid: bool,
+    cancel: &Cancel,
+) -> Result<Basin, GaitError> {
     let max = if grid {
         MAX_GRID_RESOLUTION
     } else {
@@ -987,7 +1026,7 @@ pub fn basin(
         (BasinEdge::Left, vec![pair(0.0, 1.0), pair(0.0, 0.0)]),
     ];
     let grid = if grid {
-        Some(BasinGrid::compute(from, to, n)?)
+        Some(BasinGrid::compute_until(from, to, n, cancel)?)
     } else {
         None
     };

@@ -21,6 +21,10 @@
 //! - [`plan`]: the fewest-step recovery within limits; [`simulate`]: many steps with pushes and
 //!   target changes, and the hip's path; [`table`]: a controller over a grid of speeds.
 //! - [`figures`]: the data of Figs 3–6, their edges from the closed forms, the basin grid.
+//! - [`cancel`]: a token the long loops (a walk's and a plan's steps, a table's rows, the basin
+//!   grid's rows, the hip path's samples) look at, so that abandoned work stops: the `*_until`
+//!   twins of [`simulate::simulate`], [`plan::plan`], [`table::control_table_on`] and
+//!   [`figures::basin`]; the plain functions use one that is never cancelled.
 //!
 //! # Terrain
 //! MODEL.md, "Terrain": a step whose landing foot is h above the stance foot inclines the chord
@@ -34,6 +38,7 @@
 //! code is `terrain::Tilt` (the stance angles from θ and the ground, without an `asin`) and the
 //! `*_tilted` twins of the level kernels in [`step`] and [`family`].
 
+pub mod cancel;
 pub mod capture;
 pub mod control;
 pub mod family;
@@ -51,6 +56,7 @@ pub mod units;
 
 use std::fmt;
 
+pub use cancel::Cancel;
 pub use capture::{Capture, capture, capture_on};
 pub use control::{Control, Objective, OtherRoot, Strategy, control, control_on};
 pub use family::{HalfAngleInterval, required_push_off, required_push_off_on};
@@ -292,6 +298,10 @@ pub enum GaitError {
     /// See [`Reason::StepTooSteep`].
     #[error("{0}")]
     StepTooSteep(Failure),
+    /// The computation was stopped before it finished: its [`Cancel`] token was cancelled or
+    /// its deadline passed. Not a property of the input.
+    #[error("the computation was cancelled")]
+    Cancelled,
 }
 
 impl GaitError {
@@ -321,7 +331,7 @@ impl GaitError {
     #[must_use]
     pub fn reason(&self) -> Option<Reason> {
         Some(match self {
-            GaitError::InvalidInput { .. } => return None,
+            GaitError::InvalidInput { .. } | GaitError::Cancelled => return None,
             GaitError::NegativePushOff(_) => Reason::NegativePushOff,
             GaitError::FallsBack(_) => Reason::FallsBack,
             GaitError::TakeoffBeforeHeelStrike(_) => Reason::TakeoffBeforeHeelStrike,
@@ -337,7 +347,7 @@ impl GaitError {
     #[must_use]
     pub fn failure(&self) -> Option<&Failure> {
         match self {
-            GaitError::InvalidInput { .. } => None,
+            GaitError::InvalidInput { .. } | GaitError::Cancelled => None,
             GaitError::NegativePushOff(f)
             | GaitError::FallsBack(f)
             | GaitError::TakeoffBeforeHeelStrike(f)

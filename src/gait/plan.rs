@@ -17,6 +17,7 @@
 //! step); the balanced plan spaces the speeds evenly with each step on its ground. Over level
 //! ground it is [`plan`].
 
+use super::cancel::Cancel;
 use super::control::{Control, Objective, optimal_control, optimal_control_on};
 use super::family::Family;
 use super::terrain::Ground;
@@ -111,6 +112,31 @@ pub fn plan(
     objective: Objective,
     limits: &Limits,
 ) -> Result<Plan, GaitError> {
+    plan_until(
+        nominal,
+        start,
+        target,
+        max_steps,
+        objective,
+        limits,
+        &Cancel::never(),
+    )
+}
+
+/// [`plan`], stopped with [`GaitError::Cancelled`] once `cancel` is cancelled (checked before
+/// each step planned).
+///
+/// # Errors
+/// As [`plan`], and [`GaitError::Cancelled`].
+pub fn plan_until(
+    nominal: &SteadyGait,
+    start: f64,
+    target: f64,
+    max_steps: usize,
+    objective: Objective,
+    limits: &Limits,
+    cancel: &Cancel,
+) -> Result<Plan, GaitError> {
     let start = positive("measured_speed", start)?;
     let target = super::target("target_speed", target)?;
     if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
@@ -127,6 +153,7 @@ pub fn plan(
     let mut w = start;
     let mut shortfall = None;
     while greedy.len() < max_steps {
+        cancel.check()?;
         // No step toward the target, or none that gets anywhere: stuck here.
         let Some(next) = farthest_toward(w, target, limits)
             .filter(|&next| next == target || (next - w).abs() > tol::FORCE_FLOOR * w.max(1e-300))
@@ -162,8 +189,10 @@ pub fn plan(
             shortfall: Some(shortfall),
         });
     }
+    let balanced = balanced(start, target, greedy.len(), &step_to, cancel);
+    cancel.check()?;
     Ok(Plan {
-        steps: balanced(start, target, greedy.len(), &step_to).unwrap_or(greedy),
+        steps: balanced.unwrap_or(greedy),
         reached: true,
         shortfall: None,
     })
@@ -175,6 +204,7 @@ fn balanced(
     target: f64,
     n: usize,
     step_to: &impl Fn(f64, f64) -> Result<Control, GaitError>,
+    cancel: &Cancel,
 ) -> Option<Vec<Control>> {
     if n < 2 {
         return None;
@@ -182,6 +212,9 @@ fn balanced(
     let mut steps = Vec::with_capacity(n);
     let mut w = start;
     for k in 1..=n {
+        if cancel.is_cancelled() {
+            return None;
+        }
         let aim = if k == n {
             target
         } else {
@@ -277,8 +310,30 @@ pub fn plan_on(
     limits: &Limits,
     terrain: &[Ground],
 ) -> Result<Plan, GaitError> {
+    let never = Cancel::never();
+    plan_on_until(
+        nominal, start, target, max_steps, objective, limits, terrain, &never,
+    )
+}
+
+/// [`plan_on`], stopped with [`GaitError::Cancelled`] once `cancel` is cancelled (checked
+/// before each step planned).
+///
+/// # Errors
+/// As [`plan_on`], and [`GaitError::Cancelled`].
+#[allow(clippy::too_many_arguments)]
+pub fn plan_on_until(
+    nominal: &SteadyGait,
+    start: f64,
+    target: f64,
+    max_steps: usize,
+    objective: Objective,
+    limits: &Limits,
+    terrain: &[Ground],
+    cancel: &Cancel,
+) -> Result<Plan, GaitError> {
     if terrain.iter().all(Ground::is_level) {
-        return plan(nominal, start, target, max_steps, objective, limits);
+        return plan_until(nominal, start, target, max_steps, objective, limits, cancel);
     }
     let start = positive("measured_speed", start)?;
     let target = super::target("target_speed", target)?;
@@ -297,6 +352,7 @@ pub fn plan_on(
     let mut w = start;
     let mut shortfall = None;
     while greedy.len() < max_steps {
+        cancel.check()?;
         let k = greedy.len();
         let Some(next) = farthest_toward_on(w, target, &ground(k), limits) else {
             shortfall = Some(
@@ -339,6 +395,9 @@ pub fn plan_on(
             let mut steps = Vec::with_capacity(n);
             let mut w = start;
             for k in 1..=n {
+                if cancel.is_cancelled() {
+                    return None;
+                }
                 let aim = if k == n {
                     target
                 } else {
@@ -351,6 +410,7 @@ pub fn plan_on(
             Some(steps)
         })
         .flatten();
+    cancel.check()?;
     Ok(Plan {
         steps: balanced.unwrap_or(greedy),
         reached: true,

@@ -6,9 +6,10 @@
 //! height ([`control_on`]); a recovery plan the heights from its step on ([`plan_on`]); a fall
 //! reports the height of the step it fell on; the hip's path follows the feet up and down.
 
+use super::cancel::Cancel;
 use super::control::{Control, Objective, Strategy, control_on};
 use super::numeric::brent_with;
-use super::plan::plan_on;
+use super::plan::plan_on_until;
 use super::step::Angle;
 use super::terrain::Ground;
 use std::collections::BTreeMap;
@@ -396,17 +397,27 @@ impl Totals {
 /// assert!((walk.steps[2].control.step.next_speed - w0).abs() < 1e-12);
 /// ```
 pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
+    simulate_until(sim, &Cancel::never())
+}
+
+/// [`simulate`], stopped with [`GaitError::Cancelled`] once `cancel` is cancelled (checked
+/// before each step, and in each recovery plan before each of its steps).
+///
+/// # Errors
+/// As [`simulate`], and [`GaitError::Cancelled`].
+pub fn simulate_until(sim: &Simulation, cancel: &Cancel) -> Result<Walk, GaitError> {
     let mut w = positive("initial_speed", sim.initial_speed)?;
     let mut target = sim.nominal.midstance_speed;
     let step_count = sim.schedule.step_count();
     let mut steps = Vec::with_capacity(step_count);
     for k in 0..step_count {
+        cancel.check()?;
         let delta = sim.schedule.push_at(k);
         if let Some(t) = sim.schedule.target_change_at(k) {
             target = t;
         }
         let disturbed = w + delta;
-        match step_at(sim, k, delta, disturbed, target) {
+        match step_at(sim, k, delta, disturbed, target, cancel) {
             Ok((control, planned)) => {
                 w = control.step.next_speed;
                 steps.push(SimStep {
@@ -416,6 +427,7 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
                     planned,
                 });
             }
+            Err(GaitError::Cancelled) => return Err(GaitError::Cancelled),
             Err(error) => {
                 return Ok(Walk {
                     steps,
@@ -441,6 +453,7 @@ fn step_at(
     delta: f64,
     disturbed: f64,
     target: f64,
+    cancel: &Cancel,
 ) -> Result<(Control, bool), GaitError> {
     if disturbed > super::tol::INPUT_CEILING {
         return Err(GaitError::physical(
@@ -477,7 +490,7 @@ fn step_at(
         (Ok(c), _) => Ok((c, false)),
         (Err(e), Recovery::None) => Err(e),
         (Err(e), Recovery::Plan { max_steps }) => {
-            let p = plan_on(
+            let p = plan_on_until(
                 &sim.nominal,
                 disturbed,
                 target,
@@ -485,6 +498,7 @@ fn step_at(
                 sim.objective,
                 &sim.limits,
                 sim.schedule.terrain_from(k),
+                cancel,
             )?;
             match p.steps.into_iter().next() {
                 Some(first) => Ok((first, true)),
@@ -493,6 +507,10 @@ fn step_at(
         }
     }
 }
+
+/// How many hip-path samples [`trajectory_until`] computes between two looks at its token
+/// (each a root search of about a microsecond).
+pub const TRAJECTORY_CHECK_EVERY: usize = 256;
 
 /// The largest number of hip-path samples [`trajectory`] produces.
 pub const MAX_TRAJECTORY_SAMPLES: usize = 1_000_000;
@@ -548,6 +566,20 @@ pub struct Trajectory {
 /// assert!((path.x.last().unwrap() - 2.0 * 0.73).abs() < 1e-12);
 /// ```
 pub fn trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Result<Trajectory, GaitError> {
+    trajectory_until(steps, dt, max_samples, &Cancel::never())
+}
+
+/// [`trajectory`], stopped with [`GaitError::Cancelled`] once `cancel` is cancelled (checked
+/// before each step, and every [`TRAJECTORY_CHECK_EVERY`] samples).
+///
+/// # Errors
+/// As [`trajectory`], and [`GaitError::Cancelled`].
+pub fn trajectory_until(
+    steps: &[SimStep],
+    dt: f64,
+    max_samples: usize,
+    cancel: &Cancel,
+) -> Result<Trajectory, GaitError> {
     let dt = positive("dt", dt)?;
     let total: f64 = steps.iter().map(|s| s.control.step.step_time).sum();
     let count = (total / dt).floor() + 2.0;
@@ -561,6 +593,7 @@ pub fn trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Result<Traj
     let (mut t0, mut foot, mut foot_y) = (0.0, 0.0, 0.0);
     let mut next_sample = 0.0_f64;
     for (k, s) in steps.iter().enumerate() {
+        cancel.check()?;
         let st = &s.control.step;
         let angle = Angle::new(st.half_angle);
         let (wi, wn, theta) = (st.measured_speed, st.next_speed, st.half_angle);
@@ -576,6 +609,9 @@ pub fn trajectory(steps: &[SimStep], dt: f64, max_samples: usize) -> Result<Traj
         out.feet.push(foot);
         out.foot_heights.push(foot_y);
         while next_sample < t_end {
+            if out.t.len() % TRAJECTORY_CHECK_EVERY == 0 {
+                cancel.check()?;
+            }
             let phi = if next_sample <= t_hs {
                 stance_angle(wi, before, next_sample - t0)
             } else {

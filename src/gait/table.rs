@@ -3,6 +3,7 @@
 
 use rayon::prelude::*;
 
+use super::cancel::Cancel;
 use super::control::{Control, Objective, Strategy, control, control_on};
 use super::terrain::Ground;
 use super::{GaitError, Limits, SteadyGait, positive};
@@ -123,4 +124,34 @@ pub fn control_table_on(
     } else {
         speeds.iter().map(row).collect()
     }
+}
+
+/// [`control_table_on`], stopped with [`GaitError::Cancelled`] once `cancel` is cancelled:
+/// each row looks at the token before it is computed (a row costs microseconds), and a
+/// cancelled table computes no more rows.
+///
+/// # Errors
+/// [`GaitError::Cancelled`]; otherwise each row is the controller's answer or its error.
+#[allow(clippy::too_many_arguments)]
+pub fn control_table_until(
+    nominal: &SteadyGait,
+    speeds: &[f64],
+    target: f64,
+    ground: &Ground,
+    strategy: Strategy,
+    objective: Objective,
+    limits: &Limits,
+    cancel: &Cancel,
+) -> Result<Vec<Result<Control, GaitError>>, GaitError> {
+    let row = |&w: &f64| {
+        cancel.check()?;
+        control_on(nominal, w, target, ground, strategy, objective, limits)
+    };
+    let rows: Vec<_> = if speeds.len() >= PARALLEL_ROWS {
+        speeds.par_iter().map(row).collect()
+    } else {
+        speeds.iter().map(row).collect()
+    };
+    cancel.check()?;
+    Ok(rows)
 }

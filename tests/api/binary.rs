@@ -12,7 +12,7 @@ use tokio::net::TcpStream;
 
 /// The binary, serving on an ephemeral port; killed if a test leaves it running.
 pub(crate) struct Binary {
-    child: Child,
+    pub(crate) child: Child,
     lines: Receiver<String>,
     /// Every stdout line read so far.
     pub(crate) seen: Vec<String>,

@@ -216,3 +216,112 @@ async fn healthz_stays_fast_under_a_flood_of_long_batches() {
          (as light work: median {old_median:?}, max {old_max:?})"
     );
 }
+
+/// The costliest simulation the default limits allow: 10,000 steps, 5,000 target changes
+/// between a slow and a fast gait that a push-off of at most 0.1 cannot make in one step, so
+/// every other step is re-planned (about 12 CPU-seconds in release).
+fn worst_simulation() -> Value {
+    let changes: Vec<Value> = (0..10_000)
+        .step_by(2)
+        .map(|k| json!({"step": k, "target_speed": if (k / 2) % 2 == 1 { 0.12 } else { 0.75 }}))
+        .collect();
+    json!({
+        "nominal": {"human_speed_mps": 1.3},
+        "initial_speed": 0.37428616014110433,
+        "step_count": 10_000,
+        "strategy": "optimal",
+        "recovery": "plan",
+        "limits": {"max_push_off": 0.1},
+        "target_changes": changes,
+    })
+}
+
+/// `compass_gait_computations_cancelled_total{cause}` in the process's registry.
+fn cancelled(cause: &str) -> f64 {
+    let text = compass_gait::telemetry::metrics().render();
+    let prefix = format!("compass_gait_computations_cancelled_total{{cause=\"{cause}\"}} ");
+    text.lines()
+        .find_map(|l| l.strip_prefix(&prefix)?.trim().parse().ok())
+        .unwrap_or(0.0)
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_simulation_its_client_abandons_stops_and_gives_its_slot_back() {
+    // Before: the walk ran to its end (12 CPU-seconds in release, minutes here) holding the
+    // one heavy slot, so every heavy request was shed meanwhile.
+    let s = Server::with_args(&["--heavy-concurrency", "1"]).await;
+    let before = cancelled("abandoned");
+    let impatient = reqwest::Client::builder()
+        .timeout(Duration::from_millis(300))
+        .build()
+        .expect("client");
+    let sent = impatient
+        .post(format!("{}/simulate", s.base))
+        .json(&worst_simulation())
+        .send()
+        .await;
+    assert!(sent.is_err(), "the walk answered within 0.3 s: {sent:?}");
+    let hung_up = Instant::now();
+    let capture = || s.get("/figures/capture?resolution=5");
+    let a = poll(Duration::from_secs(5), capture, |a| a.status == 200).await;
+    a.ok();
+    let freed = hung_up.elapsed();
+    assert!(
+        freed < Duration::from_secs(2),
+        "the slot came back after {freed:?}"
+    );
+    let deadline = Instant::now() + Duration::from_secs(2);
+    while cancelled("abandoned") < before + 1.0 && Instant::now() < deadline {
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    assert!(cancelled("abandoned") >= before + 1.0, "not counted");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn work_past_the_time_limit_stops_with_its_503_and_gives_its_slot_back() {
+    // Before: the client got its 503 at the time limit, but the work ran on and kept the slot.
+    let s = Server::with_args(&["--heavy-concurrency", "1", "--request-timeout-ms", "400"]).await;
+    let before = cancelled("abandoned") + cancelled("time_limit");
+    let started = Instant::now();
+    let a = s.post("/simulate", &worst_simulation()).await;
+    let p = a.problem(503);
+    assert_eq!(p["type"], "/problems/timeout", "{p}");
+    assert!(
+        started.elapsed() < Duration::from_secs(3),
+        "{:?}",
+        started.elapsed()
+    );
+    // The work stopped with its request: the next heavy request is served, not shed.
+    let answered = Instant::now();
+    let capture = || s.get("/figures/capture?resolution=5");
+    let a = poll(Duration::from_secs(5), capture, |a| a.status == 200).await;
+    a.ok();
+    assert!(
+        answered.elapsed() < Duration::from_secs(1),
+        "the slot came back {:?} after the 503",
+        answered.elapsed()
+    );
+    // A table and a basin grid past the limit stop the same way.
+    let table = json!({"nominal": {"human_speed_mps": 1.3}, "from_speed": 0.05, "to_speed": 0.95, "count": 10000, "strategy": "optimal"});
+    for _ in 0..2 {
+        let a = s.post("/control/table", &table).await;
+        if a.status == 200 {
+            continue; // fast enough here: nothing to cancel
+        }
+        assert_eq!(a.problem(503)["type"], "/problems/timeout");
+        let a = poll(Duration::from_secs(5), capture, |a| a.status == 200).await;
+        a.ok();
+    }
+    let a = s.get("/figures/basin?grid=true&resolution=1000").await;
+    assert_eq!(a.problem(503)["type"], "/problems/timeout");
+    let answered = Instant::now();
+    let a = poll(Duration::from_secs(5), capture, |a| a.status == 200).await;
+    a.ok();
+    assert!(
+        answered.elapsed() < Duration::from_secs(1),
+        "{:?}",
+        answered.elapsed()
+    );
+    let after = cancelled("abandoned") + cancelled("time_limit");
+    assert!(after >= before + 2.0, "{before} → {after}");
+}

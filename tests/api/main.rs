@@ -12,6 +12,7 @@ mod fuzz;
 mod gait_http;
 mod heavy;
 mod hostile;
+mod memory;
 mod observability;
 mod properties;
 mod reach_http;
