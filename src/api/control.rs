@@ -37,10 +37,10 @@ pub async fn post_control(
         // so that a flood of batches cannot slow the light routes down.
         Measured::Many(ws) if ws.len() > state.config.max_light_batch => {
             let slot = state.heavy.admit()?;
-            let out = HEAVY_SLOT
-                .scope(slot.clone(), blocking_with(move |c| answer(&input, c)))
-                .await?;
-            Ok(slot.hold(Json(out).into_response()))
+            // Encoded there too: 1024 entries are half a megabyte of JSON.
+            let work = blocking_with(move |c| Ok(Json(answer(&input, c)?).into_response()));
+            let response = HEAVY_SLOT.scope(slot.clone(), work).await?;
+            Ok(slot.hold(response))
         }
         _ => Ok(Json(answer(&input, &Cancel::never())?).into_response()),
     }

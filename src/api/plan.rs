@@ -1,6 +1,7 @@
 //! `POST /control/plan`.
 
 use axum::Json;
+use axum::response::{IntoResponse, Response};
 
 use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::{ApiJson, JsonOnly};
@@ -25,7 +26,7 @@ use crate::wire::{PlanOut, PlanRequest};
 pub async fn post_plan(
     _: JsonOnly,
     ApiJson(req): ApiJson<PlanRequest>,
-) -> Result<Json<PlanOut>, ApiError> {
+) -> Result<Response, ApiError> {
     let i = PlanInput::try_from(req)?;
     // Up to 1000 steps of bisection on reachability: milliseconds, off the async runtime.
     blocking_with(move |cancel| {
@@ -34,7 +35,7 @@ pub async fn post_plan(
         let p = plan_on_until(
             &c.nominal, start, target, steps, objective, &c.limits, &i.terrain, cancel,
         )?;
-        Ok(Json(PlanOut::new(&p, start, target, c.extras)))
+        Ok(Json(PlanOut::new(&p, start, target, c.extras)).into_response())
     })
     .await
 }

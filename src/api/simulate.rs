@@ -1,6 +1,7 @@
 //! `POST /simulate`.
 
 use axum::Json;
+use axum::response::{IntoResponse, Response};
 use axum::extract::State;
 
 use super::error::{ApiError, HeavyBodyErrors};
@@ -30,7 +31,7 @@ pub async fn post_simulate(
     _: JsonOnly,
     State(state): State<AppState>,
     ApiJson(req): ApiJson<SimulateRequest>,
-) -> Result<Json<SimulateOut>, ApiError> {
+) -> Result<Response, ApiError> {
     let i = SimulateInput::try_from((req, &state.config))?;
     // Checked for cancellation at every step (and every step of a recovery plan): abandoned,
     // it stops within a millisecond and gives its slot back.
@@ -46,7 +47,8 @@ pub async fn post_simulate(
             )),
             None => None,
         };
-        Ok(Json(SimulateOut::new(&walk, path, i.extras)))
+        // Encoded off the runtime too: 10,000 steps are megabytes of JSON.
+        Ok(Json(SimulateOut::new(&walk, path, i.extras)).into_response())
     })
     .await
 }
