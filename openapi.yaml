@@ -24,6 +24,10 @@ paths:
             text/html; charset=utf-8:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /capture:
     post:
       tags:
@@ -61,10 +65,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /control:
     post:
       tags:
@@ -72,7 +80,7 @@ paths:
       summary: |-
         One-step (dead-beat) control: the foot placement and push-off that take the walker from
         the measured mid-stance speed to the target at the next mid-stance.
-      description: 'Given the measured mid-stance speed and a nominal gait, the step (θ, P) that makes the next mid-stance speed equal `target_speed` (default the nominal w₀), chosen by `strategy`, within `limits`. `measured_speeds` instead of `measured_speed` asks for a batch: one answer or one problem per entry, in order.'
+      description: 'Given the measured mid-stance speed and a nominal gait, the step (θ, P) that makes the next mid-stance speed equal `target_speed` (default the nominal w₀), chosen by `strategy`, within `limits`. `measured_speeds` instead of `measured_speed` asks for a batch: one answer or one problem per entry, in order. A batch of more than 16 entries (`--max-light-batch`) is admitted as a heavy request: past the heavy endpoints'' limits it is shed with 503 and `Retry-After`.'
       operationId: post_control
       requestBody:
         content:
@@ -122,10 +130,16 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
+        '503':
+          $ref: '#/components/responses/Overloaded'
   /control/plan:
     post:
       tags:
@@ -170,10 +184,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /control/table:
@@ -219,10 +237,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/basin:
@@ -404,8 +426,12 @@ paths:
                 type: string
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/basin.svg:
@@ -582,8 +608,12 @@ paths:
             image/svg+xml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/capture:
@@ -749,8 +779,12 @@ paths:
                 type: string
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/capture.svg:
@@ -911,8 +945,12 @@ paths:
             image/svg+xml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/controllers:
@@ -1078,8 +1116,12 @@ paths:
                 type: string
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/controllers.svg:
@@ -1240,8 +1282,12 @@ paths:
             image/svg+xml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/feasible-region:
@@ -1407,8 +1453,12 @@ paths:
                 type: string
         '406':
           $ref: '#/components/responses/NotAcceptable'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /figures/feasible-region.svg:
@@ -1569,8 +1619,12 @@ paths:
             image/svg+xml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
   /gait:
@@ -1615,10 +1669,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /healthz:
     get:
       tags:
@@ -1633,6 +1691,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /metrics:
     get:
       tags:
@@ -1649,6 +1711,10 @@ paths:
             text/plain; version=0.0.4; charset=utf-8:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /openapi.yaml:
     get:
       tags:
@@ -1663,6 +1729,10 @@ paths:
             application/yaml:
               schema:
                 type: string
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /reachability:
     post:
       tags:
@@ -1704,10 +1774,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
   /readyz:
     get:
       tags:
@@ -1722,6 +1796,10 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/Health'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           description: Shutting down
           content:
@@ -1791,10 +1869,14 @@ paths:
           $ref: '#/components/responses/RequestTimeout'
         '413':
           $ref: '#/components/responses/PayloadTooLarge'
+        '414':
+          $ref: '#/components/responses/UriTooLong'
         '415':
           $ref: '#/components/responses/UnsupportedMediaType'
         '422':
           $ref: '#/components/responses/Unprocessable'
+        '431':
+          $ref: '#/components/responses/HeaderFieldsTooLarge'
         '503':
           $ref: '#/components/responses/Overloaded'
 components:
@@ -4189,6 +4271,12 @@ components:
         application/problem+json:
           schema:
             $ref: '#/components/schemas/Problem'
+    HeaderFieldsTooLarge:
+      description: The request's header fields are larger than 32 KiB together; the server closes the connection.
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
     NotAcceptable:
       description: The `Accept` header asks for a media type this resource does not offer.
       content:
@@ -4226,7 +4314,13 @@ components:
           schema:
             $ref: '#/components/schemas/Problem'
     UnsupportedMediaType:
-      description: 'The body is not JSON (send `Content-Type: application/json`).'
+      description: 'The body is not JSON (send `Content-Type: application/json`), or it is sent with a `Content-Encoding` other than `identity` (`/problems/unsupported-content-encoding`, with `Accept-Encoding: identity`): no content coding is decoded.'
+      content:
+        application/problem+json:
+          schema:
+            $ref: '#/components/schemas/Problem'
+    UriTooLong:
+      description: The request target (path and query) is longer than 8 KiB; the server closes the connection.
       content:
         application/problem+json:
           schema:
