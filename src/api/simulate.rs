@@ -1,8 +1,8 @@
 //! `POST /simulate`.
 
 use axum::Json;
-use axum::response::{IntoResponse, Response};
 use axum::extract::State;
+use axum::response::{IntoResponse, Response};
 
 use super::error::{ApiError, HeavyBodyErrors};
 use super::extract::{ApiJson, JsonOnly};
