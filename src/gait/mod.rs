@@ -64,6 +64,8 @@ pub use units::Units;
 pub mod tol {
     /// Carlson's stopping factor `(3ε)^(-1/8)` for the seventh-order R_F series.
     pub const RF_SERIES_FACTOR: f64 = 78.895_969_078_640_8;
+    /// Carlson's stopping factor `(ε/4)^(-1/6) = 2⁹` for the fifth-order R_D series.
+    pub const RD_SERIES_FACTOR: f64 = 512.0;
     /// R_F never needs more than about 12 duplications for arguments within 1e±300 of each
     /// other; this bound only stops a runaway loop.
     pub const RF_MAX_ITERATIONS: usize = 64;

@@ -448,6 +448,84 @@ pub fn golden_min(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64) -> (f64, f64)
     if f1 <= f2 { (x1, f1) } else { (x2, f2) }
 }
 
+/// Carlson's symmetric elliptic integral of the second kind,
+/// `R_D(x, y, z) = (3/2) ∫₀^∞ dt / ((t+x)^½ (t+y)^½ (t+z)^{3/2})` (symmetric in x and y).
+///
+/// # Formula
+/// Carlson's duplication (1995, *Numerical Algorithms* 10, 13–26, §2): the same steps as
+/// [`carlson_rf`], plus the sum `3 Σ 4⁻ᵐ / (√zₘ (zₘ + λₘ))`, and the fifth-order series in the
+/// normalised deviations from `A₀ = (x + y + 3z)/5`. The relative error is a few ulps.
+///
+/// Returns `None` when an argument is negative or not finite, when x and y are both zero, or
+/// when z is zero (the integral diverges).
+///
+/// # Examples
+/// ```
+/// use compass_gait::gait::numeric::carlson_rd;
+/// // Carlson (1995) §3: R_D(0, 2, 1) = 1.7972103521033883112, R_D(2, 3, 4) = 0.16510527294261053349.
+/// assert!((carlson_rd(0.0, 2.0, 1.0).unwrap() - 1.797_210_352_103_388_3).abs() < 1e-15);
+/// assert!((carlson_rd(2.0, 3.0, 4.0).unwrap() - 0.165_105_272_942_610_53).abs() < 1e-16);
+/// // R_D(x, x, x) = x^(-3/2).
+/// assert!((carlson_rd(4.0, 4.0, 4.0).unwrap() - 0.125).abs() < 1e-16);
+/// assert!(carlson_rd(1.0, 1.0, 0.0).is_none());
+/// ```
+#[must_use]
+pub fn carlson_rd(x: f64, y: f64, z: f64) -> Option<f64> {
+    rf_rd(x, y, z).map(|(_, d)| d)
+}
+
+/// `(R_F(x, y, z), R_D(x, y, z))` from one duplication sequence: R_D's steps are R_F's, so a
+/// caller that needs both (a half-step time and its derivative in the speed) pays for one.
+/// `None` as for [`carlson_rd`].
+pub(crate) fn rf_rd(x: f64, y: f64, z: f64) -> Option<(f64, f64)> {
+    let ok = |v: f64| v.is_finite() && v >= 0.0;
+    if !(ok(x) && ok(y) && ok(z) && z > 0.0 && x + y > 0.0) {
+        return None;
+    }
+    let (x0, y0) = (x, y);
+    let af0 = (x + y + z) / 3.0;
+    let ad0 = (x + y + 3.0 * z) / 5.0;
+    let spread = |a: f64| (a - x).abs().max((a - y).abs()).max((a - z).abs());
+    let mut qf = tol::RF_SERIES_FACTOR * spread(af0);
+    let mut qd = tol::RD_SERIES_FACTOR * spread(ad0);
+    let (mut x, mut y, mut z, mut af, mut ad) = (x, y, z, af0, ad0);
+    let (mut sum, mut weight, mut scale) = (0.0, 1.0, 1.0);
+    for _ in 0..tol::RF_MAX_ITERATIONS {
+        if qf < af && qd < ad {
+            break;
+        }
+        let (rx, ry, rz) = (x.sqrt(), y.sqrt(), z.sqrt());
+        let lambda = rx * ry + rx * rz + ry * rz;
+        sum += weight / (rz * (z + lambda));
+        weight *= 0.25;
+        x = (x + lambda) * 0.25;
+        y = (y + lambda) * 0.25;
+        z = (z + lambda) * 0.25;
+        af = (af + lambda) * 0.25;
+        ad = (ad + lambda) * 0.25;
+        qf *= 0.25;
+        qd *= 0.25;
+        scale *= 4.0;
+    }
+    let rf = rf_series(af0, x0, y0, af, scale);
+    let inv = 1.0 / (ad * scale);
+    let dx = (ad0 - x0) * inv;
+    let dy = (ad0 - y0) * inv;
+    let dz = -(dx + dy) / 3.0;
+    let xy = dx * dy;
+    let dz2 = dz * dz;
+    let e2 = xy - 6.0 * dz2;
+    let e3 = (3.0 * xy - 8.0 * dz2) * dz;
+    let e4 = 3.0 * (xy - dz2) * dz2;
+    let e5 = xy * dz2 * dz;
+    let series = 1.0 - 3.0 * e2 / 14.0 + e3 / 6.0 + 9.0 * e2 * e2 / 88.0
+        - 3.0 * e4 / 22.0
+        - 9.0 * e2 * e3 / 52.0
+        + 3.0 * e5 / 26.0;
+    let rd = series * inv / ad.sqrt() + 3.0 * sum;
+    (rf.is_finite() && rd.is_finite()).then_some((rf, rd))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -466,6 +544,25 @@ mod tests {
                 ((got - want) / want).abs() < 2e-16,
                 "R_F({x},{y},{z}) = {got}, want {want}"
             );
+        }
+    }
+
+    #[test]
+    fn carlson_rd_matches_mpmath() {
+        // mpmath.elliprd at 30 digits.
+        let cases = [
+            ((0.0, 2.0, 1.0), 1.797_210_352_103_388_3),
+            ((2.0, 3.0, 4.0), 0.165_105_272_942_610_53),
+            ((0.3, 0.7, 0.01), 52.387_043_670_566_45),
+        ];
+        for ((x, y, z), want) in cases {
+            let (rf, rd) = rf_rd(x, y, z).unwrap();
+            assert!(
+                ((rd - want) / want).abs() < 4e-16,
+                "R_D({x},{y},{z}) = {rd}, want {want}"
+            );
+            let f = carlson_rf(x, y, z).unwrap();
+            assert!(((rf - f) / f).abs() < 4e-16);
         }
     }
 
