@@ -3344,6 +3344,9 @@ components:
       - outside_limits
       - no_solution
       - step_too_steep
+      - arrival_time_unreachable
+      - distance_unreachable
+      - target_unreachable
     Recovery:
       type: string
       description: 'What a simulated walker does when its controller has no one-step answer: `none`, the walk ends (`fell`); `plan`, it re-plans every step (the fewest steps, up to 10) and takes the plan''s first step.'

@@ -18,6 +18,8 @@
 //!   feasible half-angle intervals (§5.4).
 //! - [`control`]: push-off, step-length, switching and optimal one-step control (§5.3).
 //! - [`reach`]: one-step reachability (§5.4, Fig 5) and [`capture`]: the capture point (§5.5).
+//! - [`horizon`]: N-step plans of least energy over terrain, on time and over a distance
+//!   (dynamic programming over speeds, then Newton on the KKT conditions).
 //! - [`plan`]: the fewest-step recovery within limits; [`simulate`]: many steps with pushes and
 //!   target changes, and the hip's path; [`table`]: a controller over a grid of speeds.
 //! - [`figures`]: the data of Figs 3–6, their edges from the closed forms, the basin grid.
@@ -38,6 +40,7 @@ pub mod capture;
 pub mod control;
 pub mod family;
 pub mod figures;
+pub mod horizon;
 pub mod numeric;
 pub mod plan;
 pub mod reach;
@@ -54,6 +57,10 @@ use std::fmt;
 pub use capture::{Capture, capture, capture_on};
 pub use control::{Control, Objective, OtherRoot, Strategy, control, control_on};
 pub use family::{HalfAngleInterval, required_push_off, required_push_off_on};
+pub use horizon::{
+    HorizonInput, HorizonObjective, HorizonPlan, HorizonSpec, MAX_HORIZON, plan_horizon,
+    plan_reactive,
+};
 pub use reach::{Reachability, reachability, reachability_on};
 pub use steady::{GaitSpec, Quantity, SteadyGait};
 pub use step::{Energy, GroundForce, Step, half_step_time, take_step, take_step_on};
@@ -147,11 +154,19 @@ pub enum Reason {
     /// The ground is too steep for the step's half-angle: |δ| ≥ θ (or |h| ≥ 2 sin θ), one leg
     /// would be on the other's side of the vertical at heel-strike (MODEL.md, "Terrain").
     StepTooSteep,
+    /// An N-step plan cannot arrive on time: the arrival time is shorter than the fastest or
+    /// longer than the slowest feasible chain of steps over the terrain within the limits.
+    ArrivalTimeUnreachable,
+    /// An N-step plan cannot cover the distance within the half-angle limits (or a fixed step
+    /// length covers another).
+    DistanceUnreachable,
+    /// No chain of N feasible steps within the limits reaches the target speed.
+    TargetUnreachable,
 }
 
 impl Reason {
     /// Every reason, in declaration order.
-    pub const ALL: [Reason; 8] = [
+    pub const ALL: [Reason; 11] = [
         Reason::NegativePushOff,
         Reason::FallsBack,
         Reason::TakeoffBeforeHeelStrike,
@@ -160,6 +175,9 @@ impl Reason {
         Reason::OutsideLimits,
         Reason::NoSolution,
         Reason::StepTooSteep,
+        Reason::ArrivalTimeUnreachable,
+        Reason::DistanceUnreachable,
+        Reason::TargetUnreachable,
     ];
 
     /// The `snake_case` code callers match on.
@@ -174,6 +192,9 @@ impl Reason {
             Reason::OutsideLimits => "outside_limits",
             Reason::NoSolution => "no_solution",
             Reason::StepTooSteep => "step_too_steep",
+            Reason::ArrivalTimeUnreachable => "arrival_time_unreachable",
+            Reason::DistanceUnreachable => "distance_unreachable",
+            Reason::TargetUnreachable => "target_unreachable",
         }
     }
 
@@ -189,6 +210,9 @@ impl Reason {
             Reason::OutsideLimits => "No answer within the limits",
             Reason::NoSolution => "No solution",
             Reason::StepTooSteep => "The step is too steep for its half-angle",
+            Reason::ArrivalTimeUnreachable => "The plan cannot arrive at the time asked",
+            Reason::DistanceUnreachable => "The plan cannot cover the distance asked",
+            Reason::TargetUnreachable => "No plan of that many steps reaches the target",
         }
     }
 }
@@ -294,6 +318,15 @@ pub enum GaitError {
     /// See [`Reason::StepTooSteep`].
     #[error("{0}")]
     StepTooSteep(Failure),
+    /// See [`Reason::ArrivalTimeUnreachable`].
+    #[error("{0}")]
+    ArrivalTimeUnreachable(Failure),
+    /// See [`Reason::DistanceUnreachable`].
+    #[error("{0}")]
+    DistanceUnreachable(Failure),
+    /// See [`Reason::TargetUnreachable`].
+    #[error("{0}")]
+    TargetUnreachable(Failure),
 }
 
 impl GaitError {
@@ -310,6 +343,9 @@ impl GaitError {
             Reason::OutsideLimits => GaitError::OutsideLimits(failure),
             Reason::NoSolution => GaitError::NoSolution(failure),
             Reason::StepTooSteep => GaitError::StepTooSteep(failure),
+            Reason::ArrivalTimeUnreachable => GaitError::ArrivalTimeUnreachable(failure),
+            Reason::DistanceUnreachable => GaitError::DistanceUnreachable(failure),
+            Reason::TargetUnreachable => GaitError::TargetUnreachable(failure),
         }
     }
 
@@ -332,6 +368,9 @@ impl GaitError {
             GaitError::OutsideLimits(_) => Reason::OutsideLimits,
             GaitError::NoSolution(_) => Reason::NoSolution,
             GaitError::StepTooSteep(_) => Reason::StepTooSteep,
+            GaitError::ArrivalTimeUnreachable(_) => Reason::ArrivalTimeUnreachable,
+            GaitError::DistanceUnreachable(_) => Reason::DistanceUnreachable,
+            GaitError::TargetUnreachable(_) => Reason::TargetUnreachable,
         })
     }
 
@@ -347,7 +386,10 @@ impl GaitError {
             | GaitError::AtRest(f)
             | GaitError::OutsideLimits(f)
             | GaitError::NoSolution(f)
-            | GaitError::StepTooSteep(f) => Some(f),
+            | GaitError::StepTooSteep(f)
+            | GaitError::ArrivalTimeUnreachable(f)
+            | GaitError::DistanceUnreachable(f)
+            | GaitError::TargetUnreachable(f) => Some(f),
         }
     }
 }
