@@ -2008,4 +2008,55 @@ mod tests {
             assert!(HorizonSpec::new(input).is_err());
         }
     }
+
+    #[test]
+    fn a_push_off_limit_that_binds_is_met_exactly_and_the_plan_stays_optimal() {
+        let (g, mut input) = curb_input(15, 7, 0.075);
+        let free = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+        let peak = free.steps.iter().map(|s| s.push_off).fold(0.0, f64::max);
+        let cap = peak - 0.01;
+        input.limits =
+            Limits::new(Some(cap), Some(g.half_angle), Some(g.half_angle), None).unwrap();
+        let plan = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+        assert_sound(&plan, &input);
+        assert!(plan.optimality.active_constraints >= 1);
+        assert!(plan.steps.iter().any(|s| (s.push_off - cap).abs() < 1e-12));
+        assert!(plan.cost() > free.cost());
+    }
+
+    #[test]
+    fn reacting_to_a_curb_costs_more_than_anticipating_it() {
+        for (h, free_length) in [(0.075, false), (-0.075, false), (0.075, true)] {
+            let (g, mut input) = curb_input(15, 7, h);
+            if free_length {
+                input.limits = Limits::NONE;
+                input.distance =
+                    Some(14.0 * g.step_length + horizontal_length(g.half_angle, &input.terrain[7]));
+            }
+            let spec = HorizonSpec::new(input.clone()).unwrap();
+            let ahead = plan_horizon(&spec).unwrap();
+            let react = plan_reactive(&spec, &g).unwrap();
+            assert_sound(&react, &input);
+            // The nominal steps up to and onto the curb.
+            for s in &react.steps[..8] {
+                assert_eq!((s.half_angle, s.push_off), (g.half_angle, g.push_off));
+            }
+            assert!(
+                react.cost() > ahead.cost(),
+                "h {h}: {} ≤ {}",
+                react.cost(),
+                ahead.cost()
+            );
+        }
+    }
+
+    #[test]
+    fn reacting_on_level_ground_is_planning() {
+        let (g, input) = curb_input(5, 0, 0.0);
+        let spec = HorizonSpec::new(input).unwrap();
+        assert_eq!(
+            plan_reactive(&spec, &g).unwrap(),
+            plan_horizon(&spec).unwrap()
+        );
+    }
 }
