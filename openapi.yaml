@@ -146,8 +146,11 @@ paths:
       - control
       summary: |-
         The fewest feasible steps (up to `max_steps`) that bring the walker to the target within the
-        limits: one when one suffices, a short recovery from beyond one-step reach.
-      description: 'Multi-step recovery: the fewest feasible steps, at most `max_steps` (default 10, at most 1000), each chosen by the optimal controller with `objective`, that take the walker from `measured_speed` to `target_speed` within `limits`. A plan that falls short is an answer (`reached: false`, with the closest approach and the reason).'
+        limits; or, with `horizon`, exactly N steps of least energy over the terrain, on time.
+      description: |-
+        Without `horizon`, multi-step recovery: the fewest feasible steps, at most `max_steps` (default 10, at most 1000), each chosen by the optimal controller with `objective`, that take the walker from `measured_speed` to `target_speed` within `limits`. A plan that falls short is an answer (`reached: false`, with the closest approach and the reason).
+
+        With `horizon: N` (at most 200), an N-step plan of least energy: the speeds, half-angles and push-offs of N chained steps over `terrain` (at most N heights; level past the list) from `measured_speed` to `target_speed` (default the nominal w₀), arriving after `arrival_time` and covering `distance` when asked, that minimise `objective` (`least_work`: Σ P²/2; `energy_time`: Σ P²/2 + `time_cost` · Σ T) with every step within `limits` (`min_half_angle` = `max_half_angle` fixes the step length; with it free, give a `distance` or a `min_half_angle` above 0). The global optimum to the grid's resolution (dynamic programming over the intermediate speeds), refined by Newton to a KKT residual near 1e-12: `optimality` says what was met, `residuals` how far each constraint is. A plan no steps can make is a 422 whose `reason` says which constraint fails (`arrival_time_unreachable`, `distance_unreachable`, `target_unreachable`, `step_too_steep`). `compare: reactive` adds the plan of a walker that keeps its nominal controls until it has taken the first step that is not level, then plans the rest.
       operationId: post_plan
       requestBody:
         content:
@@ -155,6 +158,43 @@ paths:
             schema:
               $ref: '#/components/schemas/PlanRequest'
             examples:
+              a curb in 15 steps, both inputs free:
+                value:
+                  arrival_time: 26.65189332092083
+                  distance: 11.06397232499395
+                  horizon: 15
+                  measured_speed: 0.3742861601411043
+                  nominal:
+                    human_speed_mps: 1.3
+                  terrain:
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0.075
+              a curb in 15 steps, on time, step length fixed:
+                value:
+                  arrival_time: 26.65189332092083
+                  compare: reactive
+                  horizon: 15
+                  limits:
+                    max_half_angle: 0.3777166925720617
+                    min_half_angle: 0.3777166925720617
+                  measured_speed: 0.3742861601411043
+                  nominal:
+                    human_speed_mps: 1.3
+                  terrain:
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0.075
               recover from a hard push:
                 value:
                   measured_speed: 0.9
@@ -171,11 +211,11 @@ paths:
         required: true
       responses:
         '200':
-          description: The plan (reached or not)
+          description: 'The plan: without `horizon` the fewest steps (reached or not), with it the N-step plan'
           content:
             application/json:
               schema:
-                $ref: '#/components/schemas/PlanOut'
+                $ref: '#/components/schemas/PlanAnswer'
         '400':
           $ref: '#/components/responses/BadRequest'
         '406':
@@ -2253,6 +2293,11 @@ components:
           - 'null'
           format: double
           description: D = 2 sin θ; null where none exists.
+    Compare:
+      type: string
+      description: A plan to set beside an N-step plan.
+      enum:
+      - reactive
     ControlOut:
       oneOf:
       - $ref: '#/components/schemas/StepOut'
@@ -3020,6 +3065,113 @@ components:
         version:
           type: string
           description: The crate version.
+    HorizonOut:
+      allOf:
+      - $ref: '#/components/schemas/HorizonPlanOut'
+        description: 'The plan: its steps, books, residuals and optimality.'
+      - type: object
+        required:
+        - horizon
+        - objective
+        - target_speed
+        - final_speed
+        properties:
+          arrival_time:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: The arrival time asked for.
+          distance:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: The distance asked for.
+          final_speed:
+            type: number
+            format: double
+            description: The speed after the last step.
+          horizon:
+            type: integer
+            description: N.
+            minimum: 0
+          objective:
+            $ref: '#/components/schemas/PlanObjective'
+            description: 'What the plan minimises: `least_work` or `energy_time`.'
+          reactive:
+            oneOf:
+            - $ref: '#/components/schemas/ReactiveOut'
+              description: 'With `compare: reactive`: the plan of a walker that reacts to the terrain instead.'
+            - type: 'null'
+          si:
+            type: object
+            description: 'SI values, when `units` were given: each key is the non-dimensional key with its unit''s suffix.'
+            required:
+            - target_speed_mps
+            - final_speed_mps
+            - cost_j
+            properties:
+              arrival_time_s:
+                type: number
+                description: In s.
+              cost_j:
+                type: number
+                description: In J.
+              distance_m:
+                type: number
+                description: In m.
+              final_speed_mps:
+                type: number
+                description: In m/s.
+              target_speed_mps:
+                type: number
+                description: In m/s.
+          target_speed:
+            type: number
+            format: double
+            description: The speed asked for after the last step.
+          time_cost:
+            type:
+            - number
+            - 'null'
+            format: double
+            description: The cost of a unit of time (`energy_time`).
+      description: An N-step plan of least energy (`POST /control/plan` with `horizon`).
+    HorizonPlanOut:
+      type: object
+      description: The steps of an N-step plan and how good it is.
+      required:
+      - steps
+      - totals
+      - cost
+      - residuals
+      - optimality
+      - multipliers
+      properties:
+        cost:
+          type: number
+          format: double
+          description: 'The objective''s value: Σ P²/2, plus `time_cost` · Σ T for `energy_time`.'
+        multipliers:
+          $ref: '#/components/schemas/MultipliersOut'
+          description: The Lagrange multipliers of the time and distance constraints.
+        optimality:
+          $ref: '#/components/schemas/OptimalityOut'
+          description: How close the plan is to optimal.
+        residuals:
+          $ref: '#/components/schemas/ResidualsOut'
+          description: How far the plan is from what was asked.
+        steps:
+          type: array
+          items:
+            $ref: '#/components/schemas/StepOut'
+          description: |-
+            The N steps, chained: each starts at the speed the one before reached. The first is
+            what to do now (receding horizon: do it, measure, plan again).
+        totals:
+          $ref: '#/components/schemas/TotalsOut'
+          description: Sums over the steps (`height_gain` included).
     IntervalOut:
       type: object
       description: An interval of half-angles that reach the target, with the push-off range over it.
@@ -3110,12 +3262,64 @@ components:
       - midstance
       - before_heel_strike
       - after_heel_strike
+    MultipliersOut:
+      type: object
+      description: |-
+        The multipliers of L = J + λ(Σ T − arrival_time) + μ(Σ D − distance): the cost of a unit
+        less time is λ, of a unit more distance −μ.
+      properties:
+        distance:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: μ, with a distance and the step length free.
+        time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: λ, with an arrival time.
     Objective:
       type: string
       description: 'What the optimal controller minimises: `nearest_nominal`, the least change from the nominal step ((θ − θ₀)/θ₀)² + ((P − P₀)/P₀)²; `least_work`, the least push-off work P²/2 (favours short steps: bound them with `min_half_angle`).'
       enum:
       - nearest_nominal
       - least_work
+    OptimalityOut:
+      type: object
+      description: |-
+        How close a plan is to the optimum (the global search on a grid, then Newton on the
+        optimality conditions).
+      required:
+      - grid_points
+      - grid_spacing
+      - kkt_residual
+      - newton_iterations
+      - active_constraints
+      properties:
+        active_constraints:
+          type: integer
+          description: |-
+            Step constraints active at the answer (a push-off or half-angle on its bound, a margin at
+            its minimum).
+          minimum: 0
+        grid_points:
+          type: integer
+          description: Speeds per intermediate step of the global search (dynamic programming).
+          minimum: 0
+        grid_spacing:
+          type: number
+          format: double
+          description: 'Their largest spacing: the global search''s resolution in speed.'
+        kkt_residual:
+          type: number
+          format: double
+          description: The largest residual of the optimality (KKT) conditions at the answer.
+        newton_iterations:
+          type: integer
+          description: Newton iterations taken.
+          minimum: 0
     OtherRootOut:
       type: object
       description: Another root of step-length control, not chosen.
@@ -3140,6 +3344,26 @@ components:
           - $ref: '#/components/schemas/Reason'
             description: Why not, when it is not.
           - type: 'null'
+    PlanAnswer:
+      oneOf:
+      - $ref: '#/components/schemas/HorizonOut'
+        description: With `horizon`.
+      - $ref: '#/components/schemas/PlanOut'
+        description: Without.
+      description: |-
+        What `POST /control/plan` answers: an N-step plan with `horizon`, the fewest steps without.
+        (For the spec; a client knows which it asked for and reads that type.)
+    PlanObjective:
+      type: string
+      description: |-
+        What a plan minimises: one word for both kinds of plan. Without `horizon` each step is
+        chosen by the optimal controller with `nearest_nominal` (the default) or `least_work`
+        ([`Objective`]); with `horizon` the whole plan minimises `least_work` (the default, Σ P²/2)
+        or `energy_time` (Σ P²/2 + `time_cost` · Σ T) ([`HorizonObjective`]).
+      enum:
+      - nearest_nominal
+      - least_work
+      - energy_time
     PlanOut:
       type: object
       description: A multi-step recovery plan.
@@ -3199,6 +3423,43 @@ components:
       - nominal
       - measured_speed
       properties:
+        arrival_time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: 'With `horizon`: the sum of the N step times, to arrive on time.'
+          maximum: 1000000
+          exclusiveMinimum: 0
+        compare:
+          oneOf:
+          - $ref: '#/components/schemas/Compare'
+            description: |-
+              With `horizon`: also plan as a walker that reacts instead of anticipating, and answer
+              both (`reactive`).
+          - type: 'null'
+        distance:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            With `horizon`: the sum of the N horizontal step lengths. Required when the step length
+            is free (`min_half_angle` below `max_half_angle`) and `min_half_angle` is not above 0:
+            least work alone drifts to ever shorter steps.
+          maximum: 1000000
+          exclusiveMinimum: 0
+        horizon:
+          type:
+          - integer
+          - 'null'
+          format: int32
+          description: |-
+            Plan exactly this many steps for the least energy (at most 200), instead of the fewest
+            steps. `terrain` then has at most `horizon` entries.
+          example: 15
+          maximum: 200
+          minimum: 1
         limits:
           oneOf:
           - $ref: '#/components/schemas/LimitsIn'
@@ -3209,7 +3470,7 @@ components:
           - integer
           - 'null'
           format: int32
-          description: The most steps the plan may take (default 10).
+          description: The most steps the plan may take (default 10). Not with `horizon`.
           example: 10
           maximum: 1000
           minimum: 1
@@ -3224,10 +3485,13 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait (its w₀ is the default target).
         objective:
-          $ref: '#/components/schemas/Objective'
-          description: |-
-            How each step is chosen among those that land where the plan needs (default
-            `nearest_nominal`).
+          oneOf:
+          - $ref: '#/components/schemas/PlanObjective'
+            description: |-
+              What the plan minimises: without `horizon`, how each step is chosen (`nearest_nominal`,
+              the default, or `least_work`); with it, `least_work` (the default, Σ P²/2) or
+              `energy_time` (Σ P²/2 + `time_cost` · Σ T).
+          - type: 'null'
         target_speed:
           type:
           - number
@@ -3256,6 +3520,16 @@ components:
             format: double
           description: The step heights in m (with `units`), instead of `terrain`.
           maxItems: 1000
+        time_cost:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            With `objective: energy_time`: the cost of a unit of time, in units of M g ℓ per
+            √(ℓ/g) (required there, nowhere else).
+          maximum: 1000000
+          minimum: 0
         units:
           oneOf:
           - $ref: '#/components/schemas/UnitsIn'
@@ -3414,6 +3688,26 @@ components:
             description: Units for the `si` objects of the answer, its intervals and its recommended step.
           - type: 'null'
       additionalProperties: false
+    ReactiveOut:
+      allOf:
+      - $ref: '#/components/schemas/HorizonPlanOut'
+        description: Its plan.
+      - type: object
+        required:
+        - nominal_steps
+        - extra_cost
+        properties:
+          extra_cost:
+            type: number
+            format: double
+            description: 'Its cost minus the anticipating plan''s: what not looking ahead costs.'
+          nominal_steps:
+            type: integer
+            description: The steps taken with the nominal controls (through the first step that is not level).
+            minimum: 0
+      description: |-
+        A walker that reacts: the nominal controls through the first step that is not level, then
+        the optimal plan over what is left.
     Reason:
       type: string
       description: Why a well-formed request has no physical answer.
@@ -3435,6 +3729,28 @@ components:
       enum:
       - none
       - plan
+    ResidualsOut:
+      type: object
+      description: The plan's values minus the request's.
+      required:
+      - final_speed
+      properties:
+        distance:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Σ D − `distance`, when one was asked for.
+        final_speed:
+          type: number
+          format: double
+          description: The last step's `next_speed` minus `target_speed`.
+        time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: Σ T − `arrival_time`, when one was asked for.
     SimStepOut:
       allOf:
       - $ref: '#/components/schemas/StepOut'

@@ -39,6 +39,7 @@ use crate::wire::{
     PlanRequest, Problem, ReachabilityOut, ReachabilityRequest, SimulateOut, SimulateRequest,
     TableOut, TableRequest,
 };
+use crate::wire::HorizonOut;
 
 /// Why a call failed.
 #[derive(Debug, thiserror::Error)]
@@ -64,6 +65,9 @@ pub enum Error {
     /// A query could not be written as a query string.
     #[error("the query cannot be written: {0}")]
     Query(#[from] serde_urlencoded::ser::Error),
+    /// A request this method cannot send: its answer would be another method's.
+    #[error("not sent: {0}")]
+    Request(String),
 }
 
 impl Error {
@@ -89,7 +93,7 @@ impl Error {
             Error::Problem(p) => Some(p.status),
             Error::Unexpected { status, .. } => Some(*status),
             Error::Transport(e) => e.status().map(|s| s.as_u16()),
-            Error::BaseUrl(_) | Error::Query(_) => None,
+            Error::BaseUrl(_) | Error::Query(_) | Error::Request(_) => None,
         }
     }
 }
@@ -247,11 +251,27 @@ impl Client {
         Self::json(self.post("/capture", request)?).await
     }
 
-    /// `POST /control/plan`.
+    /// `POST /control/plan` without `horizon`: the fewest steps.
     ///
     /// # Errors
     /// As [`Client::gait`]; 503 when the server is at its heavy-request limit.
     pub async fn plan(&self, request: &PlanRequest) -> Result<PlanOut, Error> {
+        Self::json(self.post("/control/plan", request)?).await
+    }
+
+    /// `POST /control/plan` with `horizon`: an N-step plan of least energy. A request without
+    /// `horizon` is refused here, before it is sent (its answer is [`Client::plan`]'s).
+    ///
+    /// # Errors
+    /// As [`Client::plan`]; a 422 whose `reason` names the constraint no plan meets
+    /// (`arrival_time_unreachable`, `distance_unreachable`, `target_unreachable`).
+    pub async fn plan_horizon(&self, request: &PlanRequest) -> Result<HorizonOut, Error> {
+        if request.horizon.is_none() {
+            return Err(Error::Request(
+                "plan_horizon needs a request with `horizon` (use plan for the fewest steps)"
+                    .to_owned(),
+            ));
+        }
         Self::json(self.post("/control/plan", request)?).await
     }
 

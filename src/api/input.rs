@@ -10,6 +10,7 @@ use crate::gait::figures::{
     self, DEFAULT_RESOLUTION, MAX_CURVE_RESOLUTION, MAX_GRID_RESOLUTION, PAPER_GRAVITY_MPS2,
     PAPER_LEG_LENGTH_M, SpeedRange,
 };
+use crate::gait::horizon::{HorizonInput, HorizonObjective, HorizonSpec, MAX_HORIZON};
 use crate::gait::plan::{DEFAULT_MAX_STEPS, MAX_PLAN_STEPS};
 use crate::gait::simulate::{Schedule, Simulation};
 use crate::gait::table::speed_grid;
@@ -21,6 +22,7 @@ use crate::wire::{
     GaitRequest, LimitsIn, PlanRequest, ReachabilityRequest, SimulateRequest, TableRequest,
     UnitsIn,
 };
+use crate::wire::plan::{Compare, PlanObjective};
 
 /// What is wrong with a request, collected while it is converted: field errors, and the first
 /// physical failure found on the way (a human gait too fast to exist, say).
@@ -515,50 +517,152 @@ pub struct PlanInput {
     pub start: f64,
     /// The target: the request's, or the nominal w₀.
     pub target: f64,
-    /// The most steps.
-    pub max_steps: usize,
     /// The ground of each coming step (level past the list).
     pub terrain: Vec<Ground>,
-    /// How each step is chosen.
-    pub objective: Objective,
+    /// Which plan.
+    pub kind: PlanKind,
+}
+
+/// The two kinds of plan `/control/plan` makes.
+pub enum PlanKind {
+    /// The fewest steps, at most `max_steps`, each chosen by the optimal controller.
+    Fewest {
+        /// The most steps.
+        max_steps: usize,
+        /// How each step is chosen.
+        objective: Objective,
+    },
+    /// Exactly N steps of least energy (boxed: the spec holds the terrain and limits).
+    Horizon {
+        /// The validated plan request.
+        spec: Box<HorizonSpec>,
+        /// Whether to plan as a reacting walker too.
+        reactive: bool,
+        /// The arrival time and distance asked for.
+        asked: (Option<f64>, Option<f64>),
+    },
 }
 
 impl TryFrom<PlanRequest> for PlanInput {
     type Error = ApiError;
     fn try_from(req: PlanRequest) -> Result<Self, ApiError> {
         let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
-        let (mut controller, (start, target, max_steps, terrain)) =
-            controller(common, |errors, units| {
-                let start = speed(req.measured_speed, "/measured_speed", errors);
-                let lists = (req.terrain.as_ref(), req.terrain_m.as_ref());
-                let terrain =
-                    heights(lists, units, MAX_PLAN_STEPS, errors).and_then(|(hs, name)| {
-                        let grounds: Vec<Option<Ground>> = hs
-                            .iter()
-                            .enumerate()
-                            .map(|(i, &h)| errors.at(&format!("/{name}/{i}"), Ground::step(h)))
-                            .collect();
-                        grounds.into_iter().collect::<Option<Vec<Ground>>>()
-                    });
-                let target = target(req.target_speed, "/target_speed", errors);
-                let max_steps = req.max_steps.map_or(DEFAULT_MAX_STEPS, |n| n as usize);
-                if !(1..=MAX_PLAN_STEPS).contains(&max_steps) {
-                    errors.push(
-                        "/max_steps",
-                        format!("must be an integer in [1, {MAX_PLAN_STEPS}]"),
-                    );
-                }
-                Some((start?, target?, max_steps, terrain?))
-            })?;
+        let most = req.horizon.map_or(MAX_PLAN_STEPS, |n| n as usize);
+        let (mut controller, (start, target, terrain)) = controller(common, |errors, units| {
+            let start = speed(req.measured_speed, "/measured_speed", errors);
+            let lists = (req.terrain.as_ref(), req.terrain_m.as_ref());
+            let terrain = heights(lists, units, most, errors).and_then(|(hs, name)| {
+                let grounds: Vec<Option<Ground>> = hs
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &h)| errors.at(&format!("/{name}/{i}"), Ground::step(h)))
+                    .collect();
+                grounds.into_iter().collect::<Option<Vec<Ground>>>()
+            });
+            let target = target(req.target_speed, "/target_speed", errors);
+            plan_words(&req, errors);
+            Some((start?, target?, terrain?))
+        })?;
         controller.extras.terrain |= req.terrain.is_some() || req.terrain_m.is_some();
+        let target = target.unwrap_or(controller.nominal.midstance_speed);
+        let kind = match req.horizon {
+            None => PlanKind::Fewest {
+                max_steps: req.max_steps.map_or(DEFAULT_MAX_STEPS, |n| n as usize),
+                objective: match req.objective {
+                    Some(PlanObjective::LeastWork) => Objective::LeastWork,
+                    Some(PlanObjective::NearestNominal | PlanObjective::EnergyTime) | None => {
+                        Objective::NearestNominal
+                    }
+                },
+            },
+            Some(n) => {
+                let mut input = HorizonInput::new(start, n as usize, target);
+                input.terrain.clone_from(&terrain);
+                input.arrival_time = req.arrival_time;
+                input.distance = req.distance;
+                input.limits = controller.limits.clone();
+                input.objective = match req.objective {
+                    Some(PlanObjective::EnergyTime) => HorizonObjective::EnergyTime {
+                        time_cost: req.time_cost.unwrap_or(0.0),
+                    },
+                    Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None => {
+                        HorizonObjective::LeastWork
+                    }
+                };
+                let spec = HorizonSpec::new(input).map_err(|e| match e {
+                    GaitError::InvalidInput { quantity, detail } => {
+                        let at = match quantity {
+                            "min_half_angle" | "max_half_angle" => "/limits/",
+                            _ => "/",
+                        };
+                        ApiError::Invalid(vec![FieldError::new(format!("{at}{quantity}"), detail)])
+                    }
+                    other => ApiError::Solver(other, String::new()),
+                })?;
+                PlanKind::Horizon {
+                    spec: Box::new(spec),
+                    reactive: req.compare == Some(Compare::Reactive),
+                    asked: (req.arrival_time, req.distance),
+                }
+            }
+        };
         Ok(PlanInput {
-            target: target.unwrap_or(controller.nominal.midstance_speed),
+            target,
             controller,
             start,
-            max_steps,
             terrain,
-            objective: req.objective,
+            kind,
         })
+    }
+}
+
+/// The words of a plan request that belong to one kind of plan only: `max_steps` and
+/// `nearest_nominal` to the fewest steps; `arrival_time`, `distance`, `energy_time`,
+/// `time_cost` and `compare` to a `horizon`; `time_cost` to `energy_time`, which needs it.
+fn plan_words(req: &PlanRequest, errors: &mut Errors) {
+    let horizon = req.horizon.is_some();
+    if let Some(n) = req.horizon
+        && !(1..=MAX_HORIZON).contains(&(n as usize))
+    {
+        errors.push("/horizon", format!("must be an integer in [1, {MAX_HORIZON}]"));
+    }
+    if let Some(n) = req.max_steps {
+        if horizon {
+            errors.push("/max_steps", "give horizon or max_steps, not both");
+        } else if !(1..=MAX_PLAN_STEPS).contains(&(n as usize)) {
+            errors.push(
+                "/max_steps",
+                format!("must be an integer in [1, {MAX_PLAN_STEPS}]"),
+            );
+        }
+    }
+    if !horizon {
+        let needs = [
+            ("/arrival_time", req.arrival_time.is_some()),
+            ("/distance", req.distance.is_some()),
+            ("/compare", req.compare.is_some()),
+        ];
+        for (pointer, given) in needs {
+            if given {
+                errors.push(pointer, "needs horizon (a plan of exactly N steps)");
+            }
+        }
+    }
+    match (req.objective, req.time_cost, horizon) {
+        (Some(PlanObjective::EnergyTime), _, false) => {
+            errors.push("/objective", "energy_time needs horizon");
+        }
+        (Some(PlanObjective::EnergyTime), None, true) => {
+            errors.push("/time_cost", "energy_time needs a time_cost");
+        }
+        (Some(PlanObjective::NearestNominal), _, true) => errors.push(
+            "/objective",
+            "with horizon, least_work or energy_time (nearest_nominal chooses one step)",
+        ),
+        (Some(PlanObjective::EnergyTime), Some(_), true) | (_, None, _) => {}
+        (Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None, Some(_), _) => {
+            errors.push("/time_cost", "only with objective energy_time");
+        }
     }
 }
 

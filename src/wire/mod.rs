@@ -42,7 +42,10 @@ pub use figures::{
 };
 pub use gait::{GaitOut, GaitRequest};
 pub use ops::Health;
-pub use plan::{PlanOut, PlanRequest};
+pub use plan::{
+    Compare, HorizonOut, HorizonPlanOut, MultipliersOut, OptimalityOut, PlanAnswer, PlanObjective,
+    PlanOut, PlanRequest, ReactiveOut, ResidualsOut,
+};
 pub use reachability::{IntervalOut, ReachabilityOut, ReachabilityRequest};
 pub use si::{Dimension, Si, SiValue};
 pub use simulate::{
