@@ -33,13 +33,13 @@ use serde::de::DeserializeOwned;
 
 use crate::gait::Reason;
 use crate::gait::figures::Figure;
+use crate::wire::HorizonOut;
 use crate::wire::{
     BasinOut, BasinQuery, CaptureFigureOut, CaptureOut, CaptureRequest, ControlOut, ControlRequest,
     ControllersOut, CurveQuery, FeasibleRegionOut, GaitOut, GaitRequest, Health, PlanOut,
     PlanRequest, Problem, ReachabilityOut, ReachabilityRequest, SimulateOut, SimulateRequest,
     TableOut, TableRequest,
 };
-use crate::wire::HorizonOut;
 
 /// Why a call failed.
 #[derive(Debug, thiserror::Error)]

@@ -17,12 +17,12 @@ use crate::gait::table::speed_grid;
 use crate::gait::{
     self, GaitError, GaitSpec, Ground, Limits, Objective, Quantity, SteadyGait, Strategy, Units,
 };
+use crate::wire::plan::{Compare, PlanObjective};
 use crate::wire::{
     BasinQuery, CaptureRequest, ControlRequest, CurveQuery, Extras, FieldError, GaitIn,
     GaitRequest, LimitsIn, PlanRequest, ReachabilityRequest, SimulateRequest, TableRequest,
     UnitsIn,
 };
-use crate::wire::plan::{Compare, PlanObjective};
 
 /// What is wrong with a request, collected while it is converted: field errors, and the first
 /// physical failure found on the way (a human gait too fast to exist, say).
@@ -624,7 +624,10 @@ fn plan_words(req: &PlanRequest, errors: &mut Errors) {
     if let Some(n) = req.horizon
         && !(1..=MAX_HORIZON).contains(&(n as usize))
     {
-        errors.push("/horizon", format!("must be an integer in [1, {MAX_HORIZON}]"));
+        errors.push(
+            "/horizon",
+            format!("must be an integer in [1, {MAX_HORIZON}]"),
+        );
     }
     if let Some(n) = req.max_steps {
         if horizon {

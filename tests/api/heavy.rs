@@ -5,7 +5,7 @@
 use std::time::{Duration, Instant};
 
 use serde_json::{Value, json};
-use tokio::io::AsyncWriteExt;
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::{TcpSocket, TcpStream};
 
 use crate::helpers::{Answer, Server};
@@ -14,16 +14,27 @@ use crate::helpers::{Answer, Server};
 /// client reads nothing.
 const BIG_ANSWER: &str = "/figures/basin?grid=true&resolution=500";
 
-/// A client that asks for `path` as CSV and never reads the answer: a small receive buffer,
-/// so the server's writes stall soon. Dropping it closes the connection.
+/// A client that asks for `path` as CSV and, once its answer has begun (the status line read:
+/// the answer is built and holds its slot), reads no more of it: a small receive buffer, so
+/// the server's writes stall soon. Dropping it closes the connection. Asked again while
+/// another request holds the slot (a 503), for at most 30 s.
 async fn non_reader(s: &Server, path: &str) -> TcpStream {
     let addr = s.base.trim_start_matches("http://").parse().expect("addr");
-    let socket = TcpSocket::new_v4().expect("socket");
-    socket.set_recv_buffer_size(4096).expect("SO_RCVBUF");
-    let mut tcp = socket.connect(addr).await.expect("connect");
-    let request = format!("GET {path} HTTP/1.1\r\nHost: x\r\nAccept: text/csv\r\n\r\n");
-    tcp.write_all(request.as_bytes()).await.expect("write");
-    tcp
+    let deadline = Instant::now() + Duration::from_secs(30);
+    loop {
+        let socket = TcpSocket::new_v4().expect("socket");
+        socket.set_recv_buffer_size(4096).expect("SO_RCVBUF");
+        let mut tcp = socket.connect(addr).await.expect("connect");
+        let request = format!("GET {path} HTTP/1.1\r\nHost: x\r\nAccept: text/csv\r\n\r\n");
+        tcp.write_all(request.as_bytes()).await.expect("write");
+        let mut status = [0u8; 12];
+        tcp.read_exact(&mut status).await.expect("the status line");
+        if &status == b"HTTP/1.1 200" {
+            return tcp;
+        }
+        assert!(Instant::now() < deadline, "never admitted: {status:?}");
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
 }
 
 /// A `/control` batch of `n` entries.
@@ -66,6 +77,10 @@ async fn a_heavy_answer_its_client_does_not_read_keeps_its_slot_until_the_connec
         "4",
         "--write-timeout-ms",
         "60000",
+        // The grid takes seconds in this debug build on a loaded machine: past the default
+        // limit it would be cancelled with a 503, and its slot given back early.
+        "--request-timeout-ms",
+        "120000",
     ])
     .await;
     let reader = non_reader(&s, BIG_ANSWER).await;
@@ -99,6 +114,10 @@ async fn heavy_requests_are_shed_while_unwritten_answers_hold_the_answer_budget(
         "1000000",
         "--write-timeout-ms",
         "60000",
+        // The grid takes seconds in this debug build on a loaded machine: past the default
+        // limit it would be cancelled with a 503, and its slot given back early.
+        "--request-timeout-ms",
+        "120000",
     ])
     .await;
     let reader = non_reader(&s, BIG_ANSWER).await;
@@ -178,11 +197,15 @@ async fn healthz_under_a_batch_flood(
         })
     });
     tokio::time::sleep(Duration::from_millis(300)).await;
+    // At least one request, however late a loaded machine wakes this task.
     let mut latencies = Vec::new();
-    while Instant::now() + Duration::from_millis(300) < stop {
+    loop {
         let started = Instant::now();
         s.get("/healthz").await.ok();
         latencies.push(started.elapsed());
+        if Instant::now() + Duration::from_millis(300) >= stop {
+            break;
+        }
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
     let (ok, shed) = flood.join().expect("flood thread");
@@ -322,6 +345,12 @@ async fn work_past_the_time_limit_stops_with_its_503_and_gives_its_slot_back() {
         "{:?}",
         answered.elapsed()
     );
-    let after = cancelled("abandoned") + cancelled("time_limit");
+    // Counted when the work notices its cancellation, which may be just after its slot is free.
+    let count = || cancelled("abandoned") + cancelled("time_limit");
+    let deadline = Instant::now() + Duration::from_secs(2);
+    while count() < before + 2.0 && Instant::now() < deadline {
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    let after = count();
     assert!(after >= before + 2.0, "{before} → {after}");
 }

@@ -11,6 +11,7 @@ mod figures;
 mod fuzz;
 mod gait_http;
 mod heavy;
+mod horizon_http;
 mod hostile;
 mod memory;
 mod observability;

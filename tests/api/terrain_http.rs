@@ -15,7 +15,7 @@ use crate::helpers::{Server, human, model, problem};
 /// A step answer fed back through the terrain step map: it lands where it says, its books
 /// balance with the height term, its time, length and rise are the terrain's.
 #[track_caller]
-fn check_terrain_step(s: &StepOut, h: f64) {
+pub(crate) fn check_terrain_step(s: &StepOut, h: f64) {
     let (v_minus, v_plus, next) =
         model::terrain_step(s.measured_speed, s.half_angle, s.push_off, h);
     let next = next.expect("the step reaches the next mid-stance");
