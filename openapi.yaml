@@ -211,11 +211,14 @@ paths:
         required: true
       responses:
         '200':
-          description: 'The plan: without `horizon` the fewest steps (reached or not), with it the N-step plan'
+          description: 'The plan: without `horizon` the fewest steps (reached or not), with it the N-step plan; with `horizon` and `Accept: image/svg+xml`, the plan drawn (speed, push-off and step length by step, the ground beneath, the reactive plan beside it with `compare`)'
           content:
             application/json:
               schema:
                 $ref: '#/components/schemas/PlanAnswer'
+            image/svg+xml:
+              schema:
+                type: string
         '400':
           $ref: '#/components/responses/BadRequest'
         '406':

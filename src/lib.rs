@@ -161,7 +161,8 @@ pub const CURB_HEIGHT: f64 = 0.075;
 /// `compass-gait figures DIR`: writes the paper's four figures as `DIR/{name}.svg` (creating
 /// `DIR`), and the controllers before a 7.5 cm curb beside level ground as
 /// `DIR/controllers-step-up.svg` (what `GET /figures/controllers.svg?step_height=0.075`
-/// draws); returns the paths written.
+/// draws), and the curb plan ([`curb_plan`]) with the reactive one beside it as
+/// `DIR/plan-curb.svg`; returns the paths written.
 ///
 /// # Errors
 /// A drawing or I/O error.
@@ -188,7 +189,33 @@ pub fn write_figures(
         "controllers-step-up",
         plot::controllers_on_step(&level, &curb)?,
     )?;
+    let spec = curb_plan(&nominal)?;
+    let plan = gait::horizon::plan_horizon(&spec)?;
+    let reactive = gait::horizon::plan_reactive(&spec, &nominal)?;
+    write("plan-curb", plot::horizon_plan(&plan, Some(&reactive))?)?;
     Ok(written)
+}
+
+/// The README's curb plan: 15 steps from `nominal`'s speed back to it, the curb
+/// ([`CURB_HEIGHT`]) under the eighth, arriving after 15 nominal step times, the step length
+/// fixed at the nominal's (what `POST /control/plan` draws for `{"nominal": {"half_angle": θ₀,
+/// "midstance_speed": w₀}, "measured_speed": w₀, "horizon": 15, "terrain": [0, 0, 0, 0, 0, 0, 0,
+/// 0.075], "arrival_time": 15 T₀, "limits": {"min_half_angle": θ₀, "max_half_angle": θ₀},
+/// "compare": "reactive"}`).
+///
+/// # Errors
+/// When the plan's request is invalid for this nominal.
+pub fn curb_plan(
+    nominal: &gait::SteadyGait,
+) -> Result<gait::horizon::HorizonSpec, gait::GaitError> {
+    let mut input =
+        gait::horizon::HorizonInput::new(nominal.midstance_speed, 15, nominal.midstance_speed);
+    input.terrain = vec![gait::Ground::LEVEL; 7];
+    input.terrain.push(gait::Ground::step(CURB_HEIGHT)?);
+    input.arrival_time = Some(15.0 * nominal.step_time);
+    let theta = Some(nominal.half_angle);
+    input.limits = gait::Limits::new(None, theta, theta, None)?;
+    gait::horizon::HorizonSpec::new(input)
 }
 
 /// `compass-gait healthcheck`: whether the server at `args.addr` answers `GET /healthz` with 200.

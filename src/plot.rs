@@ -13,6 +13,7 @@ use crate::gait::figures::{
     self as data, Basin, BasinEdge, CaptureCurve, Controllers, Coverage, DEFAULT_RESOLUTION,
     FeasibleRegion, Figure, SpeedInterval, SpeedRange,
 };
+use crate::gait::horizon::HorizonPlan;
 
 /// Drawing failed (plotters reported an error: never expected for an in-memory SVG).
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -161,6 +162,17 @@ fn chart<'a, 'b>(
     x_desc: &str,
     y_desc: &str,
 ) -> Result<Chart<'a, 'b>, PlotError> {
+    chart_with(area, caption, frame, (x_desc, 2), y_desc)
+}
+
+/// A chart with labelled axes on `area`, the x labels with `x_decimals` decimals.
+fn chart_with<'a, 'b>(
+    area: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    caption: &str,
+    frame: Frame,
+    (x_desc, x_decimals): (&str, usize),
+    y_desc: &str,
+) -> Result<Chart<'a, 'b>, PlotError> {
     let mut chart = ChartBuilder::on(area)
         .caption(caption, (FONT, 18))
         .margin(14)
@@ -175,7 +187,7 @@ fn chart<'a, 'b>(
         .y_desc(y_desc)
         .axis_desc_style((FONT, 15))
         .label_style((FONT, 13))
-        .x_label_formatter(&|v| format!("{v:.2}"))
+        .x_label_formatter(&|v| format!("{v:.x_decimals$}"))
         .y_label_formatter(&|v| format!("{v:.2}"))
         .draw()
         .map_err(err)?;
@@ -767,6 +779,130 @@ pub fn capture(c: &CaptureCurve) -> Result<String, PlotError> {
             &format!("edge: wᵢ = {:.4}, D = {edge_length:.4}", c.edge_speed),
         )?;
         legend(&mut ch, SeriesLabelPosition::UpperLeft)
+    })
+}
+
+/// An N-step plan ([`crate::gait::horizon`]) by step: the mid-stance speed at each step's
+/// start (and after the last), the push-off and the horizontal step length, with the ground's
+/// profile beneath (the height of each stance foot); a reacting walker's plan beside it,
+/// red dashed, when given.
+///
+/// # Errors
+/// [`PlotError`] if plotters fails.
+pub fn horizon_plan(
+    plan: &HorizonPlan,
+    reactive: Option<&HorizonPlan>,
+) -> Result<String, PlotError> {
+    let plans: Vec<(&HorizonPlan, RGBColor, Stroke, &str)> =
+        std::iter::once((plan, BLUE, Stroke::Solid, "anticipating (the optimal plan)"))
+            .chain(reactive.map(|r| {
+                (
+                    r,
+                    RED,
+                    Stroke::Dashed,
+                    "reacting (nominal until the first step that is not level)",
+                )
+            }))
+            .collect();
+    let n = plan.steps.len();
+    let x = (-0.5, n as f64 + 0.5);
+    // Speeds at step starts k = 0..N (the last is the final speed); per-step values at k + ½.
+    let speeds = |p: &HorizonPlan| -> Vec<Point> {
+        let mut v: Vec<Point> = p
+            .steps
+            .iter()
+            .enumerate()
+            .map(|(k, s)| (k as f64, s.measured_speed))
+            .collect();
+        if let Some(last) = p.steps.last() {
+            v.push((n as f64, last.next_speed));
+        }
+        v
+    };
+    let per_step = |p: &HorizonPlan, f: &dyn Fn(&crate::gait::Step) -> f64| -> Vec<Point> {
+        p.steps
+            .iter()
+            .enumerate()
+            .map(|(k, s)| (k as f64 + 0.5, f(s)))
+            .collect()
+    };
+    let max_of = |pts: &[Vec<Point>]| pts.iter().flatten().map(|p| p.1).fold(0.0, f64::max);
+    let all_speeds: Vec<Vec<Point>> = plans.iter().map(|p| speeds(p.0)).collect();
+    let all_pushes: Vec<Vec<Point>> = plans
+        .iter()
+        .map(|p| per_step(p.0, &|s| s.push_off))
+        .collect();
+    let all_lengths: Vec<Vec<Point>> = plans
+        .iter()
+        .map(|p| per_step(p.0, &|s| s.step_length))
+        .collect();
+    // The ground: the stance foot's height, a stair over the steps.
+    let mut ground: Vec<Point> = vec![(x.0, 0.0)];
+    let mut height = 0.0;
+    for (k, s) in plan.steps.iter().enumerate() {
+        ground.push((k as f64 + 0.5, height));
+        height += s.rise;
+        ground.push((k as f64 + 0.5, height));
+    }
+    ground.push((x.1, height));
+    let (lo, hi) = ground
+        .iter()
+        .fold((0.0_f64, 0.0_f64), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let pad = 0.1 * (hi - lo).max(0.01);
+    let panels = [
+        (
+            "mid-stance speed w",
+            (0.0, nice_ceiling(1.6 * max_of(&all_speeds))),
+            &all_speeds,
+        ),
+        (
+            "push-off P",
+            (0.0, nice_ceiling(1.3 * max_of(&all_pushes))),
+            &all_pushes,
+        ),
+        (
+            "step length D (ℓ)",
+            (0.0, nice_ceiling(1.3 * max_of(&all_lengths))),
+            &all_lengths,
+        ),
+    ];
+    let size = (SIZE.0, 4 * SIZE.1 / 2);
+    render(size, |root| {
+        let areas = root.split_evenly((4, 1));
+        for (i, (desc, y, series)) in panels.iter().enumerate() {
+            let frame = Frame { x, y: *y };
+            let caption = if i == 0 {
+                format!("An optimal plan of {n} steps: speed, push-off and step length by step")
+            } else {
+                String::new()
+            };
+            let mut c = chart_with(&areas[i], &caption, frame, ("step", 0), desc)?;
+            for ((_, color, stroke, label), pts) in plans.iter().zip(series.iter()) {
+                curve(
+                    &mut c,
+                    frame,
+                    pts,
+                    *color,
+                    *stroke,
+                    (i == 0).then_some(*label),
+                )?;
+                c.draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .map_err(err)?;
+            }
+            if i == 0 {
+                legend(&mut c, SeriesLabelPosition::UpperLeft)?;
+            }
+        }
+        let frame = Frame {
+            x,
+            y: (lo - pad, hi + pad),
+        };
+        let mut c = chart_with(&areas[3], "", frame, ("step", 0), "ground height (ℓ)")?;
+        let mut fill = ground.clone();
+        fill.push((x.1, frame.y.0));
+        fill.push((x.0, frame.y.0));
+        region(&mut c, frame, &fill, GREY, None)?;
+        curve(&mut c, frame, &ground, BLACK, Stroke::Solid, None)
     })
 }
 

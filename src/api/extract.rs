@@ -128,3 +128,16 @@ impl<S: Send + Sync> FromRequestParts<S> for Format {
         negotiated(parts, &[Format::Json, Format::Csv])
     }
 }
+
+/// For `/control/plan`: JSON, or with `horizon` the plan drawn as SVG; the format the
+/// request's `Accept` prefers (JSON on a tie), else 406, checked before the body is read.
+#[derive(Debug, Clone, Copy)]
+pub struct JsonOrSvg(pub Format);
+
+impl<S: Send + Sync> FromRequestParts<S> for JsonOrSvg {
+    type Rejection = ApiError;
+
+    async fn from_request_parts(parts: &mut Parts, _state: &S) -> Result<Self, ApiError> {
+        negotiated(parts, &[Format::Json, Format::Svg]).map(JsonOrSvg)
+    }
+}

@@ -1,10 +1,12 @@
 //! `POST /control/plan`.
 
 use axum::Json;
+use axum::http::header;
 use axum::response::{IntoResponse, Response};
 
+use super::accept::Format;
 use super::error::{ApiError, HeavyBodyErrors};
-use super::extract::{ApiJson, JsonOnly};
+use super::extract::{ApiJson, JsonOrSvg};
 use super::input::{PlanInput, PlanKind};
 use super::state::blocking_with;
 use crate::gait::horizon::{plan_horizon, plan_reactive};
@@ -25,13 +27,23 @@ use crate::wire::{PlanOut, PlanRequest};
         ("a curb in 15 steps, on time, step length fixed" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.374_286_160_141_104_3, "horizon": 15, "terrain": [0, 0, 0, 0, 0, 0, 0, 0.075], "arrival_time": 26.651_893_320_920_83, "limits": {"min_half_angle": 0.377_716_692_572_061_7, "max_half_angle": 0.377_716_692_572_061_7}, "compare": "reactive"}))),
         ("a curb in 15 steps, both inputs free" = (value = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.374_286_160_141_104_3, "horizon": 15, "terrain": [0, 0, 0, 0, 0, 0, 0, 0.075], "arrival_time": 26.651_893_320_920_83, "distance": 11.063_972_324_993_95}))),
     )),
-    responses((status = 200, description = "The plan: without `horizon` the fewest steps (reached or not), with it the N-step plan", body = PlanAnswer), HeavyBodyErrors)
+    responses(
+        (status = 200, description = "The plan: without `horizon` the fewest steps (reached or not), with it the N-step plan; with `horizon` and `Accept: image/svg+xml`, the plan drawn (speed, push-off and step length by step, the ground beneath, the reactive plan beside it with `compare`)", content(
+            (PlanAnswer = "application/json"),
+            (String = "image/svg+xml")
+        )),
+        HeavyBodyErrors,
+    )
 )]
 pub async fn post_plan(
-    _: JsonOnly,
+    JsonOrSvg(format): JsonOrSvg,
     ApiJson(req): ApiJson<PlanRequest>,
 ) -> Result<Response, ApiError> {
     let i = PlanInput::try_from(req)?;
+    if format == Format::Svg && matches!(i.kind, PlanKind::Fewest { .. }) {
+        // Only an N-step plan is drawn.
+        return Err(ApiError::NotAcceptable(&[Format::Json]));
+    }
     // Up to 1000 steps of bisection on reachability, or a 200-step optimisation: milliseconds,
     // off the async runtime.
     blocking_with(move |cancel| {
@@ -64,6 +76,16 @@ pub async fn post_plan(
                 } else {
                     None
                 };
+                if format == Format::Svg {
+                    let svg = crate::plot::horizon_plan(&plan, reactive.as_ref().map(|r| &r.0))
+                        .map_err(|e| {
+                            tracing::error!(error = %e, "drawing a plan failed");
+                            ApiError::Internal
+                        })?;
+                    return Ok(
+                        ([(header::CONTENT_TYPE, Format::Svg.content_type())], svg).into_response()
+                    );
+                }
                 let reactive = reactive.as_ref().map(|(p, n)| (p, *n));
                 let out = HorizonOut::new(&plan, reactive, target, *asked, c.extras);
                 Ok(Json(out).into_response())

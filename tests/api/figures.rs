@@ -694,6 +694,43 @@ async fn the_committed_figures_are_the_served_ones() {
             "docs/figures/{name}.svg is stale: regenerate with `cargo run -- figures docs/figures` (or UPDATE_FIGURES=1 cargo test)"
         );
     }
+    // The curb plan, as POST /control/plan draws it.
+    let g = compass_gait::gait::figures::paper_nominal().unwrap();
+    let body = serde_json::json!({
+        "nominal": {"half_angle": g.half_angle, "midstance_speed": g.midstance_speed},
+        "measured_speed": g.midstance_speed,
+        "horizon": 15,
+        "terrain": [0, 0, 0, 0, 0, 0, 0, compass_gait::CURB_HEIGHT],
+        "arrival_time": 15.0 * g.step_time,
+        "limits": {"min_half_angle": g.half_angle, "max_half_angle": g.half_angle},
+        "compare": "reactive",
+    });
+    let served = s
+        .client
+        .post(format!("{}/control/plan", s.base))
+        .header("accept", "image/svg+xml")
+        .json(&body)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(served.status(), 200);
+    assert_eq!(served.headers()["content-type"], "image/svg+xml");
+    let served = served.text().await.unwrap();
+    let file = std::fs::read_to_string(format!("{dir}/plan-curb.svg")).unwrap();
+    assert!(
+        file == served,
+        "docs/figures/plan-curb.svg is stale: regenerate with `cargo run -- figures docs/figures`"
+    );
+    // Only an N-step plan is drawn.
+    let fewest = s
+        .client
+        .post(format!("{}/control/plan", s.base))
+        .header("accept", "image/svg+xml")
+        .json(&serde_json::json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.9}))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(fewest.status(), 406);
 }
 
 #[tokio::test]
