@@ -580,7 +580,7 @@ impl TryFrom<PlanRequest> for PlanInput {
                 input.terrain.clone_from(&terrain);
                 input.arrival_time = req.arrival_time;
                 input.distance = req.distance;
-                input.limits = controller.limits.clone();
+                input.limits = controller.limits;
                 input.objective = match req.objective {
                     Some(PlanObjective::EnergyTime) => HorizonObjective::EnergyTime {
                         time_cost: req.time_cost.unwrap_or(0.0),

@@ -175,7 +175,7 @@ impl Dimensional for PlanOut {
 #[serde(untagged)]
 pub enum PlanAnswer {
     /// With `horizon`.
-    Horizon(HorizonOut),
+    Horizon(Box<HorizonOut>),
     /// Without.
     Fewest(PlanOut),
 }

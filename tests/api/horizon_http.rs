@@ -115,7 +115,7 @@ async fn on_level_ground_on_time_the_plan_is_the_nominal_gait() {
     let s = Server::start().await;
     let (theta, w0, t0) = nominal(&s).await;
     for limits in [fixed(theta), None] {
-        let mut req = request(w0, t0, Vec::new(), limits.clone());
+        let mut req = request(w0, t0, Vec::new(), limits);
         if limits.is_none() {
             req.distance = Some(STEPS as f64 * 2.0 * theta.sin());
         }
