@@ -180,7 +180,7 @@ pub fn capture_on(speed: f64, ground: &Ground, limits: &Limits) -> Result<Captur
     if !(lo < FRAC_PI_4) {
         return Err(too_steep(lo, ground));
     }
-    let g = |t: f64| {
+    let tilted = |t: f64| {
         let a = Angle::new(t);
         match Tilt::new(ground, a) {
             Some(tilt) => {
@@ -190,6 +190,29 @@ pub fn capture_on(speed: f64, ground: &Ground, limits: &Limits) -> Result<Captur
             }
             None => f64::NAN,
         }
+    };
+    // For a step height, g times S (S + r) > 0 (S = 2 sin θ, r = S cos δ; see `Rises`), the
+    // same root with no division; the half-angle form next to the steep limit and on a slope.
+    let height = ground.step_height().filter(|_| ground.is_step());
+    let g = |t: f64| {
+        let Some(h) = height else {
+            return tilted(t);
+        };
+        let a = Angle::new(t);
+        let big_s = 2.0 * a.sin();
+        if !(h.abs() < 0.5 * big_s * big_s) {
+            return f64::NAN;
+        }
+        let r = ((big_s - h) * (big_s + h)).sqrt();
+        let k = big_s * (big_s + r);
+        // 4 sin²((θ ∓ δ)/2) · k = (4 sin²(θ/2) ∓ h) k + 2 cos θ h².
+        let base_k = a.rise() * k + 2.0 * a.cos() * h * h;
+        let (before_k, after_k) = (base_k - h * k, base_k + h * k);
+        if !(before_k.min(after_k) > tol::RISE_CONDITIONED * h.abs() * k) {
+            return tilted(t) * k;
+        }
+        let (sin2, cos2) = a.double();
+        (wi * wi * cos2 * cos2 - 2.0 * h) * k - before_k * sin2 * sin2
     };
     let hi = FRAC_PI_4;
     let (g_lo, g_hi) = (g(lo), g(hi));

@@ -8,7 +8,7 @@
 
 use super::family::{Family, HalfAngleInterval, push_off_tilted, push_off_with, snap};
 use super::numeric::brent_with;
-use super::step::{Angle, take_step_at, take_step_tilted, too_steep};
+use super::step::{Angle, take_step_at, take_step_with_tilt, too_steep};
 use super::terrain::{Ground, Tilt};
 use super::{
     GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, half_angle, positive,
@@ -207,7 +207,8 @@ pub fn control_on(
     }
     let wi = positive("measured_speed", measured_speed)?;
     let wt = target("target_speed", target_speed)?;
-    let family = || Family::on(wi, wt, ground);
+    // Step-length control needs only the roots of P(θ) = P₀ (see `Family::levels`).
+    let family = || Family::on_deferred(wi, wt, ground);
     match strategy {
         Strategy::PushOff => push_off_control_tilted(nominal, wi, wt, ground, limits),
         Strategy::StepLength => step_length_control(nominal, wi, wt, &family(), limits),
@@ -235,7 +236,7 @@ fn push_off_control_tilted(
         push_off_tilted(wi, wt, angle, &tilt),
         limits.max_push_off().unwrap_or(f64::INFINITY),
     );
-    let step = take_step_tilted(wi, theta, angle, p, ground, limits)?;
+    let step = take_step_with_tilt(wi, theta, angle, &tilt, p, limits)?;
     Ok(Control {
         step,
         target_speed: wt,
@@ -475,8 +476,8 @@ fn nearest_nominal_candidates(
     p0: f64,
 ) -> Vec<f64> {
     let dcost = |t: f64| {
-        let p = family.p(t);
-        2.0 * (t - theta0) / (theta0 * theta0) + 2.0 * (p - p0) * family.dp(t) / (p0 * p0)
+        let (p, dp) = family.p_and_dp(t);
+        2.0 * (t - theta0) / (theta0 * theta0) + 2.0 * (p - p0) * dp / (p0 * p0)
     };
     let mut points = Vec::new();
     for i in intervals {

@@ -25,7 +25,7 @@
 
 use super::numeric::brent_with;
 use super::step::Angle;
-use super::terrain::{Ground, Tilt};
+use super::terrain::{Ground, Rises, Tilt};
 use super::{GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, half_angle, tol};
 
 /// The push-off that takes a walker from mid-stance speed `wi` to `wt` in one step of
@@ -82,18 +82,26 @@ pub fn required_push_off_on(
     }
     let theta = half_angle("half_angle", theta)?;
     let angle = Angle::new(theta);
-    let tilt = Tilt::new(ground, angle).ok_or_else(|| super::step::too_steep(theta, ground))?;
-    Ok(push_off_tilted(wi, wt, angle, &tilt))
+    let rises = Rises::new(ground, angle).ok_or_else(|| super::step::too_steep(theta, ground))?;
+    Ok(push_off_rises(wi, wt, angle, &rises))
 }
 
 /// P(θ) on terrain, for θ given by its [`Angle`] and its [`Tilt`].
 #[inline]
 pub(crate) fn push_off_tilted(wi: f64, wt: f64, angle: Angle, tilt: &Tilt) -> f64 {
-    let a = (wi * wi + tilt.before.rise()).sqrt();
-    let b = (wt * wt + tilt.after.rise()).sqrt();
+    push_off_rises(wi, wt, angle, &Rises::of(tilt))
+}
+
+/// P(θ) on terrain from the step's [`Rises`]: `((wᵢ₊₁² − wᵢ² + 2h) + 2A sin²θ (A + B)) /
+/// ((A + B) sin 2θ)`, the level form over one division.
+#[inline]
+pub(crate) fn push_off_rises(wi: f64, wt: f64, angle: Angle, rises: &Rises) -> f64 {
+    let a = (wi * wi + rises.before).sqrt();
+    let b = (wt * wt + rises.after).sqrt();
     let sin_t = angle.sin();
-    let n = ((wt - wi) * (wt + wi) + 2.0 * tilt.rise) / (a + b) + 2.0 * a * sin_t * sin_t;
-    n / angle.double().0
+    let ab = a + b;
+    ((wt - wi) * (wt + wi) + 2.0 * rises.rise + 2.0 * a * sin_t * sin_t * ab)
+        / (ab * angle.double().0)
 }
 
 /// P(θ); at θ = 0 its limit: +∞, −∞ or 0 as wᵢ₊₁ is above, below or equal to wᵢ.
@@ -151,6 +159,8 @@ pub(crate) struct Family {
     /// The shortest half-angle of the family: [`tol::MIN_HALF_ANGLE`] on level ground, else the
     /// shortest step the ground does not make too steep.
     lo: f64,
+    /// The turns of a step height's family are not searched yet ([`Self::on_deferred`]).
+    deferred: bool,
 }
 
 impl Family {
@@ -162,6 +172,7 @@ impl Family {
             ground: Ground::LEVEL,
             maximum: None,
             lo: tol::MIN_HALF_ANGLE,
+            deferred: false,
         };
         family.minimum = family.find_minimum();
         family
@@ -172,6 +183,17 @@ impl Family {
         if ground.is_level() {
             return Family::new(wi, wt);
         }
+        let mut family = Family::on_deferred(wi, wt, ground);
+        family.undefer();
+        family
+    }
+
+    /// [`Self::on`], but for a step height without searching the minimum yet: enough for
+    /// [`Self::levels`] and [`Self::take_step`], which search it only when they need it.
+    pub(crate) fn on_deferred(wi: f64, wt: f64, ground: &Ground) -> Self {
+        if ground.is_level() {
+            return Family::new(wi, wt);
+        }
         let mut family = Family {
             wi,
             wt,
@@ -179,9 +201,20 @@ impl Family {
             ground: *ground,
             maximum: None,
             lo: shortest_step(ground),
+            deferred: true,
         };
-        (family.maximum, family.minimum) = family.find_turns();
+        if !ground.is_step() {
+            family.undefer();
+        }
         family
+    }
+
+    /// Searches the turns a deferred family has not.
+    fn undefer(&mut self) {
+        if self.deferred {
+            (self.maximum, self.minimum) = self.find_turns();
+            self.deferred = false;
+        }
     }
 
     /// The ground the family's steps land on.
@@ -214,9 +247,80 @@ impl Family {
             return push_off_at(self.wi, self.wt, theta);
         }
         let angle = Angle::new(theta);
-        match Tilt::new(&self.ground, angle) {
-            Some(tilt) => push_off_tilted(self.wi, self.wt, angle, &tilt),
+        match Rises::new(&self.ground, angle) {
+            Some(rises) => push_off_rises(self.wi, self.wt, angle, &rises),
             None => f64::NAN,
+        }
+    }
+
+    /// P(θ) and dP/dθ together ([`Self::p`], [`Self::dp`]), off level ground from one tilt.
+    pub(crate) fn p_and_dp(&self, theta: f64) -> (f64, f64) {
+        if self.ground.is_level() {
+            return (self.p(theta), self.dp(theta));
+        }
+        let angle = Angle::new(theta);
+        let Some(t) = Tilt::new(&self.ground, angle) else {
+            return (f64::NAN, f64::NAN);
+        };
+        let (n, sign) = self.numerator_and_slope_sign(angle, &t);
+        let sin2 = angle.double().0;
+        (n / sin2, sign / (sin2 * sin2))
+    }
+
+    /// A function with the sign of dP/dθ off level ground, for root finding only: the
+    /// derivative's numerator `N′S − NS′` ([`Self::slope_sign_tilted`]) times the positive
+    /// A B (A + B) (and S² r, S = 2 sin θ, r = S cos δ, for a step height), which clears
+    /// every division. Near the steep limit (see [`Rises::new`]) it is the unscaled form.
+    fn turn_sign(&self, theta: f64) -> f64 {
+        let (wi, wt) = (self.wi, self.wt);
+        let angle = Angle::new(theta);
+        let (sin2, cos2) = angle.double();
+        let (sin_t, cos_t) = (angle.sin(), angle.cos());
+        let dw = (wt - wi) * (wt + wi);
+        match (self.ground.step_height(), self.ground.is_step()) {
+            (Some(h), true) => {
+                let big_s = 2.0 * sin_t;
+                if !(h.abs() < 0.5 * big_s * big_s) {
+                    return f64::NAN;
+                }
+                let r = ((big_s - h) * (big_s + h)).sqrt();
+                let one_minus_cos = h * h / (big_s * (big_s + r));
+                let base = angle.rise() + 2.0 * cos_t * one_minus_cos;
+                let (before, after) = (base - h, base + h);
+                let sr = big_s * r;
+                if !(before.min(after) > tol::RISE_CONDITIONED * h.abs()) {
+                    // Near the steep limit: the half-angle form, scaled alike (continuous for
+                    // the root finder).
+                    let Some(t) = Tilt::new(&self.ground, angle) else {
+                        return f64::NAN;
+                    };
+                    let a = (wi * wi + t.before.rise()).sqrt();
+                    let b = (wt * wt + t.after.rise()).sqrt();
+                    let sign = self.numerator_and_slope_sign(angle, &t).1;
+                    return sign * a * b * (a + b) * big_s * sr;
+                }
+                let a = (wi * wi + before).sqrt();
+                let b = (wt * wt + after).sqrt();
+                let ab = a + b;
+                let hc = h * cos_t;
+                // S sin(θ ± δ) = S r/2 ± h cos θ; S r (1 ± δ′) = S r ∓ 2 h cos θ.
+                let db = a * (0.5 * sr + hc) * (sr - 2.0 * hc);
+                let da = b * (0.5 * sr - hc) * (sr + 2.0 * hc);
+                let n_ab = dw + 2.0 * h + 2.0 * a * sin_t * sin_t * ab;
+                let dn = db - da * cos2 + 2.0 * a * a * b * sin2 * big_s * sr;
+                dn * ab * sin2 - n_ab * a * b * 2.0 * cos2 * big_s * sr
+            }
+            _ => {
+                let Some(t) = Tilt::new(&self.ground, angle) else {
+                    return f64::NAN;
+                };
+                let a = (wi * wi + t.before.rise()).sqrt();
+                let b = (wt * wt + t.after.rise()).sqrt();
+                let ab = a + b;
+                let n_ab = dw + 2.0 * t.rise + 2.0 * a * sin_t * sin_t * ab;
+                let dn = a * t.after.sin() - b * t.before.sin() * cos2 + 2.0 * a * a * b * sin2;
+                dn * ab * sin2 - n_ab * a * b * 2.0 * cos2
+            }
         }
     }
 
@@ -224,11 +328,16 @@ impl Family {
     /// dA/dθ = sin(θ − δ)(1 − δ′)/A, dB/dθ = sin(θ + δ)(1 + δ′)/B and δ′ = −tan δ cot θ for a
     /// step height (sin δ = h/(2 sin θ)), 0 on a slope.
     fn slope_sign_tilted(&self, theta: f64) -> f64 {
-        let (wi, wt) = (self.wi, self.wt);
         let angle = Angle::new(theta);
         let Some(t) = Tilt::new(&self.ground, angle) else {
             return f64::NAN;
         };
+        self.numerator_and_slope_sign(angle, &t).1
+    }
+
+    /// N = P sin 2θ and the numerator of dP/dθ ([`Self::slope_sign_tilted`]) at a known tilt.
+    fn numerator_and_slope_sign(&self, angle: Angle, t: &Tilt) -> (f64, f64) {
+        let (wi, wt) = (self.wi, self.wt);
         let a = (wi * wi + t.before.rise()).sqrt();
         let b = (wt * wt + t.after.rise()).sqrt();
         let (sin_t, cos_t) = (angle.sin(), angle.cos());
@@ -242,7 +351,7 @@ impl Family {
         let da = t.before.sin() * (1.0 - d_delta) / a;
         let db = t.after.sin() * (1.0 + d_delta) / b;
         let dn = db - da * cos2 + 2.0 * a * sin2;
-        dn * sin2 - n * 2.0 * cos2
+        (n, dn * sin2 - n * 2.0 * cos2)
     }
 
     /// The maximum and minimum of P on (lo, arccos(2/3)) off level ground. For a step height
@@ -253,26 +362,27 @@ impl Family {
         if !(lo < hi) {
             return (None, None);
         }
-        let g = |t: f64| self.slope_sign_tilted(t);
-        if self.ground.is_step() {
-            let (g_lo, g_hi) = (g(lo), g(hi));
+        let g = |t: f64| self.turn_sign(t);
+        let (g_lo, g_hi) = (g(lo), g(hi));
+        // A step height, or a slope falling from the shortest step: at most one turn, a
+        // minimum (the shapes of the module doc), bracketed by the ends.
+        if self.ground.is_step() || g_lo < 0.0 {
             if g_lo < 0.0 && g_hi > 0.0 {
                 return (None, brent_with(g, lo, g_lo, hi, g_hi).ok());
             }
             return (None, None);
         }
+        // Rising from the shortest step on a slope: a maximum, then maybe a minimum.
         let n = tol::TERRAIN_SCAN_POINTS;
-        let at = |k: usize| {
-            if k == n {
-                hi
-            } else {
-                lo + (hi - lo) * 10f64.powf(-7.0 * (1.0 - k as f64 / n as f64))
-            }
-        };
+        // lo + (hi − lo) · 10^(−7 (1 − k/n)), a geometric sequence.
+        let ratio = 10f64.powf(7.0 / n as f64);
+        let mut offset = (hi - lo) * 1e-7;
         let (mut maximum, mut minimum) = (None, None);
-        let mut prev = (lo, g(lo));
+        let mut prev = (lo, g_lo);
         for k in 0..=n {
-            let cur = (at(k), g(at(k)));
+            let t = if k == n { hi } else { lo + offset };
+            offset *= ratio;
+            let cur = (t, if k == n { g_hi } else { g(t) });
             if prev.1.is_finite()
                 && cur.1.is_finite()
                 && prev.1.signum() != cur.1.signum()
@@ -342,12 +452,14 @@ impl Family {
 
     /// The half-angle of P's minimum, when it lies in (lo, hi).
     pub(crate) fn critical(&self, lo: f64, hi: f64) -> Option<f64> {
+        debug_assert!(!self.deferred, "the turns of a deferred family are unknown");
         self.minimum.filter(|&c| lo < c && c < hi)
     }
 
     /// Splits [lo, hi] at P's minimum (and, on terrain, the maximum before it) into pieces on
     /// which P is monotone.
     pub(crate) fn monotone_pieces(&self, lo: f64, hi: f64) -> Vec<(f64, f64)> {
+        debug_assert!(!self.deferred, "the turns of a deferred family are unknown");
         let top = self.maximum.filter(|&c| lo < c && c < hi);
         match (top, self.critical(lo, hi)) {
             (None, Some(c)) => vec![(lo, c), (c, hi)],
@@ -386,6 +498,21 @@ impl Family {
 
     /// Every θ in [1e-12, hi] (on terrain [shortest step, hi]) with P(θ) = level.
     pub(crate) fn levels(&self, hi: f64, level: f64) -> Vec<f64> {
+        if self.deferred {
+            // A step height's P is increasing or U-shaped: with the level between its values
+            // at the ends it is crossed once, and the minimum is not needed to find where.
+            let (fa, fb) = (self.p(self.lo) - level, self.p(hi) - level);
+            if fa * fb < 0.0 {
+                return self
+                    .level_in(self.lo, hi, level)
+                    .into_iter()
+                    .filter(|&t| t > 0.0)
+                    .collect();
+            }
+            let mut family = *self;
+            family.undefer();
+            return family.levels(hi, level);
+        }
         self.monotone_pieces(self.lo, hi)
             .into_iter()
             .filter_map(|(a, b)| self.level_in(a, b, level))
@@ -606,5 +733,70 @@ mod tests {
         let f = Family::new(0.4, 0.6);
         let t = f.force_bound(0.05).unwrap();
         assert!((margin(0.6, t) - 0.05).abs() < 1e-11);
+    }
+}
+
+#[cfg(test)]
+mod terrain_tests {
+    use super::*;
+
+    fn grounds() -> Vec<Ground> {
+        [0.02, -0.02, 0.1, -0.3, 0.5]
+            .into_iter()
+            .map(|h| Ground::step(h).unwrap())
+            .chain(
+                [0.05, -0.05, 0.3, -0.4]
+                    .into_iter()
+                    .map(|g| Ground::slope(g).unwrap()),
+            )
+            .collect()
+    }
+
+    #[test]
+    fn the_scaled_turn_sign_has_the_sign_of_the_slope() {
+        for ground in grounds() {
+            for &(wi, wt) in &[
+                (0.3, 0.5),
+                (0.5, 0.3),
+                (0.407, 0.37),
+                (0.37, 0.37),
+                (0.05, 0.9),
+            ] {
+                let f = Family::on(wi, wt, &ground);
+                let lo = f.lo();
+                for k in 0..=400 {
+                    let t = lo + (MAX_FEASIBLE_HALF_ANGLE - lo) * (f64::from(k) / 400.0).powi(3);
+                    let (scaled, plain) = (f.turn_sign(t), f.slope_sign_tilted(t));
+                    // Where the slope is not rounding noise, the signs agree.
+                    if plain.abs() > 1e-9 {
+                        assert_eq!(
+                            scaled.signum(),
+                            plain.signum(),
+                            "θ = {t} on {ground:?} ({wi} → {wt}): {scaled} vs {plain}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_rises_are_those_of_the_tilt() {
+        for ground in grounds() {
+            let lo = shortest_step(&ground);
+            for k in 0..=400 {
+                let t = lo + (MAX_FEASIBLE_HALF_ANGLE - lo) * (f64::from(k) / 400.0).powi(3);
+                let a = Angle::new(t);
+                let (rises, tilt) = (Rises::new(&ground, a), Tilt::new(&ground, a));
+                assert_eq!(rises.is_some(), tilt.is_some(), "θ = {t} on {ground:?}");
+                let (Some(r), Some(tilt)) = (rises, tilt) else {
+                    continue;
+                };
+                let close = |x: f64, y: f64| (x - y).abs() <= 16.0 * f64::EPSILON * y;
+                assert!(close(r.before, tilt.before.rise()), "θ = {t} on {ground:?}");
+                assert!(close(r.after, tilt.after.rise()), "θ = {t} on {ground:?}");
+                assert_eq!(r.rise, tilt.rise);
+            }
+        }
     }
 }

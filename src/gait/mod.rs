@@ -106,6 +106,11 @@ pub mod tol {
     /// uphill slope P(θ) can rise, fall and rise again: more than the one minimum of level
     /// ground). Log-spaced from the shortest admissible step, where the extra maximum sits.
     pub const TERRAIN_SCAN_POINTS: usize = 48;
+    /// On a step height the drops 4 sin²((θ ∓ δ)/2) are computed as a difference
+    /// `4 sin²(θ/2) + 2 cos θ (1 − cos δ) ∓ h`, whose rounding is about ε|h|: it is used where
+    /// both drops are at least this many times |h| (so within an ulp or two of the half-angle
+    /// form), and the half-angles of the step's tilt elsewhere (near the steep limit).
+    pub const RISE_CONDITIONED: f64 = 2.0;
     /// Energy books on terrain balance to this, relative to the scale of their terms
     /// (v⁻², v⁺², P², wᵢ², wᵢ₊₁², |h|): the tests' bound.
     pub const ENERGY_BALANCE: f64 = 1e-12;

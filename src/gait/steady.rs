@@ -1084,8 +1084,15 @@ impl Slope {
 /// point is found by bisection and scanned too.
 fn scan_roots(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
     let n = SLOPE_SCAN_POINTS;
+    // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence: one `powf`, not one a point.
+    let ratio = 10f64.powf(9.0 / n as f64);
+    let mut offset = (hi - lo) * 1e-9;
     let mut grid: Vec<f64> = (0..n)
-        .map(|k| lo + (hi - lo) * 10f64.powf(-9.0 * (1.0 - k as f64 / n as f64)))
+        .map(|_| {
+            let t = lo + offset;
+            offset *= ratio;
+            t
+        })
         .chain((0..=n).map(|k| lo + (hi - lo) * (k as f64 / n as f64)))
         .collect();
     grid.sort_by(f64::total_cmp);

@@ -613,6 +613,26 @@ pub(crate) fn take_step_tilted(
     let Some(tilt) = Tilt::new(ground, a) else {
         return Err(too_steep(theta, ground));
     };
+    take_step_with_tilt(wi, theta, a, &tilt, p, limits)
+}
+
+/// [`take_step_tilted`] with the step's [`Tilt`] known (push-off control computed it for P).
+pub(crate) fn take_step_with_tilt(
+    measured_speed: f64,
+    theta: f64,
+    a: Angle,
+    tilt: &Tilt,
+    push_off: f64,
+    limits: &Limits,
+) -> Result<Step, GaitError> {
+    let wi = positive("measured_speed", measured_speed)?;
+    let p = push_off;
+    if p.is_nan() {
+        return Err(GaitError::InvalidInput {
+            quantity: "push_off",
+            detail: "must be a number",
+        });
+    }
     if p.abs() > tol::INPUT_CEILING {
         let reason = if p < 0.0 {
             Reason::NegativePushOff

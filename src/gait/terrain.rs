@@ -287,6 +287,74 @@ impl Tilt {
     }
 }
 
+/// What P(θ) and the capture condition need of a step's two stance angles: the drops
+/// 4 sin²((θ ∓ δ)/2) of v² from mid-stance to heel-strike and after it, and the rise h,
+/// without the half-angles of [`Tilt`] (one `sqrt` and one division for a step height, where
+/// `Tilt` needs two of each).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Rises {
+    /// 4 sin²((θ − δ)/2) = 2(1 − cos(θ − δ)).
+    pub before: f64,
+    /// 4 sin²((θ + δ)/2).
+    pub after: f64,
+    /// h = cos(θ − δ) − cos(θ + δ), so `after − before = 2h`.
+    pub rise: f64,
+}
+
+impl Rises {
+    /// The rises of a step of half-angle θ (its [`Angle`]) on `ground`; `None` exactly when
+    /// [`Tilt::new`] is `None` (too steep).
+    ///
+    /// For a step height, with S = 2 sin θ and r = S cos δ = √(S² − h²):
+    /// `1 − cos δ = h² / (S (S + r))` and `4 sin²((θ ∓ δ)/2) = 4 sin²(θ/2) + 2 cos θ (1 − cos δ) ∓ h`.
+    /// The difference loses digits only next to the steep limit (θ − δ → 0); there, and on a
+    /// slope, the rises come from [`Tilt`].
+    #[inline]
+    pub(crate) fn new(ground: &Ground, a: Angle) -> Option<Rises> {
+        match ground.kind {
+            Kind::Level => {
+                let r = a.rise();
+                Some(Rises {
+                    before: r,
+                    after: r,
+                    rise: 0.0,
+                })
+            }
+            Kind::Step { height } => {
+                let big_s = 2.0 * a.sin();
+                // |δ| < θ ⇔ |h| < 2 sin²θ, as in `Tilt::new`.
+                if !(height.abs() < 0.5 * big_s * big_s) {
+                    return None;
+                }
+                let r = ((big_s - height) * (big_s + height)).sqrt();
+                let one_minus_cos = height * height / (big_s * (big_s + r));
+                let base = a.rise() + 2.0 * a.cos() * one_minus_cos;
+                let (before, after) = (base - height, base + height);
+                if before.min(after) > tol::RISE_CONDITIONED * height.abs() {
+                    Some(Rises {
+                        before,
+                        after,
+                        rise: height,
+                    })
+                } else {
+                    Tilt::new(ground, a).map(|t| Rises::of(&t))
+                }
+            }
+            Kind::Slope { .. } => Tilt::new(ground, a).map(|t| Rises::of(&t)),
+        }
+    }
+
+    /// The rises of a known [`Tilt`].
+    #[inline]
+    pub(crate) fn of(t: &Tilt) -> Rises {
+        Rises {
+            before: t.before.rise(),
+            after: t.after.rise(),
+            rise: t.rise,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
