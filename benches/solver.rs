@@ -4,6 +4,7 @@
 
 use std::hint::black_box;
 
+use compass_gait::gait::horizon::{HorizonInput, HorizonSpec, plan_horizon};
 use compass_gait::gait::plan::{plan, plan_on};
 use compass_gait::gait::table::{control_table, speed_grid};
 use compass_gait::gait::{
@@ -398,6 +399,44 @@ fn one_step(c: &mut Criterion) {
     });
 }
 
+/// N-step plans (`gait::horizon`) at the §5.1 gait, arriving in N nominal step times: 15
+/// steps over a 7.5 cm curb at step 8 with the step length fixed at θ₀, then with both inputs
+/// free and the distance of the fixed plan, and 100 steps with a curb every 10.
+fn horizon(c: &mut Criterion) {
+    let g = human();
+    let curb = Ground::step(0.075).unwrap();
+    let spec = |n: usize, every: usize, free: bool| {
+        let mut input = HorizonInput::new(g.midstance_speed, n, g.midstance_speed);
+        input.terrain = (0..n)
+            .map(|k| {
+                if k % every == every - 1 {
+                    curb
+                } else {
+                    Ground::LEVEL
+                }
+            })
+            .collect();
+        input.arrival_time = Some(n as f64 * g.step_time);
+        input.limits = Limits::new(None, Some(g.half_angle), Some(g.half_angle), None).unwrap();
+        if free {
+            let fixed = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+            input.limits = Limits::NONE;
+            input.distance = Some(fixed.totals.distance);
+        }
+        HorizonSpec::new(input).unwrap()
+    };
+    let mut group = c.benchmark_group("horizon");
+    for (name, s) in [
+        ("15_steps_curb_fixed_length", spec(15, 8, false)),
+        ("15_steps_curb_both_free", spec(15, 8, true)),
+        ("100_steps_curbs_fixed_length", spec(100, 10, false)),
+    ] {
+        assert!(plan_horizon(&s).is_ok(), "{name}");
+        group.bench_function(name, |b| b.iter(|| plan_horizon(black_box(&s))));
+    }
+    group.finish();
+}
+
 criterion_group!(
     benches,
     kernels,
@@ -405,6 +444,7 @@ criterion_group!(
     controllers,
     one_step,
     multi_step,
-    large
+    large,
+    horizon
 );
 criterion_main!(benches);

@@ -34,7 +34,8 @@
 //! 1. **Dynamic programming** over [`DP_GRID`] speeds per intermediate node (evenly spaced up
 //!    to the node's own force bound) with the step cost `P²/2 + λ T`. The time constraint enters
 //!    through the multiplier λ: Σ T of the DP's path does not increase with λ, so a bracketed
-//!    search on λ finds the path whose time is nearest `arrival_time`. The fastest and slowest
+//!    search on λ (on a coarse grid of [`DP_COARSE_GRID`] speeds, then one fine DP at the λ
+//!    found) finds the path whose time is nearest `arrival_time`. The fastest and slowest
 //!    paths (costs ±T alone) bound the arrival times the terrain allows within the limits.
 //!    With θ free the DP runs at the uniform step length that covers the distance (or at the
 //!    lower half-angle bound without one), and Newton frees θ.
@@ -101,8 +102,20 @@ const NEWTON_MAX_ITERATIONS: usize = 80;
 /// Halvings of a Newton step before it is given up as infeasible.
 const STEP_HALVINGS: usize = 50;
 
-/// Evaluations of the DP in the bracketed search on the time multiplier.
+/// Speeds per intermediate node in the coarse dynamic programme of the search on the time
+/// multiplier.
+pub const DP_COARSE_GRID: usize = 16;
+
+/// Evaluations of the DP in each phase (bracketing, bisection) of the search on the time
+/// multiplier.
 const MULTIPLIER_SEARCH_ITERATIONS: usize = 24;
+
+/// The first multiplier tried when bracketing (then ×4 each time).
+const MULTIPLIER_START: f64 = 1e-2;
+
+/// The bisection on the multiplier stops at this relative width: the DP's Σ T is piecewise
+/// constant in λ and Newton corrects the rest.
+const MULTIPLIER_REL_TOL: f64 = 1e-3;
 
 /// A multiplier estimate of an active constraint counts as of the wrong sign only beyond this
 /// (rounding of a constraint that is just active).
@@ -391,8 +404,9 @@ pub fn plan_horizon(spec: &HorizonSpec) -> Result<HorizonPlan, GaitError> {
     let n = spec.horizon();
     let bounds = theta_bounds(spec)?;
     let (thetas, at_bound) = initial_half_angles(spec, &bounds)?;
-    let tables = Tables::new(spec, &thetas)?;
-    let (path, lambda) = global_search(spec, &tables)?;
+    let fine = Tables::new(spec, &thetas, DP_GRID);
+    let coarse = Tables::new(spec, &thetas, DP_COARSE_GRID);
+    let (path, lambda) = global_search(spec, &coarse, &fine)?;
     let mut state = State {
         w: path,
         th: thetas,
@@ -414,7 +428,7 @@ pub fn plan_horizon(spec: &HorizonSpec) -> Result<HorizonPlan, GaitError> {
         steps,
         Optimality {
             grid_points: DP_GRID,
-            grid_spacing: tables.spacing,
+            grid_spacing: fine.spacing,
             kkt_residual: report.residual,
             newton_iterations: report.iterations,
             active_constraints: state.active.len()
@@ -857,7 +871,9 @@ fn initial_half_angles(
 /// transition's push-off, which is two multiplications).
 struct Tables {
     n: usize,
-    /// Speeds, node-major, `DP_GRID` per node (nodes 0 and N use index 0 only).
+    /// Speeds per interior node.
+    g: usize,
+    /// Speeds, node-major, `g` per node (nodes 0 and N use index 0 only).
     speeds: Vec<f64>,
     /// Speeds per node (1 at the ends).
     count: Vec<usize>,
@@ -877,9 +893,8 @@ struct Tables {
 }
 
 impl Tables {
-    fn new(spec: &HorizonSpec, thetas: &[f64]) -> Result<Self, GaitError> {
+    fn new(spec: &HorizonSpec, thetas: &[f64], g: usize) -> Self {
         let n = spec.horizon();
-        let g = DP_GRID;
         let required = spec.limits.required_margin() + tol::MARGIN_SLACK;
         let tilts: Vec<(f64, f64)> = thetas
             .iter()
@@ -918,6 +933,7 @@ impl Tables {
         }
         let mut t = Tables {
             n,
+            g,
             v_minus: vec![0.0; n * g],
             t_before: vec![0.0; n * g],
             ok_from: vec![false; n * g],
@@ -951,11 +967,18 @@ impl Tables {
                 t.t_after[k * g + j] = half.unwrap_or(f64::INFINITY);
             }
         }
-        Ok(t)
+        t
     }
 
     /// The path of least `work · Σ P²/2 + lambda · Σ T` through the grid, and its Σ T;
     /// `None` when no feasible path exists.
+    /// [`Self::run`] with its own buffers.
+    fn runner(&self) -> impl FnMut(f64, f64) -> Option<(Vec<f64>, f64)> + '_ {
+        let mut back = vec![0u16; self.n * self.g];
+        let mut value = vec![0.0; 2 * self.g];
+        move |work, lambda| self.run(work, lambda, &mut back, &mut value)
+    }
+
     fn run(
         &self,
         work: f64,
@@ -963,7 +986,7 @@ impl Tables {
         back: &mut [u16],
         value: &mut [f64],
     ) -> Option<(Vec<f64>, f64)> {
-        let g = DP_GRID;
+        let g = self.g;
         let n = self.n;
         let (cur, next) = value.split_at_mut(g);
         cur[0] = 0.0;
@@ -1018,12 +1041,16 @@ impl Tables {
 }
 
 /// The DP's path (and the λ it was found at: the total weight of Σ T) nearest the arrival
-/// time, or at λ = time_cost without one.
-fn global_search(spec: &HorizonSpec, tables: &Tables) -> Result<(Vec<f64>, f64), GaitError> {
+/// time, or at λ = time_cost without one. The search on λ runs on the coarse grid; the path
+/// is then the fine grid's at the λ found.
+fn global_search(
+    spec: &HorizonSpec,
+    coarse: &Tables,
+    fine: &Tables,
+) -> Result<(Vec<f64>, f64), GaitError> {
     let n = spec.horizon();
-    let mut back = vec![0u16; n * DP_GRID];
-    let mut value = vec![0.0; 2 * DP_GRID];
-    let mut run = |work: f64, lambda: f64| tables.run(work, lambda, &mut back, &mut value);
+    let mut run_coarse = coarse.runner();
+    let mut run_fine = fine.runner();
     let unreachable = || {
         GaitError::physical(
             Reason::TargetUnreachable,
@@ -1035,11 +1062,9 @@ fn global_search(spec: &HorizonSpec, tables: &Tables) -> Result<(Vec<f64>, f64),
         )
     };
     let Some(want) = spec.arrival_time else {
-        let (path, _) = run(1.0, spec.time_cost).ok_or_else(unreachable)?;
+        let (path, _) = run_fine(1.0, spec.time_cost).ok_or_else(unreachable)?;
         return Ok((path, spec.time_cost));
     };
-    let (fast, t_fast) = run(0.0, 1.0).ok_or_else(unreachable)?;
-    let (slow, t_slow) = run(0.0, -1.0).ok_or_else(unreachable)?;
     let refuse = |detail: String| {
         Err(GaitError::physical(
             Reason::ArrivalTimeUnreachable,
@@ -1047,51 +1072,60 @@ fn global_search(spec: &HorizonSpec, tables: &Tables) -> Result<(Vec<f64>, f64),
             None,
         ))
     };
+    // The fastest and slowest chains (costs ±Σ T alone), the fine grid's where the coarse
+    // one's do not reach the arrival time.
+    let extreme =
+        |sign: f64,
+         run_coarse: &mut dyn FnMut(f64, f64) -> Option<(Vec<f64>, f64)>,
+         run_fine: &mut dyn FnMut(f64, f64) -> Option<(Vec<f64>, f64)>| {
+            let c = run_coarse(0.0, sign);
+            match &c {
+                Some((_, t)) if sign * (want - t) >= 0.0 => c,
+                _ => run_fine(0.0, sign).or(c),
+            }
+        };
+    let (fast, t_fast) = extreme(1.0, &mut run_coarse, &mut run_fine).ok_or_else(unreachable)?;
     if want < t_fast {
         return refuse(format!(
             "the arrival time {want} is too short: the fastest {n} steps over this terrain within the limits take about {t_fast:.6} (to the plan's grid)"
         ));
     }
+    let (slow, t_slow) = extreme(-1.0, &mut run_coarse, &mut run_fine).ok_or_else(unreachable)?;
     if want > t_slow {
         return refuse(format!(
             "the arrival time {want} is too long: the slowest {n} steps over this terrain within the limits take about {t_slow:.6} (to the plan's grid)"
         ));
     }
     // Σ T(λ) does not increase with λ: bracket the arrival time, then bisect.
-    let mut best: Option<(Vec<f64>, f64, f64)> = None;
-    let consider =
-        |path: Vec<f64>, time: f64, lambda: f64, best: &mut Option<(Vec<f64>, f64, f64)>| {
-            if best
-                .as_ref()
-                .is_none_or(|b| (time - want).abs() < (b.1 - want).abs())
-            {
-                *best = Some((path, time, lambda));
-            }
-        };
-    let at =
-        |lambda: f64, run: &mut dyn FnMut(f64, f64) -> Option<(Vec<f64>, f64)>| run(1.0, lambda);
-    let (mut lo, mut hi) = (0.0f64, 0.0f64);
-    let Some((p0, t0)) = at(0.0, &mut run) else {
+    let mut best: Option<(f64, f64)> = None;
+    let mut consider = |time: f64, lambda: f64| {
+        if best.is_none_or(|b| (time - want).abs() < (b.0 - want).abs()) {
+            best = Some((time, lambda));
+        }
+    };
+    let Some((_, t0)) = run_coarse(1.0, 0.0) else {
         return Err(unreachable());
     };
     let slower = t0 > want;
-    consider(p0, t0, 0.0, &mut best);
-    let mut step = 1e-2;
+    consider(t0, 0.0);
+    let (mut lo, mut hi) = (0.0f64, 0.0f64);
+    let mut step = MULTIPLIER_START;
     let mut bracketed = false;
     for _ in 0..MULTIPLIER_SEARCH_ITERATIONS {
         let lambda = if slower { step } else { -step };
-        if let Some((p, t)) = at(lambda, &mut run) {
-            let crossed = if slower { t <= want } else { t >= want };
-            consider(p, t, lambda, &mut best);
-            if crossed {
-                (lo, hi) = if slower {
-                    (lambda / 4.0, lambda)
+        if let Some((_, t)) = run_coarse(1.0, lambda) {
+            consider(t, lambda);
+            if (slower && t <= want) || (!slower && t >= want) {
+                let previous = if step == MULTIPLIER_START {
+                    0.0
                 } else {
-                    (lambda, lambda / 4.0)
+                    lambda / 4.0
                 };
-                if lambda.abs() <= 1e-2 {
-                    (lo, hi) = if slower { (0.0, lambda) } else { (lambda, 0.0) };
-                }
+                (lo, hi) = if slower {
+                    (previous, lambda)
+                } else {
+                    (lambda, previous)
+                };
                 bracketed = true;
                 break;
             }
@@ -1099,26 +1133,28 @@ fn global_search(spec: &HorizonSpec, tables: &Tables) -> Result<(Vec<f64>, f64),
         step *= 4.0;
     }
     if !bracketed {
-        let (path, lambda) = if slower { (fast, 1e12) } else { (slow, -1e12) };
-        return Ok((path, lambda));
+        return Ok(if slower { (fast, 1e12) } else { (slow, -1e12) });
     }
     // lo has Σ T ≥ want, hi has Σ T ≤ want.
     for _ in 0..MULTIPLIER_SEARCH_ITERATIONS {
         let mid = 0.5 * (lo + hi);
-        let Some((p, t)) = at(mid, &mut run) else {
+        let Some((_, t)) = run_coarse(1.0, mid) else {
             break;
         };
-        consider(p, t, mid, &mut best);
+        consider(t, mid);
         if t > want {
             lo = mid;
         } else {
             hi = mid;
         }
-        if (hi - lo).abs() <= 1e-6 * hi.abs().max(lo.abs()).max(1e-6) {
+        if (hi - lo).abs() <= MULTIPLIER_REL_TOL * hi.abs().max(lo.abs()) {
             break;
         }
     }
-    let (path, _, lambda) = best.ok_or_else(unreachable)?;
+    let (_, lambda) = best.ok_or_else(unreachable)?;
+    let (path, _) = run_fine(1.0, lambda)
+        .or_else(|| run_coarse(1.0, lambda))
+        .ok_or_else(unreachable)?;
     Ok((path, lambda))
 }
 
