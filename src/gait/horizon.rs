@@ -121,6 +121,10 @@ const MULTIPLIER_REL_TOL: f64 = 1e-3;
 /// (rounding of a constraint that is just active).
 const MULTIPLIER_SIGN_TOL: f64 = 1e-10;
 
+/// How far inside [0, max_push_off] an active push-off bound is held, so that the push-off
+/// the answer's step map recomputes (which differs by rounding, ~1e-15) stays within it.
+const PUSH_OFF_CLEARANCE: f64 = 1e-13;
+
 /// How far inside the ground's steepness bound |δ| < θ a free half-angle must stay
 /// (relative): at the bound the step degenerates.
 const STEEPNESS_CLEARANCE: f64 = 1e-6;
@@ -406,7 +410,7 @@ pub fn plan_horizon(spec: &HorizonSpec) -> Result<HorizonPlan, GaitError> {
     let (thetas, at_bound) = initial_half_angles(spec, &bounds)?;
     let fine = Tables::new(spec, &thetas, DP_GRID);
     let coarse = Tables::new(spec, &thetas, DP_COARSE_GRID);
-    let (path, lambda) = global_search(spec, &coarse, &fine)?;
+    let (path, lambda, refusal) = global_search(spec, &coarse, &fine)?;
     let mut state = State {
         w: path,
         th: thetas,
@@ -418,11 +422,18 @@ pub fn plan_horizon(spec: &HorizonSpec) -> Result<HorizonPlan, GaitError> {
         y_d: None,
         active: Vec::new(),
     };
+    if !lambda.is_finite() && spec.arrival_time.is_some() {
+        state.y_t = Some(estimate_time_multiplier(spec, &state));
+    }
     if spec.fixed_theta.is_none() && spec.distance.is_some() {
         state.y_d = Some(estimate_distance_multiplier(spec, &state));
     }
-    let report = refine(spec, &bounds, &mut state)?;
-    let steps = chain(spec, &state)?;
+    let refined = refine(spec, &bounds, &mut state).and_then(|r| Ok((r, chain(spec, &state)?)));
+    let (report, steps) = match (refined, refusal) {
+        (Ok(done), _) => done,
+        (Err(_), Some(refusal)) => return Err(refusal),
+        (Err(e), None) => return Err(e),
+    };
     Ok(assemble(
         spec,
         steps,
@@ -1040,14 +1051,16 @@ impl Tables {
     }
 }
 
+/// What the global search found: a path, the λ it was found at (the total weight of Σ T; NaN
+/// when the arrival time lies beyond the grid's fastest or slowest path, whose path it then
+/// is), and in that case the refusal to give if the refinement cannot reach the time either
+/// (the grid's extremes are slower and faster than the true ones by up to its resolution).
+type Search = (Vec<f64>, f64, Option<GaitError>);
+
 /// The DP's path (and the λ it was found at: the total weight of Σ T) nearest the arrival
 /// time, or at λ = time_cost without one. The search on λ runs on the coarse grid; the path
 /// is then the fine grid's at the λ found.
-fn global_search(
-    spec: &HorizonSpec,
-    coarse: &Tables,
-    fine: &Tables,
-) -> Result<(Vec<f64>, f64), GaitError> {
+fn global_search(spec: &HorizonSpec, coarse: &Tables, fine: &Tables) -> Result<Search, GaitError> {
     let n = spec.horizon();
     let mut run_coarse = coarse.runner();
     let mut run_fine = fine.runner();
@@ -1063,15 +1076,9 @@ fn global_search(
     };
     let Some(want) = spec.arrival_time else {
         let (path, _) = run_fine(1.0, spec.time_cost).ok_or_else(unreachable)?;
-        return Ok((path, spec.time_cost));
+        return Ok((path, spec.time_cost, None));
     };
-    let refuse = |detail: String| {
-        Err(GaitError::physical(
-            Reason::ArrivalTimeUnreachable,
-            detail,
-            None,
-        ))
-    };
+    let refuse = |detail: String| GaitError::physical(Reason::ArrivalTimeUnreachable, detail, None);
     // The fastest and slowest chains (costs ±Σ T alone), the fine grid's where the coarse
     // one's do not reach the arrival time.
     let extreme =
@@ -1086,14 +1093,22 @@ fn global_search(
         };
     let (fast, t_fast) = extreme(1.0, &mut run_coarse, &mut run_fine).ok_or_else(unreachable)?;
     if want < t_fast {
-        return refuse(format!(
-            "the arrival time {want} is too short: the fastest {n} steps over this terrain within the limits take about {t_fast:.6} (to the plan's grid)"
+        return Ok((
+            fast,
+            f64::NAN,
+            Some(refuse(format!(
+                "the arrival time {want} is too short: the fastest {n} steps over this terrain within the limits take about {t_fast:.6} (to the plan's grid)"
+            ))),
         ));
     }
     let (slow, t_slow) = extreme(-1.0, &mut run_coarse, &mut run_fine).ok_or_else(unreachable)?;
     if want > t_slow {
-        return refuse(format!(
-            "the arrival time {want} is too long: the slowest {n} steps over this terrain within the limits take about {t_slow:.6} (to the plan's grid)"
+        return Ok((
+            slow,
+            f64::NAN,
+            Some(refuse(format!(
+                "the arrival time {want} is too long: the slowest {n} steps over this terrain within the limits take about {t_slow:.6} (to the plan's grid)"
+            ))),
         ));
     }
     // Σ T(λ) does not increase with λ: bracket the arrival time, then bisect.
@@ -1133,7 +1148,7 @@ fn global_search(
         step *= 4.0;
     }
     if !bracketed {
-        return Ok(if slower { (fast, 1e12) } else { (slow, -1e12) });
+        return Ok((if slower { fast } else { slow }, f64::NAN, None));
     }
     // lo has Σ T ≥ want, hi has Σ T ≤ want.
     for _ in 0..MULTIPLIER_SEARCH_ITERATIONS {
@@ -1155,7 +1170,7 @@ fn global_search(
     let (path, _) = run_fine(1.0, lambda)
         .or_else(|| run_coarse(1.0, lambda))
         .ok_or_else(unreachable)?;
-    Ok((path, lambda))
+    Ok((path, lambda, None))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1179,8 +1194,8 @@ const CONS: [Con; 4] = [Con::PushOffMin, Con::PushOffMax, Con::Before, Con::Afte
 /// gᶜ as a jet.
 fn con_jet(c: Con, l: &Local, max_push_off: f64, required: f64) -> Jet {
     match c {
-        Con::PushOffMin => l.p,
-        Con::PushOffMax => Jet::cst(max_push_off).sub(l.p),
+        Con::PushOffMin => l.p.sub(Jet::cst(PUSH_OFF_CLEARANCE)),
+        Con::PushOffMax => Jet::cst(max_push_off - PUSH_OFF_CLEARANCE).sub(l.p),
         Con::Before => l.before.sub(Jet::cst(required)),
         Con::After => l.after.sub(Jet::cst(required)),
     }
@@ -1207,6 +1222,23 @@ struct State {
 struct Report {
     residual: f64,
     iterations: usize,
+}
+
+/// λ that best makes ∂L/∂wₖ vanish at the starting point (least squares over the nodes).
+fn estimate_time_multiplier(spec: &HorizonSpec, s: &State) -> f64 {
+    let n = spec.horizon();
+    let (mut a, mut b) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+    for k in 0..n {
+        if let Some(l) = local(s.w[k], s.th[k], s.w[k + 1], &spec.terrain[k]) {
+            for (node, i) in [(k, 0), (k + 1, 2)] {
+                a[node] += l.p.v * l.p.g[i] + spec.time_cost * l.t.g[i];
+                b[node] += l.t.g[i];
+            }
+        }
+    }
+    let num: f64 = (1..n).map(|k| a[k] * b[k]).sum();
+    let den: f64 = (1..n).map(|k| b[k] * b[k]).sum();
+    if den > 0.0 { -num / den } else { 0.0 }
 }
 
 /// μ that best makes ∂L/∂θₖ vanish at the starting point (least squares over the steps).
@@ -1480,6 +1512,28 @@ fn refine(spec: &HorizonSpec, bounds: &Bounds, s: &mut State) -> Result<Report, 
             "the plan's refinement did not converge (KKT residual {norm:e})"
         ))
     };
+    // One step of fixed length: nothing to choose, the constraints hold or they do not.
+    if n == 1 && spec.fixed_theta.is_some() {
+        let locals = locals_at(spec, &s.w, &s.th).ok_or_else(|| not_converged(f64::NAN))?;
+        if let Some(want) = spec.arrival_time {
+            let t = locals[0].t.v;
+            if (t - want).abs() > KKT_ACCEPT * want.max(1.0) {
+                return Err(GaitError::physical(
+                    Reason::ArrivalTimeUnreachable,
+                    format!(
+                        "a single step of the fixed length from {} to {} takes {t}, not the arrival time {want}",
+                        spec.start, spec.target
+                    ),
+                    None,
+                ));
+            }
+        }
+        s.y_t = None;
+        return Ok(Report {
+            residual: 0.0,
+            iterations: 0,
+        });
+    }
     let mut best_norm = f64::INFINITY;
     let mut stalled = 0;
     let mut last_norm = f64::INFINITY;
@@ -2094,5 +2148,60 @@ mod tests {
             plan_reactive(&spec, &g).unwrap(),
             plan_horizon(&spec).unwrap()
         );
+    }
+
+    #[test]
+    fn a_single_step_of_fixed_length_meets_its_own_time_and_no_other() {
+        let g = paper_nominal().unwrap();
+        let mut input = HorizonInput::new(0.35, 1, g.midstance_speed);
+        input.limits = fixed(g.half_angle);
+        let free_time = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+        assert_sound(&free_time, &input);
+        input.arrival_time = Some(free_time.totals.time);
+        let plan = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+        assert_sound(&plan, &input);
+        input.arrival_time = Some(free_time.totals.time + 0.1);
+        let e = plan_horizon(&HorizonSpec::new(input).unwrap()).unwrap_err();
+        assert_eq!(e.reason(), Some(Reason::ArrivalTimeUnreachable));
+    }
+
+    #[test]
+    fn with_only_a_lower_half_angle_bound_least_work_takes_the_shortest_steps_allowed() {
+        let (g, mut input) = curb_input(6, 3, 0.05);
+        let lo = 0.3;
+        input.limits = Limits::new(None, Some(lo), None, None).unwrap();
+        input.arrival_time = Some(6.0 * g.step_time);
+        let plan = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+        assert_sound(&plan, &input);
+        for s in &plan.steps {
+            assert!(s.half_angle >= lo);
+        }
+        // Not worse than walking every step at the bound.
+        let mut at_bound = input.clone();
+        at_bound.limits = fixed(lo);
+        let fixed_plan = plan_horizon(&HorizonSpec::new(at_bound).unwrap()).unwrap();
+        assert!(plan.cost() <= fixed_plan.cost() + 1e-12);
+    }
+
+    #[test]
+    fn no_point_of_a_dense_grid_beats_a_three_step_plan_against_a_push_off_limit() {
+        let (g, mut input) = curb_input(3, 1, 0.075);
+        let free = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+        let peak = free.steps.iter().map(|s| s.push_off).fold(0.0, f64::max);
+        input.limits = Limits::new(
+            Some(peak - 0.005),
+            Some(g.half_angle),
+            Some(g.half_angle),
+            None,
+        )
+        .unwrap();
+        let plan = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+        assert_sound(&plan, &input);
+        assert!(plan.optimality.active_constraints >= 1);
+        let brute = brute_force_fixed(&input, 4000);
+        assert!(brute >= plan.cost() - 1e-12, "{brute} < {}", plan.cost());
+        // On the limit the cost is not flat: the grid (spacing 2e-4 in w₁) comes within
+        // about its spacing times the slope.
+        assert!(brute - plan.cost() < 1e-4, "{brute} vs {}", plan.cost());
     }
 }
