@@ -1856,7 +1856,7 @@ paths:
       summary: |-
         Walks `step_count` steps from `initial_speed` under a controller, with pushes at mid-stance
         and target changes; records every step, where it fell and why, and on request the hip path.
-      description: 'A walk of `step_count` steps (at most 10000 by default) under `strategy`: at most one push (`disturbances`) and one target change (`target_changes`) a step, each at a step the walk takes. With `recovery: plan` a walker whose controller has no one-step answer re-plans (the fewest steps) and takes the plan''s first step. `trajectory` asks for the hip''s path, sampled every `dt`.'
+      description: 'A walk of `step_count` steps (at most 10000 by default) under `strategy`: at most one push (`disturbances`) and one target change (`target_changes`) a step, each at a step the walk takes. With `recovery: plan` a walker whose controller has no one-step answer re-plans (the fewest steps) and takes the plan''s first step. With `strategy: plan` and a `horizon` the walker uses no one-step controller: at every step it plans the least-energy `horizon` steps over the terrain ahead from the speed it measures (pushes included), as `/control/plan` does, and takes the first (receding horizon); `arrival_time` and `distance` are then the walk''s, and each plan gets what is left. Without pushes such a walk is its first plan, step by step. `trajectory` asks for the hip''s path, sampled every `dt`.'
       operationId: post_simulate
       requestBody:
         content:
@@ -1896,6 +1896,30 @@ paths:
                   nominal:
                     human_speed_mps: 1.3
                   step_count: 6
+              receding horizon over a curb, on time, pushed back at step 3:
+                value:
+                  arrival_time: 26.651893320920827
+                  disturbances:
+                  - delta_speed: -0.05
+                    step: 3
+                  horizon: 15
+                  initial_speed: 0.37428616014110433
+                  limits:
+                    max_half_angle: 0.3777166925720617
+                    min_half_angle: 0.3777166925720617
+                  nominal:
+                    human_speed_mps: 1.3
+                  step_count: 15
+                  strategy: plan
+                  terrain:
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0
+                  - 0.075
         required: true
       responses:
         '200':
@@ -3770,7 +3794,10 @@ components:
             description: The disturbance applied at its mid-stance (0 when none); `measured_speed` includes it.
           planned:
             type: boolean
-            description: Whether the step came from a recovery plan.
+            description: |-
+              Whether the step came from a plan: a recovery plan, or every step with `strategy: plan`
+              (its `strategy_used` is then `optimal`, and its `target_speed` the speed the plan's
+              first step reaches).
           step:
             type: integer
             description: The step's index, from 0.
@@ -3809,6 +3836,27 @@ components:
       - initial_speed
       - step_count
       properties:
+        arrival_time:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            With `strategy: plan`: the walk's Σ T over all its steps (each plan gets the time left;
+            `horizon` must then be at least `step_count`).
+          maximum: 1000000
+          exclusiveMinimum: 0
+        distance:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            With `strategy: plan`: the walk's Σ D (horizontal) over all its steps, as
+            `arrival_time`. Required when the step length is free and `min_half_angle` is not above
+            0.
+          maximum: 1000000
+          exclusiveMinimum: 0
         disturbances:
           type:
           - array
@@ -3817,6 +3865,17 @@ components:
             $ref: '#/components/schemas/DisturbanceIn'
           description: Pushes at mid-stance, at most one a step.
           maxItems: 10000
+        horizon:
+          type:
+          - integer
+          - 'null'
+          format: int32
+          description: |-
+            With `strategy: plan`, how many steps each plan looks ahead (1 to 200; fewer near the
+            walk's end). Σ over the steps of min(`horizon`, steps left) is at most 20000.
+          example: 15
+          maximum: 200
+          minimum: 1
         initial_speed:
           type: number
           format: double
@@ -3833,11 +3892,18 @@ components:
           $ref: '#/components/schemas/GaitIn'
           description: The nominal gait; its w₀ is the target until a target change.
         objective:
-          $ref: '#/components/schemas/Objective'
-          description: For `optimal` and for recovery plans (default `nearest_nominal`); otherwise unused.
+          oneOf:
+          - $ref: '#/components/schemas/PlanObjective'
+            description: |-
+              For `optimal` and for recovery plans, `nearest_nominal` (the default) or `least_work`;
+              with `strategy: plan`, what every plan minimises: `least_work` (the default) or
+              `energy_time` with `time_cost`, as in `/control/plan`.
+          - type: 'null'
         recovery:
           $ref: '#/components/schemas/Recovery'
-          description: What to do when the controller has no one-step answer (default `none`).
+          description: |-
+            What to do when the controller has no one-step answer (default `none`; not with
+            `strategy: plan`, which plans every step).
         step_count:
           type: integer
           format: int32
@@ -3846,8 +3912,10 @@ components:
           maximum: 10000
           minimum: 0
         strategy:
-          $ref: '#/components/schemas/Strategy'
-          description: The controller (default `switching`).
+          $ref: '#/components/schemas/WalkStrategy'
+          description: |-
+            The controller (default `switching`), or `plan`: at every step the first step of a new
+            least-energy plan of `horizon` steps over the terrain ahead (receding horizon).
         target_changes:
           type:
           - array
@@ -3877,6 +3945,16 @@ components:
             format: double
           description: The step heights in m (with `units`), instead of `terrain`.
           maxItems: 10000
+        time_cost:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: |-
+            With `objective: energy_time`: the cost of a unit of time (required there, nowhere
+            else).
+          maximum: 1000000
+          minimum: 0
         trajectory:
           oneOf:
           - $ref: '#/components/schemas/TrajectoryIn'
@@ -4586,6 +4664,15 @@ components:
           maximum: 1000000000000
           minimum: 1e-12
       additionalProperties: false
+    WalkStrategy:
+      type: string
+      description: 'How a simulated walker chooses its steps: a one-step controller (the codes of `Strategy`), or `plan`, the first step of a new least-energy `horizon`-step plan at every step (receding horizon).'
+      enum:
+      - switching
+      - push_off
+      - step_length
+      - optimal
+      - plan
   responses:
     BadRequest:
       description: 'Malformed JSON (bad syntax, trailing data): the `errors` list points at where it broke.'

@@ -12,7 +12,7 @@ use crate::gait::figures::{
 };
 use crate::gait::horizon::{HorizonInput, HorizonObjective, HorizonSpec, MAX_HORIZON};
 use crate::gait::plan::{DEFAULT_MAX_STEPS, MAX_PLAN_STEPS};
-use crate::gait::simulate::{Schedule, Simulation};
+use crate::gait::simulate::{Receding, Recovery, Schedule, Simulation, Stepper};
 use crate::gait::table::speed_grid;
 use crate::gait::{
     self, GaitError, GaitSpec, Ground, Limits, Objective, Quantity, SteadyGait, Strategy, Units,
@@ -21,7 +21,7 @@ use crate::wire::plan::{Compare, PlanObjective};
 use crate::wire::{
     BasinQuery, CaptureRequest, ControlRequest, CurveQuery, Extras, FieldError, GaitIn,
     GaitRequest, LimitsIn, PlanRequest, ReachabilityRequest, SimulateRequest, TableRequest,
-    UnitsIn,
+    UnitsIn, WalkStrategy,
 };
 
 /// What is wrong with a request, collected while it is converted: field errors, and the first
@@ -589,16 +589,7 @@ impl TryFrom<PlanRequest> for PlanInput {
                         HorizonObjective::LeastWork
                     }
                 };
-                let spec = HorizonSpec::new(input).map_err(|e| match e {
-                    GaitError::InvalidInput { quantity, detail } => {
-                        let at = match quantity {
-                            "min_half_angle" | "max_half_angle" => "/limits/",
-                            _ => "/",
-                        };
-                        ApiError::Invalid(vec![FieldError::new(format!("{at}{quantity}"), detail)])
-                    }
-                    other => ApiError::Solver(other, String::new()),
-                })?;
+                let spec = HorizonSpec::new(input).map_err(planner_error)?;
                 PlanKind::Horizon {
                     spec: Box::new(spec),
                     reactive: req.compare == Some(Compare::Reactive),
@@ -613,6 +604,21 @@ impl TryFrom<PlanRequest> for PlanInput {
             terrain,
             kind,
         })
+    }
+}
+
+/// A planner's refusal of its request ([`HorizonSpec::new`], [`Receding::check`]) at the field
+/// it names: the half-angle bounds under `/limits`, the rest at the body's root.
+fn planner_error(e: GaitError) -> ApiError {
+    match e {
+        GaitError::InvalidInput { quantity, detail } => {
+            let at = match quantity {
+                "min_half_angle" | "max_half_angle" => "/limits/",
+                _ => "/",
+            };
+            ApiError::Invalid(vec![FieldError::new(format!("{at}{quantity}"), detail)])
+        }
+        other => ApiError::Solver(other, String::new()),
     }
 }
 
@@ -785,21 +791,101 @@ impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
             Some((start?, schedule?, dt?))
         })?;
         controller.extras.terrain |= req.terrain.is_some() || req.terrain_m.is_some();
+        let (strategy, objective) = walk_strategy(&req)?;
+        let simulation = Simulation {
+            nominal: controller.nominal,
+            initial_speed: start,
+            strategy,
+            objective,
+            limits: controller.limits,
+            schedule,
+            recovery: req.recovery,
+        };
+        if let Stepper::Plan(r) = &simulation.strategy {
+            r.check(&simulation).map_err(planner_error)?;
+        }
         Ok(SimulateInput {
-            simulation: Simulation {
-                nominal: controller.nominal,
-                initial_speed: start,
-                strategy: req.strategy,
-                objective: req.objective,
-                limits: controller.limits,
-                schedule,
-                recovery: req.recovery,
-            },
+            simulation,
             dt,
             max_samples: config.max_trajectory_samples,
             extras: controller.extras,
         })
     }
+}
+
+/// How a simulated walker steps, and its controller's objective: the words of
+/// `strategy: plan` (`horizon`, `arrival_time`, `distance`, `energy_time`, `time_cost`) only
+/// with it, `recovery` and `nearest_nominal` only without it.
+fn walk_strategy(req: &SimulateRequest) -> Result<(Stepper, Objective), ApiError> {
+    let mut errors = Errors::default();
+    let planning = req.strategy == WalkStrategy::Plan;
+    if planning {
+        if req.horizon.is_none() {
+            errors.push(
+                "/horizon",
+                "strategy plan needs a horizon (the steps each plan looks ahead)",
+            );
+        }
+        if req.recovery != Recovery::None {
+            errors.push("/recovery", "not with strategy plan: every step is planned");
+        }
+    } else {
+        let words = [
+            ("/horizon", req.horizon.is_some()),
+            ("/arrival_time", req.arrival_time.is_some()),
+            ("/distance", req.distance.is_some()),
+        ];
+        for (pointer, given) in words {
+            if given {
+                errors.push(pointer, "only with strategy plan");
+            }
+        }
+    }
+    let objective = match (req.objective, req.time_cost, planning) {
+        (Some(PlanObjective::EnergyTime), _, false) => {
+            errors.push("/objective", "energy_time needs strategy plan");
+            None
+        }
+        (Some(PlanObjective::EnergyTime), None, true) => {
+            errors.push("/time_cost", "energy_time needs a time_cost");
+            None
+        }
+        (Some(PlanObjective::NearestNominal), _, true) => {
+            errors.push(
+                "/objective",
+                "with strategy plan, least_work or energy_time (nearest_nominal chooses one step)",
+            );
+            None
+        }
+        (Some(PlanObjective::EnergyTime), Some(time_cost), true) => {
+            Some(HorizonObjective::EnergyTime { time_cost })
+        }
+        (Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None, Some(_), _) => {
+            errors.push("/time_cost", "only with objective energy_time");
+            None
+        }
+        // The planner's objective; a controller's is read below.
+        (Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None, None, _) => {
+            Some(HorizonObjective::LeastWork)
+        }
+    };
+    let objective = errors.finish(objective)?;
+    let controller_objective = match req.objective {
+        Some(PlanObjective::LeastWork) => Objective::LeastWork,
+        Some(PlanObjective::NearestNominal | PlanObjective::EnergyTime) | None => {
+            Objective::NearestNominal
+        }
+    };
+    let stepper = match req.strategy {
+        WalkStrategy::Control(s) => Stepper::Control(s),
+        WalkStrategy::Plan => Stepper::Plan(Receding {
+            horizon: req.horizon.map_or(0, |n| n as usize),
+            arrival_time: req.arrival_time,
+            distance: req.distance,
+            objective,
+        }),
+    };
+    Ok((stepper, controller_objective))
 }
 
 /// The nominal gait of a figure's query (named as a `gait` object, or the paper's §5.1 gait),

@@ -94,7 +94,7 @@ mod tests {
         Simulation {
             initial_speed: nominal.midstance_speed,
             nominal,
-            strategy: Strategy::Optimal,
+            strategy: Strategy::Optimal.into(),
             objective: Objective::default(),
             limits: Limits::NONE,
             schedule: Schedule::steps(steps),

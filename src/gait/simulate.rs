@@ -5,9 +5,21 @@
 //! its stance foot (level past the list). The controller of each step sees that step's
 //! height ([`control_on`]); a recovery plan the heights from its step on ([`plan_on`]); a fall
 //! reports the height of the step it fell on; the hip's path follows the feet up and down.
+//!
+//! # Receding horizon
+//! With [`Stepper::Plan`] no one-step controller is used: at every step the walker plans the
+//! least-energy N steps ahead ([`plan_horizon`]) from the speed it measures there (the push
+//! included), over the terrain ahead and toward the target of that step, and takes the plan's
+//! first step; then it plans again. Near the walk's end the plan looks only as far as the walk
+//! goes (min(N, steps left)). An arrival time or a distance is the walk's own (Σ T, Σ D over
+//! all its steps): each plan gets what is left, so N must reach the walk's end. Without
+//! pushes the walk is the first plan, step by step (Bellman: the tail of an optimal plan is
+//! the optimal plan of the tail). A walker that cannot plan (the time left is too short after
+//! a push, a target out of reach) falls, with the planner's reason.
 
 use super::cancel::Cancel;
 use super::control::{Control, Objective, Strategy, control_on};
+use super::horizon::{HorizonInput, HorizonObjective, HorizonSpec, MAX_HORIZON, plan_horizon};
 use super::numeric::brent_with;
 use super::plan::plan_on_until;
 use super::step::Angle;
@@ -45,6 +57,135 @@ impl Recovery {
             Recovery::None => "none",
             Recovery::Plan { .. } => "plan",
         }
+    }
+}
+
+/// How each step of a walk is chosen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stepper {
+    /// A one-step controller toward the target ([`control_on`]), with the simulation's
+    /// objective and recovery.
+    Control(Strategy),
+    /// Receding horizon: every step the first of a new N-step plan (see the module docs).
+    Plan(Receding),
+}
+
+impl Default for Stepper {
+    fn default() -> Self {
+        Stepper::Control(Strategy::default())
+    }
+}
+
+impl From<Strategy> for Stepper {
+    fn from(s: Strategy) -> Self {
+        Stepper::Control(s)
+    }
+}
+
+/// The most plan steps a receding-horizon walk may plan in all, Σₖ min(N, step_count − k):
+/// about a second and a half of planning at 70 µs a plan step.
+pub const MAX_RECEDING_PLAN_STEPS: usize = 20_000;
+
+/// A receding-horizon walker ([`Stepper::Plan`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Receding {
+    /// N, how many steps each plan looks ahead (at most [`MAX_HORIZON`]; fewer near the end).
+    pub horizon: usize,
+    /// The walk's Σ T over all its steps, if it must arrive on time.
+    pub arrival_time: Option<f64>,
+    /// The walk's Σ D (horizontal) over all its steps, if it must cover a distance.
+    pub distance: Option<f64>,
+    /// What every plan minimises.
+    pub objective: HorizonObjective,
+}
+
+impl Receding {
+    /// The plan of step `k` of `sim`, from the mid-stance speed `w` toward `target`, with
+    /// `spent` = (Σ T, Σ D) of the steps taken so far.
+    fn spec(
+        &self,
+        sim: &Simulation,
+        k: usize,
+        (w, target): (f64, f64),
+        spent: (f64, f64),
+    ) -> Result<HorizonSpec, GaitError> {
+        let n = self
+            .horizon
+            .min(sim.schedule.step_count().saturating_sub(k))
+            .max(1);
+        let ahead = sim.schedule.terrain_from(k);
+        let left = |total: Option<f64>, spent: f64, reason, what: &str| match total {
+            Some(t) if t - spent <= 0.0 => Err(GaitError::physical(
+                reason,
+                format!(
+                    "the {k} steps taken so far need {spent}, the walk's {what} is {t}: nothing is left for the steps to go"
+                ),
+                None,
+            )),
+            other => Ok(other.map(|t| t - spent)),
+        };
+        HorizonSpec::new(HorizonInput {
+            start_speed: w,
+            horizon: n,
+            terrain: ahead[..n.min(ahead.len())].to_vec(),
+            target_speed: target,
+            arrival_time: left(
+                self.arrival_time,
+                spent.0,
+                Reason::ArrivalTimeUnreachable,
+                "arrival time",
+            )?,
+            distance: left(
+                self.distance,
+                spent.1,
+                Reason::DistanceUnreachable,
+                "distance",
+            )?,
+            objective: self.objective,
+            limits: sim.limits,
+        })
+    }
+
+    /// Whether `sim` can be walked with this planner: the checks of [`HorizonSpec::new`] on
+    /// the first step's plan, and the walk's own.
+    ///
+    /// # Errors
+    /// [`GaitError::InvalidInput`]: `horizon` outside 1..=[`MAX_HORIZON`], below the step
+    /// count with an arrival time or a distance (each plan must see the walk's end), or more
+    /// than [`MAX_RECEDING_PLAN_STEPS`] plan steps in all; whatever [`HorizonSpec::new`]
+    /// refuses in the first plan (a free step length with neither a distance nor a
+    /// `min_half_angle` above 0, a `time_cost` out of range, ...).
+    pub fn check(&self, sim: &Simulation) -> Result<(), GaitError> {
+        let bad = |detail| {
+            Err(GaitError::InvalidInput {
+                quantity: "horizon",
+                detail,
+            })
+        };
+        let n = sim.schedule.step_count();
+        if !(1..=MAX_HORIZON).contains(&self.horizon) {
+            return bad("must be an integer in [1, 200]");
+        }
+        if (self.arrival_time.is_some() || self.distance.is_some()) && self.horizon < n {
+            return bad(
+                "must be at least step_count with an arrival_time or a distance: they are the walk's, and each plan must see its end",
+            );
+        }
+        let planned: usize = (0..n).map(|k| self.horizon.min(n - k)).sum();
+        if planned > MAX_RECEDING_PLAN_STEPS {
+            return bad(
+                "plans more than 20000 steps over the walk (the sum over its steps of min(horizon, steps left))",
+            );
+        }
+        if n == 0 {
+            return Ok(());
+        }
+        let target = sim
+            .schedule
+            .target_change_at(0)
+            .unwrap_or(sim.nominal.midstance_speed);
+        self.spec(sim, 0, (sim.initial_speed, target), (0.0, 0.0))
+            .map(drop)
     }
 }
 
@@ -255,15 +396,16 @@ pub struct Simulation {
     pub nominal: SteadyGait,
     /// The mid-stance speed of step 0 (before any disturbance at step 0).
     pub initial_speed: f64,
-    /// The controller.
-    pub strategy: Strategy,
-    /// Its objective, for [`Strategy::Optimal`] and for plans.
+    /// How each step is chosen: a one-step controller, or receding-horizon plans.
+    pub strategy: Stepper,
+    /// The controller's objective, for [`Strategy::Optimal`] and for recovery plans.
     pub objective: Objective,
     /// Limits on every step.
     pub limits: Limits,
     /// How many steps, and the pushes and target changes on the way.
     pub schedule: Schedule,
-    /// What to do when the controller has no answer.
+    /// What to do when the controller has no answer (not used by [`Stepper::Plan`], which
+    /// plans every step).
     pub recovery: Recovery,
 }
 
@@ -378,7 +520,8 @@ impl Totals {
 ///
 /// # Errors
 /// [`GaitError::InvalidInput`] for an initial speed outside (0, 1e6] (the [`Schedule`] is
-/// valid by construction). Falling is not an error: see [`Walk::fell`].
+/// valid by construction), or a planner that [`Receding::check`] refuses. Falling is not an
+/// error: see [`Walk::fell`].
 ///
 /// # Examples
 /// ```
@@ -387,7 +530,7 @@ impl Totals {
 /// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
 /// let w0 = nominal.midstance_speed;
 /// let sim = Simulation {
-///     nominal, initial_speed: w0, strategy: Strategy::Switching,
+///     nominal, initial_speed: w0, strategy: Strategy::Switching.into(),
 ///     objective: Objective::default(), limits: Limits::NONE,
 ///     schedule: Schedule::new(5, &[(2, 0.1)], &[], &[]).unwrap(), recovery: Recovery::None,
 /// };
@@ -407,9 +550,14 @@ pub fn simulate(sim: &Simulation) -> Result<Walk, GaitError> {
 /// As [`simulate`], and [`GaitError::Cancelled`].
 pub fn simulate_until(sim: &Simulation, cancel: &Cancel) -> Result<Walk, GaitError> {
     let mut w = positive("initial_speed", sim.initial_speed)?;
+    if let Stepper::Plan(r) = &sim.strategy {
+        r.check(sim)?;
+    }
     let mut target = sim.nominal.midstance_speed;
     let step_count = sim.schedule.step_count();
-    let mut steps = Vec::with_capacity(step_count);
+    let mut steps: Vec<SimStep> = Vec::with_capacity(step_count);
+    // Σ T and Σ D so far, for a receding-horizon walker's time and distance left.
+    let mut spent = (0.0, 0.0);
     for k in 0..step_count {
         cancel.check()?;
         let delta = sim.schedule.push_at(k);
@@ -417,9 +565,11 @@ pub fn simulate_until(sim: &Simulation, cancel: &Cancel) -> Result<Walk, GaitErr
             target = t;
         }
         let disturbed = w + delta;
-        match step_at(sim, k, delta, disturbed, target, cancel) {
+        match step_at(sim, k, (delta, disturbed, target), spent, cancel) {
             Ok((control, planned)) => {
                 w = control.step.next_speed;
+                spent.0 += control.step.step_time;
+                spent.1 += control.step.step_length;
                 steps.push(SimStep {
                     index: k,
                     delta_speed: delta,
@@ -445,14 +595,14 @@ pub fn simulate_until(sim: &Simulation, cancel: &Cancel) -> Result<Walk, GaitErr
     Ok(Walk { steps, fell: None })
 }
 
-/// Step `k` from the mid-stance speed `disturbed` (after the push `delta`) toward `target`:
-/// the controller's step (and whether a recovery plan gave it), or why there is none.
+/// Step `k` from the mid-stance speed `disturbed` (after the push `delta`) toward `target`,
+/// `spent` = (Σ T, Σ D) so far: the controller's step (and whether a plan gave it), or why
+/// there is none.
 fn step_at(
     sim: &Simulation,
     k: usize,
-    delta: f64,
-    disturbed: f64,
-    target: f64,
+    (delta, disturbed, target): (f64, f64, f64),
+    spent: (f64, f64),
     cancel: &Cancel,
 ) -> Result<(Control, bool), GaitError> {
     if disturbed > super::tol::INPUT_CEILING {
@@ -477,12 +627,30 @@ fn step_at(
             None,
         ));
     }
+    let strategy = match sim.strategy {
+        Stepper::Control(strategy) => strategy,
+        Stepper::Plan(r) => {
+            let plan = plan_horizon(&r.spec(sim, k, (disturbed, target), spent)?)?;
+            let first = plan.steps.into_iter().next().ok_or_else(|| {
+                GaitError::physical(Reason::NoSolution, "an empty plan".to_owned(), None)
+            })?;
+            return Ok((
+                Control {
+                    target_speed: first.next_speed,
+                    step: first,
+                    strategy_used: Strategy::Optimal,
+                    other_roots: Vec::new(),
+                },
+                true,
+            ));
+        }
+    };
     let one_step = control_on(
         &sim.nominal,
         disturbed,
         target,
         &sim.schedule.ground_at(k),
-        sim.strategy,
+        strategy,
         sim.objective,
         &sim.limits,
     );
@@ -552,7 +720,7 @@ pub struct Trajectory {
 /// use compass_gait::gait::simulate::{Recovery, Schedule, Simulation, simulate, trajectory};
 /// let nominal = GaitSpec::new(Quantity::StepLength(0.73), Quantity::Speed(0.41)).unwrap().solve().unwrap();
 /// let sim = Simulation {
-///     initial_speed: nominal.midstance_speed, nominal, strategy: Strategy::Switching,
+///     initial_speed: nominal.midstance_speed, nominal, strategy: Strategy::Switching.into(),
 ///     objective: Objective::default(), limits: Limits::NONE,
 ///     schedule: Schedule::steps(2), recovery: Recovery::None,
 /// };

@@ -15,6 +15,7 @@ use utoipa::{PartialSchema, ToSchema};
 use crate::gait::figures::BasinEdge;
 use crate::gait::simulate::Recovery;
 use crate::gait::{Margin, Objective, Reason, Strategy};
+use crate::wire::simulate::WalkStrategy;
 
 /// Reads one of `codes`.
 struct CodeVisitor(&'static [&'static str]);
@@ -91,6 +92,7 @@ by_code! {
     Strategy, "Strategy": "A one-step controller: `push_off` (θ = θ₀, P solved, §5.3.1), `step_length` (P = P₀, θ solved, §5.3.2), `switching` (push-off control below the target, step-length control at or above it, §5.3.3), `optimal` (both inputs free, chosen by `objective` within `limits`).";
     Objective, "Objective": "What the optimal controller minimises: `nearest_nominal`, the least change from the nominal step ((θ − θ₀)/θ₀)² + ((P − P₀)/P₀)²; `least_work`, the least push-off work P²/2 (favours short steps: bound them with `min_half_angle`).";
     Recovery, "Recovery": "What a simulated walker does when its controller has no one-step answer: `none`, the walk ends (`fell`); `plan`, it re-plans every step (the fewest steps, up to 10) and takes the plan's first step.";
+    WalkStrategy, "WalkStrategy": "How a simulated walker chooses its steps: a one-step controller (the codes of `Strategy`), or `plan`, the first step of a new least-energy `horizon`-step plan at every step (receding horizon).";
     BasinEdge, "BasinEdge": "An edge of the one-step basin (§5.4): `bottom` (wᵢ₊₁ = 0, excluded), `right` (the passive step on the take-off bound of Eqn 3), `top` (wᵢ₊₁ = 1, Eqn 7), `left` (wᵢ = 0, excluded).";
 }
 
@@ -125,5 +127,6 @@ mod tests {
         round_trip(&Objective::ALL, Objective::code);
         round_trip(&Recovery::ALL, Recovery::code);
         round_trip(&BasinEdge::ALL, BasinEdge::code);
+        round_trip(&WalkStrategy::ALL, WalkStrategy::code);
     }
 }

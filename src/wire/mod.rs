@@ -50,6 +50,6 @@ pub use reachability::{IntervalOut, ReachabilityOut, ReachabilityRequest};
 pub use si::{Dimension, Si, SiValue};
 pub use simulate::{
     DisturbanceIn, FallOut, SimStepOut, SimulateOut, SimulateRequest, TargetChangeIn, TrajectoryIn,
-    TrajectoryOut,
+    TrajectoryOut, WalkStrategy,
 };
 pub use table::{TableOut, TableRequest, TableRow};

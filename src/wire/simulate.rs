@@ -7,9 +7,55 @@ use utoipa::ToSchema;
 use super::common::{
     Extras, GaitIn, GroundForceOut, LimitsIn, Problem, StepOut, TotalsOut, UnitsIn, is_default,
 };
+use super::plan::PlanObjective;
 use super::si::{Dimension, Dimensional, Si, Sink};
 use crate::gait::simulate::{Fall, Recovery, SimStep, Trajectory, Walk};
-use crate::gait::{Margin, Objective, Reason, Strategy};
+use crate::gait::{Margin, Reason, Strategy};
+
+/// How a simulated walker chooses its steps: one of the one-step controllers (the solver's
+/// [`Strategy`], by its own codes), or `plan`, receding-horizon plans (`gait::simulate`,
+/// "Receding horizon"). The one request word that names either.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WalkStrategy {
+    /// A one-step controller at every step.
+    Control(Strategy),
+    /// At every step the first step of a new `horizon`-step plan.
+    Plan,
+}
+
+impl WalkStrategy {
+    /// Every walk strategy: each controller (the default first), then `plan`.
+    pub const ALL: [WalkStrategy; Strategy::ALL.len() + 1] = {
+        let mut all = [WalkStrategy::Plan; Strategy::ALL.len() + 1];
+        let mut i = 0;
+        while i < Strategy::ALL.len() {
+            all[i] = WalkStrategy::Control(Strategy::ALL[i]);
+            i += 1;
+        }
+        all
+    };
+
+    /// The API name.
+    #[must_use]
+    pub const fn code(self) -> &'static str {
+        match self {
+            WalkStrategy::Control(s) => s.code(),
+            WalkStrategy::Plan => "plan",
+        }
+    }
+}
+
+impl Default for WalkStrategy {
+    fn default() -> Self {
+        WalkStrategy::Control(Strategy::default())
+    }
+}
+
+impl From<Strategy> for WalkStrategy {
+    fn from(s: Strategy) -> Self {
+        WalkStrategy::Control(s)
+    }
+}
 
 /// A push at mid-stance.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize, ToSchema)]
@@ -56,12 +102,36 @@ pub struct SimulateRequest {
     /// How many steps to walk (at most 10000 by default).
     #[schema(minimum = 0, maximum = 10000, example = 10)]
     pub step_count: u32,
-    /// The controller (default `switching`).
+    /// The controller (default `switching`), or `plan`: at every step the first step of a new
+    /// least-energy plan of `horizon` steps over the terrain ahead (receding horizon).
     #[serde(default, skip_serializing_if = "is_default")]
-    pub strategy: Strategy,
-    /// For `optimal` and for recovery plans (default `nearest_nominal`); otherwise unused.
-    #[serde(default, skip_serializing_if = "is_default")]
-    pub objective: Objective,
+    pub strategy: WalkStrategy,
+    /// With `strategy: plan`, how many steps each plan looks ahead (1 to 200; fewer near the
+    /// walk's end). Σ over the steps of min(`horizon`, steps left) is at most 20000.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 1, maximum = 200, example = 15)]
+    pub horizon: Option<u32>,
+    /// With `strategy: plan`: the walk's Σ T over all its steps (each plan gets the time left;
+    /// `horizon` must then be at least `step_count`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    pub arrival_time: Option<f64>,
+    /// With `strategy: plan`: the walk's Σ D (horizontal) over all its steps, as
+    /// `arrival_time`. Required when the step length is free and `min_half_angle` is not above
+    /// 0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    pub distance: Option<f64>,
+    /// For `optimal` and for recovery plans, `nearest_nominal` (the default) or `least_work`;
+    /// with `strategy: plan`, what every plan minimises: `least_work` (the default) or
+    /// `energy_time` with `time_cost`, as in `/control/plan`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub objective: Option<PlanObjective>,
+    /// With `objective: energy_time`: the cost of a unit of time (required there, nowhere
+    /// else).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(minimum = 0.0, maximum = 1e6)]
+    pub time_cost: Option<f64>,
     /// Limits on every step.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub limits: Option<LimitsIn>,
@@ -83,7 +153,8 @@ pub struct SimulateRequest {
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(max_items = 10000)]
     pub terrain_m: Option<Vec<f64>>,
-    /// What to do when the controller has no one-step answer (default `none`).
+    /// What to do when the controller has no one-step answer (default `none`; not with
+    /// `strategy: plan`, which plans every step).
     #[serde(default, skip_serializing_if = "is_default")]
     pub recovery: Recovery,
     /// Sample the hip's path every `dt`.
@@ -101,7 +172,9 @@ pub struct SimStepOut {
     pub step: usize,
     /// The disturbance applied at its mid-stance (0 when none); `measured_speed` includes it.
     pub delta_speed: f64,
-    /// Whether the step came from a recovery plan.
+    /// Whether the step came from a plan: a recovery plan, or every step with `strategy: plan`
+    /// (its `strategy_used` is then `optimal`, and its `target_speed` the speed the plan's
+    /// first step reaches).
     pub planned: bool,
     /// The step (its `si` has this step's quantities and `delta_speed_mps`).
     #[serde(flatten)]

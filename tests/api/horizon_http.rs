@@ -7,7 +7,8 @@
 use approx::assert_relative_eq;
 use compass_gait::gait::Reason;
 use compass_gait::wire::{
-    Compare, GaitRequest, HorizonOut, LimitsIn, PlanObjective, PlanRequest, UnitsIn,
+    Compare, DisturbanceIn, GaitRequest, HorizonOut, LimitsIn, PlanObjective, PlanRequest,
+    SimulateRequest, UnitsIn, WalkStrategy,
 };
 use serde_json::json;
 
@@ -349,4 +350,228 @@ async fn with_units_the_plan_has_si_values() {
     let step = &p.plan.steps[CURB_STEP];
     assert_eq!(step.step_height, Some(CURB));
     assert!(step.si.as_ref().and_then(|s| s.number("rise_m")).is_some());
+}
+
+/// The walk of [`STEPS`] steps over the curb by a receding-horizon walker that sees the walk's
+/// end, on time (the plan's request, as a simulation).
+fn receding_walk(w0: f64, t0: f64, theta: f64) -> SimulateRequest {
+    SimulateRequest {
+        nominal: human(),
+        initial_speed: w0,
+        step_count: STEPS as u32,
+        strategy: WalkStrategy::Plan,
+        horizon: Some(STEPS as u32),
+        arrival_time: Some(STEPS as f64 * t0),
+        terrain: Some(curb()),
+        limits: fixed(theta),
+        ..SimulateRequest::default()
+    }
+}
+
+#[tokio::test]
+async fn a_receding_horizon_walk_without_pushes_is_the_plan_step_by_step() {
+    let s = Server::start().await;
+    let (theta, w0, t0) = nominal(&s).await;
+    let plan = s
+        .api
+        .plan_horizon(&request(w0, t0, curb(), fixed(theta)))
+        .await
+        .expect("the plan");
+    let walk = s
+        .api
+        .simulate(&receding_walk(w0, t0, theta))
+        .await
+        .expect("the walk");
+    assert!(walk.fell.is_none(), "{:?}", walk.fell);
+    assert_eq!(walk.steps.len(), STEPS);
+    // Bellman: re-planned at every step from where the last one went, over what is left, the
+    // walker takes the steps the first plan had for it.
+    for (k, (walked, planned)) in walk.steps.iter().zip(&plan.plan.steps).enumerate() {
+        assert!(walked.planned, "step {k} is planned");
+        assert_eq!(walked.step, k);
+        check_terrain_step(&walked.answer, curb().get(k).copied().unwrap_or(0.0));
+        for (got, want) in [
+            (walked.answer.measured_speed, planned.measured_speed),
+            (walked.answer.push_off, planned.push_off),
+            (walked.answer.step_time, planned.step_time),
+            (walked.answer.next_speed, planned.next_speed),
+        ] {
+            assert!(
+                (got - want).abs() < 1e-8,
+                "step {k}: {got} walked, {want} planned"
+            );
+        }
+    }
+    assert!((walk.totals.time - STEPS as f64 * t0).abs() < 1e-9);
+    assert!((walk.totals.push_off_work - plan.plan.totals.push_off_work).abs() < 1e-9);
+}
+
+#[tokio::test]
+async fn a_receding_horizon_walker_pushed_on_the_way_still_arrives_on_time() {
+    let s = Server::start().await;
+    let (theta, w0, t0) = nominal(&s).await;
+    let calm = s.api.simulate(&receding_walk(w0, t0, theta)).await.unwrap();
+    for delta_speed in [0.05, -0.05] {
+        let req = SimulateRequest {
+            disturbances: Some(vec![DisturbanceIn {
+                step: 3,
+                delta_speed,
+            }]),
+            ..receding_walk(w0, t0, theta)
+        };
+        let walk = s.api.simulate(&req).await.expect("the walk");
+        assert!(walk.fell.is_none(), "{delta_speed}: {:?}", walk.fell);
+        // Up to the push the walker does what it planned; from there it re-plans, and still
+        // arrives on time at the target speed.
+        for k in 0..3 {
+            assert_eq!(walk.steps[k].answer, calm.steps[k].answer, "step {k}");
+        }
+        let at3 = &walk.steps[3].answer;
+        assert_relative_eq!(
+            at3.measured_speed,
+            calm.steps[3].answer.measured_speed + delta_speed,
+            max_relative = 1e-12
+        );
+        assert!(
+            (walk.totals.time - STEPS as f64 * t0).abs() < 1e-9,
+            "{delta_speed}"
+        );
+        let last = &walk.steps[STEPS - 1].answer;
+        assert_relative_eq!(last.next_speed, w0, epsilon = 1e-9);
+        // Pushed forward it spends less after the push than it would have; pushed back, more.
+        let after = |w: &compass_gait::wire::SimulateOut| -> f64 {
+            w.steps[3..]
+                .iter()
+                .map(|s| s.answer.energy.push_off_work)
+                .sum()
+        };
+        if delta_speed > 0.0 {
+            assert!(after(&walk) < after(&calm), "{delta_speed}");
+        } else {
+            assert!(after(&walk) > after(&calm), "{delta_speed}");
+        }
+    }
+    // Pushed back too hard to make up the time within a push-off limit just above what the
+    // calm walk needs: it falls, and says why.
+    let most = calm
+        .steps
+        .iter()
+        .map(|s| s.answer.push_off)
+        .fold(0.0, f64::max);
+    let req = SimulateRequest {
+        disturbances: Some(vec![DisturbanceIn {
+            step: 12,
+            delta_speed: -0.2,
+        }]),
+        limits: Some(LimitsIn {
+            max_push_off: Some(1.02 * most),
+            ..fixed(theta).unwrap()
+        }),
+        ..receding_walk(w0, t0, theta)
+    };
+    let walk = s.api.simulate(&req).await.expect("the walk");
+    let fell = walk.fell.expect("a fall");
+    assert_eq!(fell.step, 12);
+    assert_eq!(fell.reason, Reason::ArrivalTimeUnreachable, "{fell:?}");
+}
+
+#[tokio::test]
+async fn a_walker_that_looks_a_few_steps_ahead_walks_a_long_way_over_curbs() {
+    let s = Server::start().await;
+    let (theta, w0, _) = nominal(&s).await;
+    // 40 steps, a curb up at step 10 and down at step 25, looking 8 steps ahead with a price
+    // on time (no arrival time: it is the walk's, and an 8-step plan does not see the end).
+    let mut terrain = vec![0.0; 26];
+    terrain[10] = CURB;
+    terrain[25] = -CURB;
+    let req = SimulateRequest {
+        nominal: human(),
+        initial_speed: w0,
+        step_count: 40,
+        strategy: WalkStrategy::Plan,
+        horizon: Some(8),
+        objective: Some(PlanObjective::EnergyTime),
+        time_cost: Some(0.01),
+        terrain: Some(terrain.clone()),
+        limits: fixed(theta),
+        ..SimulateRequest::default()
+    };
+    let walk = s.api.simulate(&req).await.expect("the walk");
+    assert!(walk.fell.is_none(), "{:?}", walk.fell);
+    assert_eq!(walk.steps.len(), 40);
+    for (k, step) in walk.steps.iter().enumerate() {
+        check_terrain_step(&step.answer, terrain.get(k).copied().unwrap_or(0.0));
+        assert!(step.planned && step.answer.push_off >= 0.0);
+        if let Some(next) = walk.steps.get(k + 1) {
+            assert_eq!(step.answer.next_speed, next.answer.measured_speed);
+        }
+    }
+    assert_relative_eq!(walk.totals.height_gain.unwrap(), 0.0, epsilon = 1e-12);
+    // The step up is taken faster than the level walk before it.
+    let w: Vec<f64> = walk.steps.iter().map(|s| s.answer.measured_speed).collect();
+    assert!(w[10] > w[4], "{w:?}");
+}
+
+#[tokio::test]
+async fn a_receding_horizon_request_is_refused_at_each_word_that_does_not_belong() {
+    let s = Server::start().await;
+    let cases = [
+        (json!({"strategy": "plan"}), "/horizon"),
+        (json!({"horizon": 5}), "/horizon"),
+        (json!({"arrival_time": 5.0}), "/arrival_time"),
+        (json!({"distance": 5.0}), "/distance"),
+        (
+            json!({"objective": "energy_time", "time_cost": 0.1}),
+            "/objective",
+        ),
+        (
+            json!({"strategy": "optimal", "time_cost": 0.1}),
+            "/time_cost",
+        ),
+        (
+            json!({"strategy": "plan", "horizon": 5, "recovery": "plan"}),
+            "/recovery",
+        ),
+        (
+            json!({"strategy": "plan", "horizon": 5, "objective": "nearest_nominal"}),
+            "/objective",
+        ),
+        (
+            json!({"strategy": "plan", "horizon": 5, "objective": "energy_time"}),
+            "/time_cost",
+        ),
+        (json!({"strategy": "plan", "horizon": 0}), "/horizon"),
+        (json!({"strategy": "plan", "horizon": 201}), "/horizon"),
+        // The walk's arrival time needs plans that see the walk's end.
+        (
+            json!({"strategy": "plan", "horizon": 5, "arrival_time": 20.0}),
+            "/horizon",
+        ),
+        // A free step length with nothing to stop least work drifting to ever shorter steps.
+        (
+            json!({"strategy": "plan", "horizon": 10, "limits": {}}),
+            "/distance",
+        ),
+        // Σ min(horizon, steps left) over 10000 steps of 200-step plans.
+        (
+            json!({"strategy": "plan", "horizon": 200, "step_count": 10000}),
+            "/horizon",
+        ),
+    ];
+    for (extra, pointer) in cases {
+        let mut body = json!({
+            "nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37, "step_count": 10,
+            "limits": {"min_half_angle": 0.37, "max_half_angle": 0.37},
+        });
+        body.as_object_mut()
+            .unwrap()
+            .extend(extra.as_object().unwrap().clone());
+        let a = s.post("/simulate", &body).await;
+        let p = a.problem(422);
+        let pointers: Vec<&str> = p["errors"]
+            .as_array()
+            .map(|e| e.iter().filter_map(|e| e["pointer"].as_str()).collect())
+            .unwrap_or_default();
+        assert!(pointers.contains(&pointer), "{body}: {p}");
+    }
 }

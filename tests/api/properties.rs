@@ -1129,7 +1129,7 @@ fn simulation() -> impl Strategy<Value = Simulation> {
                 Some(Simulation {
                     nominal,
                     initial_speed,
-                    strategy,
+                    strategy: strategy.into(),
                     objective,
                     limits,
                     schedule,
@@ -1286,7 +1286,7 @@ proptest! {
             let may_plan = matches!(sim.recovery, Recovery::Plan { .. });
             prop_assert!(!s.planned || may_plan, "a planned step without recovery");
             if !s.planned {
-                prop_assert_eq!(s.control.strategy_used == Controller::Optimal, sim.strategy == Controller::Optimal);
+                prop_assert_eq!(s.control.strategy_used == Controller::Optimal, sim.strategy == Controller::Optimal.into());
             }
             let e = &s.control.step.energy;
             books += 0.5 * (disturbed * disturbed - w * w) + e.push_off_work - e.collision_loss - e.height_gain;
@@ -2465,7 +2465,7 @@ fn a_push_past_the_input_ceiling_is_a_fall_for_a_physical_reason() {
     let sim = Simulation {
         nominal,
         initial_speed: nominal.midstance_speed,
-        strategy: Controller::Switching,
+        strategy: Controller::Switching.into(),
         objective: Objective::default(),
         limits: Limits::NONE,
         // The largest push a schedule takes: with any forward speed it passes the ceiling.
@@ -2512,7 +2512,7 @@ fn the_hip_path_of_a_walker_starting_nearly_at_rest_is_continuous() {
         let sim = Simulation {
             nominal,
             initial_speed: w,
-            strategy: Controller::PushOff,
+            strategy: Controller::PushOff.into(),
             objective: Objective::default(),
             limits: Limits::NONE,
             schedule: Schedule::steps(1),

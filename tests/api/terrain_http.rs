@@ -454,7 +454,7 @@ async fn a_walk_over_three_steps_up_sees_each_height_and_its_books_balance() {
             nominal: human(),
             initial_speed: gait.midstance_speed,
             step_count: 6,
-            strategy: Strategy::Optimal,
+            strategy: Strategy::Optimal.into(),
             terrain: Some(vec![0.0, 0.05, 0.05, 0.05]),
             limits: Some(LimitsIn {
                 min_ground_force: Some(0.02),

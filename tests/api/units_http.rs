@@ -378,7 +378,7 @@ async fn every_answer_with_units_carries_every_quantity_in_si() {
             nominal: human(),
             initial_speed: 0.37,
             step_count: 5,
-            strategy: Strategy::Optimal,
+            strategy: Strategy::Optimal.into(),
             terrain: Some(vec![0.0, 0.05, 0.05]),
             trajectory: Some(TrajectoryIn { dt: 0.2 }),
             units: u,

@@ -351,7 +351,7 @@ async fn a_push_too_hard_for_the_controller_is_a_fall_unless_it_plans() {
     let s = Server::start().await;
     let w = w0(&s).await;
     let request = |recovery: Recovery| SimulateRequest {
-        strategy: Strategy::Optimal,
+        strategy: Strategy::Optimal.into(),
         recovery,
         disturbances: Some(vec![push(3, 0.55)]),
         ..walk(w, 8)
@@ -397,7 +397,7 @@ async fn a_gait_switch_takes_one_step() {
     let s = Server::start().await;
     let w = w0(&s).await;
     let request = SimulateRequest {
-        strategy: Strategy::Optimal,
+        strategy: Strategy::Optimal.into(),
         target_changes: Some(vec![switch(2, 0.55)]),
         ..walk(w, 5)
     };
