@@ -15,11 +15,11 @@ paths:
       tags:
       - operations
       summary: The home page.
-      description: 'A self-contained HTML page: what the service does, the four figures inline, a form that solves a steady gait through `POST /gait`, and curl examples.'
+      description: 'A self-contained HTML page: what the service does, the four figures inline, a form that solves a steady gait through `POST /gait`, a second that plans a walk over a curb through `POST /control/plan` and draws it, and curl examples.'
       operationId: index
       responses:
         '200':
-          description: 'An HTML page: the service, its figures, a steady-gait form'
+          description: 'An HTML page: the service, its figures, a steady-gait form and a curb-plan form'
           content:
             text/html; charset=utf-8:
               schema:

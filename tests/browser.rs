@@ -1,6 +1,8 @@
 //! The home page in a real browser: headless Chromium loads `GET /` from the running server
-//! with a query that fills the form and submits it (`form.requestSubmit()`, so the page's own
-//! submit handler calls `POST /gait`), and the answer must appear in the DOM.
+//! with a query that fills a form and submits it (`form.requestSubmit()`, so the page's own
+//! submit handler calls the API: `POST /gait` for the first form; `POST /gait`, then
+//! `POST /control/plan` as JSON and as SVG for the second), and the answer must appear in the
+//! DOM.
 //!
 //! A test target of its own, so that `cargo test` passes on a machine without a browser:
 //! there each test says loudly (on standard error, past the test harness's capture) that it
@@ -13,7 +15,11 @@ use std::process::{Command, Stdio};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
+use compass_gait::client::Client;
 use compass_gait::config::Config;
+use compass_gait::wire::{
+    Compare, GaitIn, GaitRequest, HorizonOut, LimitsIn, PlanRequest, UnitsIn,
+};
 use tokio::net::TcpListener;
 
 /// The longest a page load may take, wall clock, before the browser is killed.
@@ -163,4 +169,119 @@ async fn the_form_shows_why_a_gait_does_not_exist_in_a_real_browser() {
     let dom = page_dom(&browser, &base, "?step_length=abc&speed=0.41&submit").await;
     assert!(dom.contains(r#"data-status="problem""#));
     assert!(dom.contains("/step_length"), "the pointer is not shown");
+}
+
+/// The plan the second form asks for, through the typed client: the walk of `steps` steps at
+/// `speed` m/s with a curb of `curb` m under step `at` (1-based), on time, the step length
+/// fixed at the nominal's, and the reacting walker's beside it.
+async fn plan_by_client(
+    base: &str,
+    (speed, steps, curb, at): (f64, u32, f64, usize),
+) -> HorizonOut {
+    let api = Client::builder(base).build().expect("client");
+    let units = Some(UnitsIn {
+        leg_length_m: Some(1.0),
+        ..UnitsIn::default()
+    });
+    let g = api
+        .gait(&GaitRequest {
+            human_speed_mps: Some(speed),
+            units,
+            ..GaitRequest::default()
+        })
+        .await
+        .expect("the nominal gait");
+    let mut terrain = vec![0.0; at];
+    terrain[at - 1] = curb;
+    api.plan_horizon(&PlanRequest {
+        nominal: GaitIn {
+            human_speed_mps: Some(speed),
+            ..GaitIn::default()
+        },
+        units,
+        measured_speed: g.midstance_speed,
+        horizon: Some(steps),
+        terrain_m: Some(terrain),
+        arrival_time: Some(f64::from(steps) * g.step_time),
+        limits: Some(LimitsIn {
+            min_half_angle: Some(g.half_angle),
+            max_half_angle: Some(g.half_angle),
+            ..LimitsIn::default()
+        }),
+        compare: Some(Compare::Reactive),
+        ..PlanRequest::default()
+    })
+    .await
+    .expect("the plan")
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_second_form_plans_a_walk_over_a_curb_and_draws_it_in_a_real_browser() {
+    let Some(browser) =
+        chromium("the_second_form_plans_a_walk_over_a_curb_and_draws_it_in_a_real_browser")
+    else {
+        return;
+    };
+    let base = server().await;
+    let dom = page_dom(
+        &browser,
+        &base,
+        "?plan_speed=1.2&plan_steps=12&plan_curb=0.05&plan_curb_step=6&plan_submit#plan",
+    )
+    .await;
+    let at = dom.find(r#"id="plan-result""#).unwrap_or(0);
+    assert!(
+        dom.contains(r#"id="plan-result" data-status="ok""#),
+        "no plan shown: {}",
+        &dom[at..][..400.min(dom.len() - at)]
+    );
+    // The numbers the page shows are the service's, to every digit.
+    let p = plan_by_client(&base, (1.2, 12, 0.05, 6)).await;
+    let reactive = p.reactive.as_ref().expect("the reactive plan");
+    for (what, v) in [
+        ("cost", p.plan.cost),
+        ("reactive.cost", reactive.plan.cost),
+        ("totals.time", p.plan.totals.time),
+    ] {
+        assert!(dom.contains(&format!(">{v}<")), "{what} = {v} not shown");
+    }
+    assert!(reactive.plan.cost > p.plan.cost);
+    // The picture is drawn under the numbers: the four figures and the plan's.
+    assert_eq!(dom.matches("<svg ").count(), 5);
+    let picture = &dom[dom
+        .find(r#"id="plan-picture""#)
+        .expect("the picture's place")..];
+    assert!(
+        picture
+            .trim_start_matches(r#"id="plan-picture">"#)
+            .starts_with("<svg "),
+        "{}",
+        &picture[..200.min(picture.len())]
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_second_form_shows_why_a_plan_cannot_be_made_in_a_real_browser() {
+    let Some(browser) =
+        chromium("the_second_form_shows_why_a_plan_cannot_be_made_in_a_real_browser")
+    else {
+        return;
+    };
+    let base = server().await;
+    // A curb taller than a step is long.
+    let dom = page_dom(&browser, &base, "?plan_curb=0.9&plan_submit").await;
+    assert!(
+        dom.contains(r#"id="plan-result" data-status="problem""#),
+        "no problem shown"
+    );
+    assert!(dom.contains("step_too_steep"), "no reason shown");
+    // Invalid input: the pointer is shown.
+    let dom = page_dom(&browser, &base, "?plan_steps=0&plan_submit").await;
+    assert!(dom.contains(r#"id="plan-result" data-status="problem""#));
+    assert!(dom.contains("/horizon"), "the pointer is not shown");
+    assert_eq!(
+        dom.matches("<svg ").count(),
+        4,
+        "no picture for a refused plan"
+    );
 }

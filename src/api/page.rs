@@ -1,6 +1,7 @@
 //! `GET /`: one self-contained HTML page (no external scripts, styles or fonts): what the
 //! service is, the four figures inline, a form that solves a steady gait through `POST /gait`,
-//! and curl examples.
+//! a second that plans a walk over a curb through `POST /gait` and `POST /control/plan` (its
+//! numbers as JSON, its picture as SVG), and curl examples.
 
 use std::sync::OnceLock;
 
@@ -32,8 +33,8 @@ pub fn render() -> Result<String, plot::PlotError> {
 }
 
 /// The home page.
-#[utoipa::path(get, path = "/", tag = "operations", description = "A self-contained HTML page: what the service does, the four figures inline, a form that solves a steady gait through `POST /gait`, and curl examples.", responses(
-    (status = 200, description = "An HTML page: the service, its figures, a steady-gait form", body = String, content_type = "text/html; charset=utf-8"),
+#[utoipa::path(get, path = "/", tag = "operations", description = "A self-contained HTML page: what the service does, the four figures inline, a form that solves a steady gait through `POST /gait`, a second that plans a walk over a curb through `POST /control/plan` and draws it, and curl examples.", responses(
+    (status = 200, description = "An HTML page: the service, its figures, a steady-gait form and a curb-plan form", body = String, content_type = "text/html; charset=utf-8"),
     HeadErrors,
 ))]
 pub async fn index() -> Result<Response, ApiError> {
