@@ -34,8 +34,11 @@
 //! 1. **Dynamic programming** over [`DP_GRID`] speeds per intermediate node (evenly spaced up
 //!    to the node's own force bound) with the step cost `P²/2 + λ T`. The time constraint enters
 //!    through the multiplier λ: Σ T of the DP's path does not increase with λ, so a bracketed
-//!    search on λ (on a coarse grid of [`DP_COARSE_GRID`] speeds, then one fine DP at the λ
-//!    found) finds the path whose time is nearest `arrival_time`. The fastest and slowest
+//!    search on λ (regula falsi with the Illinois rule, on a coarse grid of [`DP_COARSE_GRID`]
+//!    speeds that are every third of the fine grid's and share its tables, then one fine DP at
+//!    the λ found) finds the path whose time is nearest `arrival_time`. Each DP step's half-step
+//!    times are tabulated per speed (T = T½(wₖ, θ−δ) + T½(wₖ₊₁, θ+δ) separates), so a
+//!    transition costs a subtraction and a square. The fastest and slowest
 //!    paths (costs ±T alone) bound the arrival times the terrain allows within the limits.
 //!    With θ free the DP runs at the uniform step length that covers the distance (or at the
 //!    lower half-angle bound without one), and Newton frees θ.
@@ -103,8 +106,10 @@ const NEWTON_MAX_ITERATIONS: usize = 80;
 const STEP_HALVINGS: usize = 50;
 
 /// Speeds per intermediate node in the coarse dynamic programme of the search on the time
-/// multiplier.
+/// multiplier: every third of the fine grid's (whose tables it shares).
 pub const DP_COARSE_GRID: usize = 16;
+
+const _: () = assert!(DP_GRID % DP_COARSE_GRID == 0);
 
 /// Evaluations of the DP in each phase (bracketing, bisection) of the search on the time
 /// multiplier.
@@ -409,7 +414,7 @@ pub fn plan_horizon(spec: &HorizonSpec) -> Result<HorizonPlan, GaitError> {
     let bounds = theta_bounds(spec)?;
     let (thetas, at_bound) = initial_half_angles(spec, &bounds)?;
     let fine = Tables::new(spec, &thetas, DP_GRID);
-    let coarse = Tables::new(spec, &thetas, DP_COARSE_GRID);
+    let coarse = fine.every(DP_GRID / DP_COARSE_GRID);
     let (path, lambda, refusal) = global_search(spec, &coarse, &fine)?;
     let mut state = State {
         w: path,
@@ -903,6 +908,16 @@ struct Tables {
     spacing: f64,
 }
 
+/// The dynamic programme's working memory, kept between runs.
+struct Buffers {
+    /// The best predecessor of each speed of each node.
+    back: Vec<u16>,
+    /// The cost to each speed of the current node.
+    value: Vec<f64>,
+    /// The current node's usable speeds: (v⁻ cos 2θ, cost so far + λ T½, index).
+    from: Vec<(f64, f64, u16)>,
+}
+
 impl Tables {
     fn new(spec: &HorizonSpec, thetas: &[f64], g: usize) -> Self {
         let n = spec.horizon();
@@ -981,60 +996,115 @@ impl Tables {
         t
     }
 
+    /// The same tables on every `stride`-th speed of each interior node (the `stride`-th, the
+    /// 2·`stride`-th, ...: the grid of `g / stride` speeds up to the same bound).
+    fn every(&self, stride: usize) -> Self {
+        let g = self.g / stride;
+        // Row k of a table belongs to the node whose speeds `counts[k]` counts.
+        fn pick<T: Copy + Default>(
+            v: &[T],
+            counts: &[usize],
+            (fine, g, stride): (usize, usize, usize),
+        ) -> Vec<T> {
+            let mut out = vec![T::default(); counts.len() * g];
+            for (k, &c) in counts.iter().enumerate() {
+                if c > 1 {
+                    for j in 0..g {
+                        out[k * g + j] = v[k * fine + stride * (j + 1) - 1];
+                    }
+                } else {
+                    out[k * g] = v[k * fine];
+                }
+            }
+            out
+        }
+        let n = self.n;
+        let shape = (self.g, g, stride);
+        let (nodes, from, to) = (&self.count[..], &self.count[..n], &self.count[1..]);
+        let count: Vec<usize> = self
+            .count
+            .iter()
+            .map(|&c| if c > 1 { g } else { 1 })
+            .collect();
+        Tables {
+            n,
+            g,
+            speeds: pick(&self.speeds, nodes, shape),
+            v_minus: pick(&self.v_minus, from, shape),
+            t_before: pick(&self.t_before, from, shape),
+            ok_from: pick(&self.ok_from, from, shape),
+            v_plus: pick(&self.v_plus, to, shape),
+            t_after: pick(&self.t_after, to, shape),
+            ok_to: pick(&self.ok_to, to, shape),
+            count,
+            cos2: self.cos2.clone(),
+            sin2: self.sin2.clone(),
+            max_push_off: self.max_push_off,
+            spacing: self.spacing * stride as f64,
+        }
+    }
+
     /// The path of least `work · Σ P²/2 + lambda · Σ T` through the grid, and its Σ T;
     /// `None` when no feasible path exists.
     /// [`Self::run`] with its own buffers.
     fn runner(&self) -> impl FnMut(f64, f64) -> Option<(Vec<f64>, f64)> + '_ {
-        let mut back = vec![0u16; self.n * self.g];
-        let mut value = vec![0.0; 2 * self.g];
-        move |work, lambda| self.run(work, lambda, &mut back, &mut value)
+        let mut buffers = Buffers {
+            back: vec![0u16; self.n * self.g],
+            value: vec![0.0; self.g],
+            from: Vec::with_capacity(self.g),
+        };
+        move |work, lambda| self.run(work, lambda, &mut buffers)
     }
 
-    fn run(
-        &self,
-        work: f64,
-        lambda: f64,
-        back: &mut [u16],
-        value: &mut [f64],
-    ) -> Option<(Vec<f64>, f64)> {
+    fn run(&self, work: f64, lambda: f64, buffers: &mut Buffers) -> Option<(Vec<f64>, f64)> {
         let g = self.g;
         let n = self.n;
-        let (cur, next) = value.split_at_mut(g);
+        let Buffers { back, value, from } = buffers;
+        let cur = value;
         cur[0] = 0.0;
         for k in 0..n {
             let (c2, s2) = (self.cos2[k], self.sin2[k]);
-            let inv = 1.0 / s2;
+            // The speeds step k may start from, each with its cost so far and the λ T½ before
+            // heel-strike (P = (v⁺ − v⁻ cos 2θ)/sin 2θ: `a` = v⁻ cos 2θ).
+            from.clear();
+            for i in 0..self.count[k] {
+                let ii = k * g + i;
+                if cur[i] < f64::INFINITY && self.ok_from[ii] {
+                    from.push((
+                        self.v_minus[ii] * c2,
+                        cur[i] + lambda * self.t_before[ii],
+                        i as u16,
+                    ));
+                }
+            }
+            // 0 ≤ P ≤ max (with the snap below 0) as bounds on a: b − max·s2 ≤ a ≤ b + snap·s2.
+            let half_work = 0.5 * work / (s2 * s2);
             for j in 0..self.count[k + 1] {
-                next[j] = f64::INFINITY;
                 let jj = k * g + j;
+                cur[j] = f64::INFINITY;
                 if !self.ok_to[jj] {
                     continue;
                 }
                 let b = self.v_plus[jj];
+                let (lo, hi) = (b - self.max_push_off * s2, b + tol::PUSH_OFF_SNAP * s2);
                 let mut best = f64::INFINITY;
                 let mut arg = 0u16;
-                for i in 0..self.count[k] {
-                    let ii = k * g + i;
-                    let vi = cur[i];
-                    if !(vi < f64::INFINITY) || !self.ok_from[ii] {
+                for &(a, base, i) in from.iter() {
+                    if a > hi || a < lo {
                         continue;
                     }
-                    let p = (b - self.v_minus[ii] * c2) * inv;
-                    if p < -tol::PUSH_OFF_SNAP || p > self.max_push_off {
-                        continue;
-                    }
-                    let c = vi + work * 0.5 * p * p + lambda * self.t_before[ii];
+                    let d = b - a;
+                    let c = base + half_work * d * d;
                     if c < best {
                         best = c;
-                        arg = i as u16;
+                        arg = i;
                     }
                 }
                 if best < f64::INFINITY {
-                    next[j] = best + lambda * self.t_after[jj];
+                    cur[j] = best + lambda * self.t_after[jj];
                     back[jj] = arg;
                 }
             }
-            cur[..self.count[k + 1]].copy_from_slice(&next[..self.count[k + 1]]);
         }
         if !(cur[0] < f64::INFINITY) {
             return None;
@@ -1123,47 +1193,62 @@ fn global_search(spec: &HorizonSpec, coarse: &Tables, fine: &Tables) -> Result<S
     };
     let slower = t0 > want;
     consider(t0, 0.0);
-    let (mut lo, mut hi) = (0.0f64, 0.0f64);
+    // The bracket as (λ, Σ T − want) at each end: lo has Σ T ≥ want, hi has Σ T ≤ want.
+    let mut bracket = None;
+    let mut previous = (0.0, t0);
     let mut step = MULTIPLIER_START;
-    let mut bracketed = false;
     for _ in 0..MULTIPLIER_SEARCH_ITERATIONS {
         let lambda = if slower { step } else { -step };
         if let Some((_, t)) = run_coarse(1.0, lambda) {
             consider(t, lambda);
             if (slower && t <= want) || (!slower && t >= want) {
-                let previous = if step == MULTIPLIER_START {
-                    0.0
+                let (at, t_at) = previous;
+                bracket = Some(if slower {
+                    ((at, t_at), (lambda, t))
                 } else {
-                    lambda / 4.0
-                };
-                (lo, hi) = if slower {
-                    (previous, lambda)
-                } else {
-                    (lambda, previous)
-                };
-                bracketed = true;
+                    ((lambda, t), (at, t_at))
+                });
                 break;
             }
+            previous = (lambda, t);
         }
         step *= 4.0;
     }
-    if !bracketed {
+    let Some(((mut lo, t_lo), (mut hi, t_hi))) = bracket else {
         return Ok((if slower { fast } else { slow }, f64::NAN, None));
-    }
-    // lo has Σ T ≥ want, hi has Σ T ≤ want.
+    };
+    // Regula falsi with the Illinois rule (the end that stays has its excess halved), down to
+    // a relative width of MULTIPLIER_REL_TOL.
+    let (mut f_lo, mut f_hi) = (t_lo - want, t_hi - want);
+    let mut side = 0i8;
     for _ in 0..MULTIPLIER_SEARCH_ITERATIONS {
-        let mid = 0.5 * (lo + hi);
+        if (hi - lo).abs() <= MULTIPLIER_REL_TOL * hi.abs().max(lo.abs()) || f_lo == f_hi {
+            break;
+        }
+        // Σ T is piecewise constant in λ: keep the guess well inside the bracket.
+        let guess = lo + (hi - lo) * f_lo / (f_lo - f_hi);
+        let width = hi - lo;
+        let mid = guess.clamp(lo + 0.05 * width, hi - 0.05 * width);
         let Some((_, t)) = run_coarse(1.0, mid) else {
             break;
         };
         consider(t, mid);
-        if t > want {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if (hi - lo).abs() <= MULTIPLIER_REL_TOL * hi.abs().max(lo.abs()) {
+        let f = t - want;
+        if f == 0.0 {
             break;
+        }
+        if f > 0.0 {
+            (lo, f_lo) = (mid, f);
+            if side == 1 {
+                f_hi *= 0.5;
+            }
+            side = 1;
+        } else {
+            (hi, f_hi) = (mid, f);
+            if side == -1 {
+                f_lo *= 0.5;
+            }
+            side = -1;
         }
     }
     let (_, lambda) = best.ok_or_else(unreachable)?;

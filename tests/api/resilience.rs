@@ -402,11 +402,19 @@ async fn a_request_its_client_abandons_is_logged_and_counted_as_abandoned() {
         abandoned("/hang") >= before + 1.0,
         "not counted as abandoned"
     );
+    // The counter is the process's: another test's abandoned /hang may have moved it first.
+    // This request's line comes when the server notices the close.
+    let abandoned_line = |lines: &[serde_json::Value]| {
+        lines
+            .iter()
+            .find(|l| l["message"] == "abandoned before its answer")
+            .cloned()
+    };
+    while abandoned_line(&logs.lines()).is_none() && Instant::now() < deadline {
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
     let lines = logs.lines();
-    let line = lines
-        .iter()
-        .find(|l| l["message"] == "abandoned before its answer")
-        .unwrap_or_else(|| panic!("no abandoned line in {lines:#?}"));
+    let line = abandoned_line(&lines).unwrap_or_else(|| panic!("no abandoned line in {lines:#?}"));
     assert_eq!(line["span"]["uri"], "/hang", "{line}");
     assert!(line["latency"].is_string(), "{line}");
     assert!(
