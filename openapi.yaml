@@ -3458,6 +3458,14 @@ components:
           description: 'With `horizon`: the sum of the N step times, to arrive on time.'
           maximum: 1000000
           exclusiveMinimum: 0
+        arrival_time_s:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: '`arrival_time` in s (with `units`), instead of it.'
+          maximum: 1000000
+          exclusiveMinimum: 0
         compare:
           oneOf:
           - $ref: '#/components/schemas/Compare'
@@ -3474,6 +3482,14 @@ components:
             With `horizon`: the sum of the N horizontal step lengths. Required when the step length
             is free (`min_half_angle` below `max_half_angle`) and `min_half_angle` is not above 0:
             least work alone drifts to ever shorter steps.
+          maximum: 1000000
+          exclusiveMinimum: 0
+        distance_m:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: '`distance` in m (with `units`), instead of it.'
           maximum: 1000000
           exclusiveMinimum: 0
         horizon:
@@ -3846,6 +3862,14 @@ components:
             `horizon` must then be at least `step_count`).
           maximum: 1000000
           exclusiveMinimum: 0
+        arrival_time_s:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: '`arrival_time` in s (with `units`), instead of it.'
+          maximum: 1000000
+          exclusiveMinimum: 0
         distance:
           type:
           - number
@@ -3855,6 +3879,14 @@ components:
             With `strategy: plan`: the walk's Σ D (horizontal) over all its steps, as
             `arrival_time`. Required when the step length is free and `min_half_angle` is not above
             0.
+          maximum: 1000000
+          exclusiveMinimum: 0
+        distance_m:
+          type:
+          - number
+          - 'null'
+          format: double
+          description: '`distance` in m (with `units`), instead of it.'
           maximum: 1000000
           exclusiveMinimum: 0
         disturbances:

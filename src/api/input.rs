@@ -196,6 +196,62 @@ fn step_ground(
     errors.at(at, Ground::step(h))
 }
 
+/// A plan's arrival time and distance, non-dimensional: each given as itself or in SI
+/// (`arrival_time_s`, `distance_m`, with units), at most one of the two; `None` where neither
+/// was given.
+fn time_and_distance(
+    (t, t_s): (Option<f64>, Option<f64>),
+    (d, d_m): (Option<f64>, Option<f64>),
+    units: Option<&Units>,
+    errors: &mut Errors,
+) -> Option<(Option<f64>, Option<f64>)> {
+    let mut one =
+        |plain: Option<f64>, si: Option<f64>, (name, si_name): (&str, &str), per_si: f64| match (
+            plain, si, units,
+        ) {
+            (Some(_), Some(_), _) => {
+                errors.push(
+                    format!("/{si_name}"),
+                    format!("give {name} or {si_name}, not both"),
+                );
+                None
+            }
+            (None, Some(_), None) => {
+                errors.push(
+                    format!("/{si_name}"),
+                    format!("give units with it (or {name})"),
+                );
+                None
+            }
+            (None, Some(x), Some(_)) => Some(Some(x * per_si)),
+            (plain, None, _) => Some(plain),
+        };
+    // A second of time is 1/√(ℓ/g) time units; a metre 1/ℓ leg lengths.
+    let (per_s, per_m) = units.map_or((1.0, 1.0), |u| {
+        (1.0 / u.time_s(1.0), 1.0 / u.leg_length_m())
+    });
+    let t = one(t, t_s, ("arrival_time", "arrival_time_s"), per_s);
+    let d = one(d, d_m, ("distance", "distance_m"), per_m);
+    Some((t?, d?))
+}
+
+/// [`planner_error`], with the pointer of a quantity given in SI at its SI name.
+fn planner_error_in(si: (bool, bool)) -> impl Fn(GaitError) -> ApiError {
+    move |e| match planner_error(e) {
+        ApiError::Invalid(mut fields) => {
+            for f in &mut fields {
+                match f.pointer.as_str() {
+                    "/arrival_time" if si.0 => f.pointer = "/arrival_time_s".to_owned(),
+                    "/distance" if si.1 => f.pointer = "/distance_m".to_owned(),
+                    _ => {}
+                }
+            }
+            ApiError::Invalid(fields)
+        }
+        other => other,
+    }
+}
+
 /// A list of step heights, per ℓ: `terrain` or `terrain_m` (in m, with units), at most one,
 /// and at most `max` long; with the name of the list given (for pointers into it).
 fn heights(
@@ -548,21 +604,28 @@ impl TryFrom<PlanRequest> for PlanInput {
     fn try_from(req: PlanRequest) -> Result<Self, ApiError> {
         let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
         let most = req.horizon.map_or(MAX_PLAN_STEPS, |n| n as usize);
-        let (mut controller, (start, target, terrain)) = controller(common, |errors, units| {
-            let start = speed(req.measured_speed, "/measured_speed", errors);
-            let lists = (req.terrain.as_ref(), req.terrain_m.as_ref());
-            let terrain = heights(lists, units, most, errors).and_then(|(hs, name)| {
-                let grounds: Vec<Option<Ground>> = hs
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &h)| errors.at(&format!("/{name}/{i}"), Ground::step(h)))
-                    .collect();
-                grounds.into_iter().collect::<Option<Vec<Ground>>>()
-            });
-            let target = target(req.target_speed, "/target_speed", errors);
-            plan_words(&req, errors);
-            Some((start?, target?, terrain?))
-        })?;
+        let (mut controller, (start, target, terrain, (arrival_time, distance))) =
+            controller(common, |errors, units| {
+                let start = speed(req.measured_speed, "/measured_speed", errors);
+                let asked = time_and_distance(
+                    (req.arrival_time, req.arrival_time_s),
+                    (req.distance, req.distance_m),
+                    units,
+                    errors,
+                );
+                let lists = (req.terrain.as_ref(), req.terrain_m.as_ref());
+                let terrain = heights(lists, units, most, errors).and_then(|(hs, name)| {
+                    let grounds: Vec<Option<Ground>> = hs
+                        .iter()
+                        .enumerate()
+                        .map(|(i, &h)| errors.at(&format!("/{name}/{i}"), Ground::step(h)))
+                        .collect();
+                    grounds.into_iter().collect::<Option<Vec<Ground>>>()
+                });
+                let target = target(req.target_speed, "/target_speed", errors);
+                plan_words(&req, errors);
+                Some((start?, target?, terrain?, asked?))
+            })?;
         controller.extras.terrain |= req.terrain.is_some() || req.terrain_m.is_some();
         let target = target.unwrap_or(controller.nominal.midstance_speed);
         let kind = match req.horizon {
@@ -578,8 +641,8 @@ impl TryFrom<PlanRequest> for PlanInput {
             Some(n) => {
                 let mut input = HorizonInput::new(start, n as usize, target);
                 input.terrain.clone_from(&terrain);
-                input.arrival_time = req.arrival_time;
-                input.distance = req.distance;
+                input.arrival_time = arrival_time;
+                input.distance = distance;
                 input.limits = controller.limits;
                 input.objective = match req.objective {
                     Some(PlanObjective::EnergyTime) => HorizonObjective::EnergyTime {
@@ -589,11 +652,12 @@ impl TryFrom<PlanRequest> for PlanInput {
                         HorizonObjective::LeastWork
                     }
                 };
-                let spec = HorizonSpec::new(input).map_err(planner_error)?;
+                let si = (req.arrival_time_s.is_some(), req.distance_m.is_some());
+                let spec = HorizonSpec::new(input).map_err(planner_error_in(si))?;
                 PlanKind::Horizon {
                     spec: Box::new(spec),
                     reactive: req.compare == Some(Compare::Reactive),
-                    asked: (req.arrival_time, req.distance),
+                    asked: (arrival_time, distance),
                 }
             }
         };
@@ -649,6 +713,8 @@ fn plan_words(req: &PlanRequest, errors: &mut Errors) {
         let needs = [
             ("/arrival_time", req.arrival_time.is_some()),
             ("/distance", req.distance.is_some()),
+            ("/arrival_time_s", req.arrival_time_s.is_some()),
+            ("/distance_m", req.distance_m.is_some()),
             ("/compare", req.compare.is_some()),
         ];
         for (pointer, given) in needs {
@@ -742,56 +808,63 @@ impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
     fn try_from((req, config): (SimulateRequest, &Config)) -> Result<Self, ApiError> {
         let max = config.max_simulation_steps;
         let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
-        let (mut controller, (start, schedule, dt)) = controller(common, |errors, units| {
-            let start = speed(req.initial_speed, "/initial_speed", errors);
-            let step_count = req.step_count as usize;
-            if step_count > max {
-                errors.push("/step_count", format!("at most {max} steps"));
-            }
-            let entries = |list: &str, len: usize, errors: &mut Errors| {
-                if len > max {
-                    errors.push(list, format!("at most {max} entries"));
+        let (mut controller, (start, schedule, dt, asked)) =
+            controller(common, |errors, units| {
+                let start = speed(req.initial_speed, "/initial_speed", errors);
+                let asked = time_and_distance(
+                    (req.arrival_time, req.arrival_time_s),
+                    (req.distance, req.distance_m),
+                    units,
+                    errors,
+                );
+                let step_count = req.step_count as usize;
+                if step_count > max {
+                    errors.push("/step_count", format!("at most {max} steps"));
                 }
-            };
-            let pushes: Vec<(usize, f64)> = req
-                .disturbances
-                .iter()
-                .flatten()
-                .map(|d| (d.step as usize, d.delta_speed))
-                .collect();
-            let targets: Vec<(usize, f64)> = req
-                .target_changes
-                .iter()
-                .flatten()
-                .map(|t| (t.step as usize, t.target_speed))
-                .collect();
-            entries("/disturbances", pushes.len(), errors);
-            entries("/target_changes", targets.len(), errors);
-            let lists = (req.terrain.as_ref(), req.terrain_m.as_ref());
-            let (terrain, name) = heights(lists, units, step_count, errors)?;
-            let schedule = Schedule::new(step_count, &pushes, &targets, &terrain)
-                .map_err(|list| {
-                    for e in list {
-                        let list = if e.list == "terrain" { name } else { e.list };
-                        let field = if e.field.is_empty() {
-                            String::new()
-                        } else {
-                            format!("/{}", e.field)
-                        };
-                        errors.push(format!("/{list}/{}{field}", e.index), e.detail);
+                let entries = |list: &str, len: usize, errors: &mut Errors| {
+                    if len > max {
+                        errors.push(list, format!("at most {max} entries"));
                     }
-                })
-                .ok();
-            let dt = match req.trajectory {
-                Some(t) => Some(Some(
-                    errors.at("/trajectory/dt", gait::positive("dt", t.dt))?,
-                )),
-                None => Some(None),
-            };
-            Some((start?, schedule?, dt?))
-        })?;
+                };
+                let pushes: Vec<(usize, f64)> = req
+                    .disturbances
+                    .iter()
+                    .flatten()
+                    .map(|d| (d.step as usize, d.delta_speed))
+                    .collect();
+                let targets: Vec<(usize, f64)> = req
+                    .target_changes
+                    .iter()
+                    .flatten()
+                    .map(|t| (t.step as usize, t.target_speed))
+                    .collect();
+                entries("/disturbances", pushes.len(), errors);
+                entries("/target_changes", targets.len(), errors);
+                let lists = (req.terrain.as_ref(), req.terrain_m.as_ref());
+                let (terrain, name) = heights(lists, units, step_count, errors)?;
+                let schedule = Schedule::new(step_count, &pushes, &targets, &terrain)
+                    .map_err(|list| {
+                        for e in list {
+                            let list = if e.list == "terrain" { name } else { e.list };
+                            let field = if e.field.is_empty() {
+                                String::new()
+                            } else {
+                                format!("/{}", e.field)
+                            };
+                            errors.push(format!("/{list}/{}{field}", e.index), e.detail);
+                        }
+                    })
+                    .ok();
+                let dt = match req.trajectory {
+                    Some(t) => Some(Some(
+                        errors.at("/trajectory/dt", gait::positive("dt", t.dt))?,
+                    )),
+                    None => Some(None),
+                };
+                Some((start?, schedule?, dt?, asked?))
+            })?;
         controller.extras.terrain |= req.terrain.is_some() || req.terrain_m.is_some();
-        let (strategy, objective) = walk_strategy(&req)?;
+        let (strategy, objective) = walk_strategy(&req, asked)?;
         let simulation = Simulation {
             nominal: controller.nominal,
             initial_speed: start,
@@ -802,7 +875,8 @@ impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
             recovery: req.recovery,
         };
         if let Stepper::Plan(r) = &simulation.strategy {
-            r.check(&simulation).map_err(planner_error)?;
+            let si = (req.arrival_time_s.is_some(), req.distance_m.is_some());
+            r.check(&simulation).map_err(planner_error_in(si))?;
         }
         Ok(SimulateInput {
             simulation,
@@ -816,7 +890,10 @@ impl TryFrom<(SimulateRequest, &Config)> for SimulateInput {
 /// How a simulated walker steps, and its controller's objective: the words of
 /// `strategy: plan` (`horizon`, `arrival_time`, `distance`, `energy_time`, `time_cost`) only
 /// with it, `recovery` and `nearest_nominal` only without it.
-fn walk_strategy(req: &SimulateRequest) -> Result<(Stepper, Objective), ApiError> {
+fn walk_strategy(
+    req: &SimulateRequest,
+    (arrival_time, distance): (Option<f64>, Option<f64>),
+) -> Result<(Stepper, Objective), ApiError> {
     let mut errors = Errors::default();
     let planning = req.strategy == WalkStrategy::Plan;
     if planning {
@@ -834,6 +911,8 @@ fn walk_strategy(req: &SimulateRequest) -> Result<(Stepper, Objective), ApiError
             ("/horizon", req.horizon.is_some()),
             ("/arrival_time", req.arrival_time.is_some()),
             ("/distance", req.distance.is_some()),
+            ("/arrival_time_s", req.arrival_time_s.is_some()),
+            ("/distance_m", req.distance_m.is_some()),
         ];
         for (pointer, given) in words {
             if given {
@@ -880,8 +959,8 @@ fn walk_strategy(req: &SimulateRequest) -> Result<(Stepper, Objective), ApiError
         WalkStrategy::Control(s) => Stepper::Control(s),
         WalkStrategy::Plan => Stepper::Plan(Receding {
             horizon: req.horizon.map_or(0, |n| n as usize),
-            arrival_time: req.arrival_time,
-            distance: req.distance,
+            arrival_time,
+            distance,
             objective,
         }),
     };

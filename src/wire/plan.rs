@@ -96,6 +96,14 @@ pub struct PlanRequest {
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
     pub distance: Option<f64>,
+    /// `arrival_time` in s (with `units`), instead of it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    pub arrival_time_s: Option<f64>,
+    /// `distance` in m (with `units`), instead of it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    pub distance_m: Option<f64>,
     /// What the plan minimises: without `horizon`, how each step is chosen (`nearest_nominal`,
     /// the default, or `least_work`); with it, `least_work` (the default, Σ P²/2) or
     /// `energy_time` (Σ P²/2 + `time_cost` · Σ T).

@@ -122,6 +122,14 @@ pub struct SimulateRequest {
     #[serde(skip_serializing_if = "Option::is_none")]
     #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
     pub distance: Option<f64>,
+    /// `arrival_time` in s (with `units`), instead of it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    pub arrival_time_s: Option<f64>,
+    /// `distance` in m (with `units`), instead of it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(exclusive_minimum = 0.0, maximum = 1e6)]
+    pub distance_m: Option<f64>,
     /// For `optimal` and for recovery plans, `nearest_nominal` (the default) or `least_work`;
     /// with `strategy: plan`, what every plan minimises: `least_work` (the default) or
     /// `energy_time` with `time_cost`, as in `/control/plan`.

@@ -575,3 +575,67 @@ async fn a_receding_horizon_request_is_refused_at_each_word_that_does_not_belong
         assert!(pointers.contains(&pointer), "{body}: {p}");
     }
 }
+
+#[tokio::test]
+async fn the_arrival_time_and_distance_may_be_given_in_seconds_and_metres() {
+    let s = Server::start().await;
+    let (theta, w0, t0) = nominal(&s).await;
+    // ℓ = 0.9 m, g = 9.81 m/s²: a time unit is √(ℓ/g) s, a length unit ℓ m.
+    let units = UnitsIn {
+        leg_length_m: Some(0.9),
+        gravity_mps2: Some(9.81),
+        mass_kg: None,
+    };
+    let second = (0.9f64 / 9.81).sqrt();
+    let plain = PlanRequest {
+        units: Some(units),
+        distance: Some(STEPS as f64 * 2.0 * theta.sin()),
+        limits: None,
+        ..request(w0, t0, curb(), None)
+    };
+    let want = s.api.plan_horizon(&plain).await.expect("the plan");
+    let si = PlanRequest {
+        arrival_time: None,
+        distance: None,
+        arrival_time_s: plain.arrival_time.map(|t| t * second),
+        distance_m: plain.distance.map(|d| d * 0.9),
+        ..plain.clone()
+    };
+    let got = s.api.plan_horizon(&si).await.expect("the plan in SI");
+    for (a, b) in got.plan.steps.iter().zip(&want.plan.steps) {
+        assert_relative_eq!(a.measured_speed, b.measured_speed, epsilon = 1e-9);
+        assert_relative_eq!(a.half_angle, b.half_angle, epsilon = 1e-9);
+    }
+    assert_relative_eq!(got.plan.cost, want.plan.cost, max_relative = 1e-9);
+    assert!(got.plan.residuals.time.unwrap().abs() < 1e-9);
+    // The receding-horizon walk takes them too.
+    let walk = SimulateRequest {
+        units: Some(units),
+        arrival_time: None,
+        arrival_time_s: Some(STEPS as f64 * t0 * second),
+        ..receding_walk(w0, t0, theta)
+    };
+    let walk = s.api.simulate(&walk).await.expect("the walk");
+    assert!(walk.fell.is_none());
+    assert!((walk.totals.time - STEPS as f64 * t0).abs() < 1e-9);
+    // Both forms, SI without units, a negative time: refused at the SI name.
+    let base = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.37, "horizon": 5,
+        "limits": {"min_half_angle": 0.37, "max_half_angle": 0.37}});
+    for (extra, pointer) in [
+        (json!({"arrival_time": 9.0, "arrival_time_s": 3.0, "units": {}}), "/arrival_time_s"),
+        (json!({"arrival_time_s": 3.0}), "/arrival_time_s"),
+        (json!({"distance_m": 3.0}), "/distance_m"),
+        (json!({"arrival_time_s": -3.0, "units": {}}), "/arrival_time_s"),
+    ] {
+        let mut body = base.clone();
+        body.as_object_mut()
+            .unwrap()
+            .extend(extra.as_object().unwrap().clone());
+        let p = s.post("/control/plan", &body).await.problem(422).clone();
+        let pointers: Vec<&str> = p["errors"]
+            .as_array()
+            .map(|e| e.iter().filter_map(|e| e["pointer"].as_str()).collect())
+            .unwrap_or_default();
+        assert!(pointers.contains(&pointer), "{body}: {p}");
+    }
+}
