@@ -109,7 +109,7 @@ const STEP_HALVINGS: usize = 50;
 /// multiplier: every third of the fine grid's (whose tables it shares).
 pub const DP_COARSE_GRID: usize = 16;
 
-const _: () = assert!(DP_GRID % DP_COARSE_GRID == 0);
+const _: () = assert!(DP_GRID.is_multiple_of(DP_COARSE_GRID));
 
 /// Evaluations of the DP in each phase (bracketing, bisection) of the search on the time
 /// multiplier.
