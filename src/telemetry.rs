@@ -1,21 +1,25 @@
 //! Logs (tracing, text or JSON) and the Prometheus metrics registry.
 //!
 //! Logging never blocks a request, whatever standard output does. A request's thread formats
-//! its line and puts it on a bounded queue (`tracing-appender`'s lossy non-blocking writer);
-//! one writer thread takes lines off the queue and writes them to standard output in batches
-//! (one `write` per batch, not per line). When standard output is slow or stuck (a pipe nobody
+//! its line and appends it to a bounded in-memory queue under a lock held for the copy only
+//! ([`LogWriter`]); it never wakes anyone. One writer thread looks at the queue every
+//! [`LOG_FLUSH_EVERY`] (sooner when a request's line fills half of it), takes everything
+//! queued and writes it to standard output in batches (one `write` per batch, not per line).
+//! A line so waits at most a few milliseconds, and a request pays no system call for it: with a
+//! writer woken per line (`tracing-appender`'s non-blocking writer, used before) the wake-up
+//! was most of an access-log line's cost. When standard output is slow or stuck (a pipe nobody
 //! drains) the writer thread waits, the queue fills, and further lines are dropped and counted
 //! in `compass_gait_log_lines_dropped_total{reason="buffer_full"}`; lines the writer thread
 //! cannot write (`EPIPE`, `ENOSPC`, a closed descriptor) are counted with
 //! `reason="write_failed"`. Nothing in logging panics or prints on its own failures.
 
 use std::io::{self, IsTerminal, Write};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, OnceLock, PoisonError};
+use std::thread::JoinHandle;
 use std::time::Duration;
 
 use metrics_exporter_prometheus::{Matcher, PrometheusBuilder, PrometheusHandle};
-use tracing_appender::non_blocking::{ErrorCounter, NonBlocking, NonBlockingBuilder, WorkerGuard};
 use tracing_subscriber::EnvFilter;
 use tracing_subscriber::fmt::MakeWriter;
 
@@ -39,8 +43,11 @@ pub const METRICS_UPKEEP_THREAD: &str = "metrics-upkeep";
 /// What the writer thread gathers before one `write` to standard output.
 const OUTPUT_BATCH_BYTES: usize = 64 * 1024;
 
+/// How often the writer thread looks at the log queue: the longest a line waits.
+pub const LOG_FLUSH_EVERY: Duration = Duration::from_millis(2);
+
 /// The guard of the process's log writer thread, once logs are installed.
-static LOG_GUARD: OnceLock<Mutex<Option<WorkerGuard>>> = OnceLock::new();
+static LOG_GUARD: OnceLock<Mutex<Option<LogGuard>>> = OnceLock::new();
 
 /// Installs the global log subscriber: `format` lines, filtered by `filter`, to standard
 /// output through a queue of at most `buffer_lines` lines. Safe to call more than once (later
@@ -131,83 +138,155 @@ pub fn flush_logs(within: Duration) -> bool {
 }
 
 /// A log writer for the subscriber (lines go through a bounded queue of `buffer_lines` to a
-/// thread that writes them to `output`) and the guard of that thread. Lines that find the queue
-/// full are dropped and counted in [`LOG_LINES_DROPPED`].
+/// thread that writes them to `output`) and the guard of that thread (dropped, it writes out
+/// what is queued and stops). Lines that find the queue full are dropped and counted in
+/// [`LOG_LINES_DROPPED`].
 pub fn log_writer<T: Write + Send + 'static>(
     output: T,
     buffer_lines: usize,
-) -> (LogWriter, WorkerGuard) {
+) -> (LogWriter, LogGuard) {
     // The counters live in the Prometheus registry: install it first.
     let _ = metrics();
-    let (queue, guard) = NonBlockingBuilder::default()
-        .lossy(true)
-        .buffered_lines_limit(buffer_lines.max(1))
-        .thread_name("compass-gait-log")
-        .finish(output);
-    let drops = Drops {
-        full: queue.error_counter(),
-        reported: AtomicUsize::new(0),
-        counter: metrics::counter!(LOG_LINES_DROPPED, "reason" => "buffer_full"),
+    let shared = Arc::new(Queue {
+        lines: Mutex::new(Lines::default()),
+        limit: buffer_lines.max(1),
+        closing: AtomicBool::new(false),
+        dropped: metrics::counter!(LOG_LINES_DROPPED, "reason" => "buffer_full"),
+    });
+    let queue = Arc::clone(&shared);
+    let thread = std::thread::Builder::new()
+        .name("compass-gait-log".to_owned())
+        .spawn(move || write_out(&queue, output))
+        .ok();
+    let writer = LogWriter {
+        queue: Arc::clone(&shared),
+        // Without its thread, nothing would ever empty the queue: lines are dropped (counted).
+        thread: thread.as_ref().map(|t| t.thread().clone()),
     };
     (
-        LogWriter {
-            queue,
-            drops: Arc::new(drops),
+        writer,
+        LogGuard {
+            queue: shared,
+            thread,
         },
-        guard,
     )
+}
+
+/// The queued lines, as one byte buffer.
+#[derive(Default)]
+struct Lines {
+    bytes: Vec<u8>,
+    count: usize,
+}
+
+/// The queue between the requests' threads and the writer thread.
+struct Queue {
+    lines: Mutex<Lines>,
+    /// The most lines queued at once.
+    limit: usize,
+    /// Set by the guard's drop: write out what is queued and stop.
+    closing: AtomicBool,
+    dropped: metrics::Counter,
+}
+
+impl Queue {
+    fn lock(&self) -> std::sync::MutexGuard<'_, Lines> {
+        // A panic while holding this lock is a panic in `extend_from_slice`: the bytes are
+        // still bytes.
+        self.lines.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+}
+
+/// The writer thread: every [`LOG_FLUSH_EVERY`] (or when woken) everything queued, written out.
+fn write_out<T: Write>(queue: &Queue, mut output: T) {
+    let mut batch = Vec::new();
+    loop {
+        let closing = queue.closing.load(Ordering::Acquire);
+        {
+            let mut lines = queue.lock();
+            std::mem::swap(&mut lines.bytes, &mut batch);
+            lines.count = 0;
+        }
+        if !batch.is_empty() {
+            // `Output` gathers into 64 KiB writes; a write error is counted there.
+            let _ = output.write_all(&batch);
+            let _ = output.flush();
+            batch.clear();
+            // A burst may have left a large buffer behind: keep at most one batch's worth.
+            batch.shrink_to(OUTPUT_BATCH_BYTES);
+        }
+        if closing {
+            return;
+        }
+        std::thread::park_timeout(LOG_FLUSH_EVERY);
+    }
+}
+
+/// The writer thread's guard: dropped, the thread writes out what is queued and stops (the
+/// drop waits for it).
+pub struct LogGuard {
+    queue: Arc<Queue>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl Drop for LogGuard {
+    fn drop(&mut self) {
+        self.queue.closing.store(true, Ordering::Release);
+        if let Some(thread) = self.thread.take() {
+            thread.thread().unpark();
+            let _ = thread.join();
+        }
+    }
 }
 
 /// The subscriber's writer: each line onto the log queue, never waiting.
 #[derive(Clone)]
 pub struct LogWriter {
-    queue: NonBlocking,
-    drops: Arc<Drops>,
-}
-
-/// How many lines the queue has dropped, and how many of those the metric has counted.
-struct Drops {
-    full: ErrorCounter,
-    reported: AtomicUsize,
-    counter: metrics::Counter,
-}
-
-impl Drops {
-    /// Counts in the metric the lines dropped since it was last brought up to date.
-    fn report(&self) {
-        let dropped = self.full.dropped_lines();
-        if dropped != self.reported.load(Ordering::Relaxed) {
-            let before = self.reported.fetch_max(dropped, Ordering::Relaxed);
-            if dropped > before {
-                self.counter.increment((dropped - before) as u64);
-            }
-        }
-    }
+    queue: Arc<Queue>,
+    thread: Option<std::thread::Thread>,
 }
 
 /// One line's writer (tracing-subscriber writes each formatted line with one `write_all`).
 pub struct LogLine<'a> {
-    queue: NonBlocking,
-    drops: &'a Drops,
+    writer: &'a LogWriter,
 }
 
 impl<'a> MakeWriter<'a> for LogWriter {
     type Writer = LogLine<'a>;
 
     fn make_writer(&'a self) -> LogLine<'a> {
-        LogLine {
-            queue: self.queue.clone(),
-            drops: &self.drops,
-        }
+        LogLine { writer: self }
     }
 }
 
 impl Write for LogLine<'_> {
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
-        // Lossy: never blocks, never fails; a full queue drops the line and counts it.
-        let written = self.queue.write(buf);
-        self.drops.report();
-        written
+        // Lossy: never blocks (beyond the copy under the lock), never fails; a full queue (or a
+        // closed one, or one without its thread) drops the line and counts it.
+        let w = self.writer;
+        let queue = &w.queue;
+        let open = w.thread.is_some() && !queue.closing.load(Ordering::Relaxed);
+        let queued = {
+            let mut lines = queue.lock();
+            if open && lines.count < queue.limit {
+                lines.bytes.extend_from_slice(buf);
+                lines.count += 1;
+                Some(lines.count)
+            } else {
+                None
+            }
+        };
+        match queued {
+            // Half full: wake the writer now rather than at its next look.
+            Some(count) if count == queue.limit / 2 + 1 => {
+                if let Some(t) = &w.thread {
+                    t.unpark();
+                }
+            }
+            Some(_) => {}
+            None => queue.dropped.increment(1),
+        }
+        Ok(buf.len())
     }
 
     fn flush(&mut self) -> io::Result<()> {
@@ -272,7 +351,7 @@ impl Write for Output {
         Ok(line.len())
     }
 
-    /// The writer thread flushes whenever the queue is empty: a line waits for no timer.
+    /// The writer thread flushes after each look at the queue.
     fn flush(&mut self) -> io::Result<()> {
         if !self.batch.is_empty() {
             self.write_batch();

@@ -205,27 +205,27 @@ fn time_and_distance(
     units: Option<&Units>,
     errors: &mut Errors,
 ) -> Option<(Option<f64>, Option<f64>)> {
-    let mut one =
-        |plain: Option<f64>, si: Option<f64>, (name, si_name): (&str, &str), per_si: f64| match (
-            plain, si, units,
-        ) {
-            (Some(_), Some(_), _) => {
-                errors.push(
-                    format!("/{si_name}"),
-                    format!("give {name} or {si_name}, not both"),
-                );
-                None
-            }
-            (None, Some(_), None) => {
-                errors.push(
-                    format!("/{si_name}"),
-                    format!("give units with it (or {name})"),
-                );
-                None
-            }
-            (None, Some(x), Some(_)) => Some(Some(x * per_si)),
-            (plain, None, _) => Some(plain),
-        };
+    let mut one = |plain: Option<f64>,
+                   si: Option<f64>,
+                   (name, si_name): (&str, &str),
+                   per_si: f64| match (plain, si, units) {
+        (Some(_), Some(_), _) => {
+            errors.push(
+                format!("/{si_name}"),
+                format!("give {name} or {si_name}, not both"),
+            );
+            None
+        }
+        (None, Some(_), None) => {
+            errors.push(
+                format!("/{si_name}"),
+                format!("give units with it (or {name})"),
+            );
+            None
+        }
+        (None, Some(x), Some(_)) => Some(Some(x * per_si)),
+        (plain, None, _) => Some(plain),
+    };
     // A second of time is 1/√(ℓ/g) time units; a metre 1/ℓ leg lengths.
     let (per_s, per_m) = units.map_or((1.0, 1.0), |u| {
         (1.0 / u.time_s(1.0), 1.0 / u.leg_length_m())

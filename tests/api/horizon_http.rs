@@ -622,10 +622,16 @@ async fn the_arrival_time_and_distance_may_be_given_in_seconds_and_metres() {
     let base = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.37, "horizon": 5,
         "limits": {"min_half_angle": 0.37, "max_half_angle": 0.37}});
     for (extra, pointer) in [
-        (json!({"arrival_time": 9.0, "arrival_time_s": 3.0, "units": {}}), "/arrival_time_s"),
+        (
+            json!({"arrival_time": 9.0, "arrival_time_s": 3.0, "units": {}}),
+            "/arrival_time_s",
+        ),
         (json!({"arrival_time_s": 3.0}), "/arrival_time_s"),
         (json!({"distance_m": 3.0}), "/distance_m"),
-        (json!({"arrival_time_s": -3.0, "units": {}}), "/arrival_time_s"),
+        (
+            json!({"arrival_time_s": -3.0, "units": {}}),
+            "/arrival_time_s",
+        ),
     ] {
         let mut body = base.clone();
         body.as_object_mut()
