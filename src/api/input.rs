@@ -604,7 +604,7 @@ impl TryFrom<PlanRequest> for PlanInput {
     fn try_from(req: PlanRequest) -> Result<Self, ApiError> {
         let common = (&req.nominal, req.limits.as_ref(), req.units.as_ref());
         let most = req.horizon.map_or(MAX_PLAN_STEPS, |n| n as usize);
-        let (mut controller, (start, target, terrain, (arrival_time, distance))) =
+        let (mut controller, (start, target, terrain, ((arrival_time, distance), chosen))) =
             controller(common, |errors, units| {
                 let start = speed(req.measured_speed, "/measured_speed", errors);
                 let asked = time_and_distance(
@@ -623,20 +623,15 @@ impl TryFrom<PlanRequest> for PlanInput {
                     grounds.into_iter().collect::<Option<Vec<Ground>>>()
                 });
                 let target = target(req.target_speed, "/target_speed", errors);
-                plan_words(&req, errors);
-                Some((start?, target?, terrain?, asked?))
+                let chosen = plan_words(&req, errors);
+                Some((start?, target?, terrain?, (asked?, chosen?)))
             })?;
         controller.extras.terrain |= req.terrain.is_some() || req.terrain_m.is_some();
         let target = target.unwrap_or(controller.nominal.midstance_speed);
         let kind = match req.horizon {
             None => PlanKind::Fewest {
                 max_steps: req.max_steps.map_or(DEFAULT_MAX_STEPS, |n| n as usize),
-                objective: match req.objective {
-                    Some(PlanObjective::LeastWork) => Objective::LeastWork,
-                    Some(PlanObjective::NearestNominal | PlanObjective::EnergyTime) | None => {
-                        Objective::NearestNominal
-                    }
-                },
+                objective: chosen.0,
             },
             Some(n) => {
                 let mut input = HorizonInput::new(start, n as usize, target);
@@ -644,14 +639,7 @@ impl TryFrom<PlanRequest> for PlanInput {
                 input.arrival_time = arrival_time;
                 input.distance = distance;
                 input.limits = controller.limits;
-                input.objective = match req.objective {
-                    Some(PlanObjective::EnergyTime) => HorizonObjective::EnergyTime {
-                        time_cost: req.time_cost.unwrap_or(0.0),
-                    },
-                    Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None => {
-                        HorizonObjective::LeastWork
-                    }
-                };
+                input.objective = chosen.1;
                 let si = (req.arrival_time_s.is_some(), req.distance_m.is_some());
                 let spec = HorizonSpec::new(input).map_err(planner_error_in(si))?;
                 PlanKind::Horizon {
@@ -689,7 +677,8 @@ fn planner_error(e: GaitError) -> ApiError {
 /// The words of a plan request that belong to one kind of plan only: `max_steps` and
 /// `nearest_nominal` to the fewest steps; `arrival_time`, `distance`, `energy_time`,
 /// `time_cost` and `compare` to a `horizon`; `time_cost` to `energy_time`, which needs it.
-fn plan_words(req: &PlanRequest, errors: &mut Errors) {
+/// The objectives read ([`objectives`]).
+fn plan_words(req: &PlanRequest, errors: &mut Errors) -> Option<(Objective, HorizonObjective)> {
     let horizon = req.horizon.is_some();
     if let Some(n) = req.horizon
         && !(1..=MAX_HORIZON).contains(&(n as usize))
@@ -723,22 +712,53 @@ fn plan_words(req: &PlanRequest, errors: &mut Errors) {
             }
         }
     }
-    match (req.objective, req.time_cost, horizon) {
+    objectives(req.objective, req.time_cost, (horizon, "horizon"), errors)
+}
+
+/// The one `objective` word (with `time_cost`) of both kinds of planner, read once: the
+/// one-step controller's objective and the N-step plan's. `planning` says whether N-step plans
+/// were asked for, and by which word (`horizon`, `strategy plan`): `energy_time` needs them and
+/// a `time_cost`; `nearest_nominal` is for one step; `time_cost` only with `energy_time`.
+fn objectives(
+    objective: Option<PlanObjective>,
+    time_cost: Option<f64>,
+    (planning, by): (bool, &str),
+    errors: &mut Errors,
+) -> Option<(Objective, HorizonObjective)> {
+    let horizon = match (objective, time_cost, planning) {
         (Some(PlanObjective::EnergyTime), _, false) => {
-            errors.push("/objective", "energy_time needs horizon");
+            errors.push("/objective", format!("energy_time needs {by}"));
+            None
         }
         (Some(PlanObjective::EnergyTime), None, true) => {
             errors.push("/time_cost", "energy_time needs a time_cost");
+            None
         }
-        (Some(PlanObjective::NearestNominal), _, true) => errors.push(
-            "/objective",
-            "with horizon, least_work or energy_time (nearest_nominal chooses one step)",
-        ),
-        (Some(PlanObjective::EnergyTime), Some(_), true) | (_, None, _) => {}
+        (Some(PlanObjective::NearestNominal), _, true) => {
+            errors.push(
+                "/objective",
+                format!("with {by}, least_work or energy_time (nearest_nominal chooses one step)"),
+            );
+            None
+        }
+        (Some(PlanObjective::EnergyTime), Some(time_cost), true) => {
+            Some(HorizonObjective::EnergyTime { time_cost })
+        }
         (Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None, Some(_), _) => {
             errors.push("/time_cost", "only with objective energy_time");
+            None
         }
-    }
+        (Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None, None, _) => {
+            Some(HorizonObjective::LeastWork)
+        }
+    };
+    let controller = match objective {
+        Some(PlanObjective::LeastWork) => Objective::LeastWork,
+        Some(PlanObjective::NearestNominal | PlanObjective::EnergyTime) | None => {
+            Objective::NearestNominal
+        }
+    };
+    Some((controller, horizon?))
 }
 
 /// A validated `POST /control/table`.
@@ -920,41 +940,13 @@ fn walk_strategy(
             }
         }
     }
-    let objective = match (req.objective, req.time_cost, planning) {
-        (Some(PlanObjective::EnergyTime), _, false) => {
-            errors.push("/objective", "energy_time needs strategy plan");
-            None
-        }
-        (Some(PlanObjective::EnergyTime), None, true) => {
-            errors.push("/time_cost", "energy_time needs a time_cost");
-            None
-        }
-        (Some(PlanObjective::NearestNominal), _, true) => {
-            errors.push(
-                "/objective",
-                "with strategy plan, least_work or energy_time (nearest_nominal chooses one step)",
-            );
-            None
-        }
-        (Some(PlanObjective::EnergyTime), Some(time_cost), true) => {
-            Some(HorizonObjective::EnergyTime { time_cost })
-        }
-        (Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None, Some(_), _) => {
-            errors.push("/time_cost", "only with objective energy_time");
-            None
-        }
-        // The planner's objective; a controller's is read below.
-        (Some(PlanObjective::LeastWork | PlanObjective::NearestNominal) | None, None, _) => {
-            Some(HorizonObjective::LeastWork)
-        }
-    };
-    let objective = errors.finish(objective)?;
-    let controller_objective = match req.objective {
-        Some(PlanObjective::LeastWork) => Objective::LeastWork,
-        Some(PlanObjective::NearestNominal | PlanObjective::EnergyTime) | None => {
-            Objective::NearestNominal
-        }
-    };
+    let chosen = objectives(
+        req.objective,
+        req.time_cost,
+        (planning, "strategy plan"),
+        &mut errors,
+    );
+    let (controller_objective, objective) = errors.finish(chosen)?;
     let stepper = match req.strategy {
         WalkStrategy::Control(s) => Stepper::Control(s),
         WalkStrategy::Plan => Stepper::Plan(Receding {
