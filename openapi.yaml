@@ -150,7 +150,7 @@ paths:
       description: |-
         Without `horizon`, multi-step recovery: the fewest feasible steps, at most `max_steps` (default 10, at most 1000), each chosen by the optimal controller with `objective`, that take the walker from `measured_speed` to `target_speed` within `limits`. A plan that falls short is an answer (`reached: false`, with the closest approach and the reason).
 
-        With `horizon: N` (at most 200), an N-step plan of least energy: the speeds, half-angles and push-offs of N chained steps over `terrain` (at most N heights; level past the list) from `measured_speed` to `target_speed` (default the nominal w₀), arriving after `arrival_time` and covering `distance` when asked, that minimise `objective` (`least_work`: Σ P²/2; `energy_time`: Σ P²/2 + `time_cost` · Σ T) with every step within `limits` (`min_half_angle` = `max_half_angle` fixes the step length; with it free, give a `distance` or a `min_half_angle` above 0). The global optimum to the grid's resolution (dynamic programming over the intermediate speeds), refined by Newton to a KKT residual near 1e-12: `optimality` says what was met, `residuals` how far each constraint is. A plan no steps can make is a 422 whose `reason` says which constraint fails (`arrival_time_unreachable`, `distance_unreachable`, `target_unreachable`, `step_too_steep`). `compare: reactive` adds the plan of a walker that keeps its nominal controls until it has taken the first step that is not level, then plans the rest.
+        With `horizon: N` (at most 200), an N-step plan of least energy: the speeds, half-angles and push-offs of N chained steps over `terrain` (at most N heights; level past the list) from `measured_speed` to `target_speed` (default the nominal w₀), arriving after `arrival_time` and covering `distance` when asked, that minimise `objective` (`least_work`: Σ P²/2; `energy_time`: Σ P²/2 + `time_cost` · Σ T) with every step within `limits` (`min_half_angle` = `max_half_angle` fixes the step length; with it free, give a `distance` or a `min_half_angle` above 0). The global optimum to the grid's resolution (dynamic programming over the intermediate speeds), refined by Newton to a KKT residual of at most 1e-12 (1e-9 where rounding stops it first): `optimality` gives the residual and the tolerance met, `residuals` how far each constraint is. A plan no steps can make is a 422 whose `reason` says which constraint fails (`arrival_time_unreachable`, `distance_unreachable`, `target_unreachable`, `step_too_steep`). `compare: reactive` adds the plan of a walker that keeps its nominal controls until it has taken the first step that is not level, then plans the rest.
       operationId: post_plan
       requestBody:
         content:
@@ -3322,6 +3322,7 @@ components:
       - grid_points
       - grid_spacing
       - kkt_residual
+      - kkt_tolerance
       - newton_iterations
       - active_constraints
       properties:
@@ -3343,6 +3344,12 @@ components:
           type: number
           format: double
           description: The largest residual of the optimality (KKT) conditions at the answer.
+        kkt_tolerance:
+          type: number
+          format: double
+          description: |-
+            The tolerance the residual met: 1e-12, or 1e-9 where rounding stopped Newton improving
+            before 1e-12 (a plan above 1e-9 is refused).
         newton_iterations:
           type: integer
           description: Newton iterations taken.

@@ -251,11 +251,17 @@ impl Client {
         Self::json(self.post("/capture", request)?).await
     }
 
-    /// `POST /control/plan` without `horizon`: the fewest steps.
+    /// `POST /control/plan` without `horizon`: the fewest steps. A request with `horizon` is
+    /// refused here, before it is sent (its answer is [`Client::plan_horizon`]'s).
     ///
     /// # Errors
     /// As [`Client::gait`]; 503 when the server is at its heavy-request limit.
     pub async fn plan(&self, request: &PlanRequest) -> Result<PlanOut, Error> {
+        if request.horizon.is_some() {
+            return Err(Error::Request(
+                "plan is the fewest steps: a request with `horizon` is plan_horizon's".to_owned(),
+            ));
+        }
         Self::json(self.post("/control/plan", request)?).await
     }
 
@@ -264,15 +270,32 @@ impl Client {
     ///
     /// # Errors
     /// As [`Client::plan`]; a 422 whose `reason` names the constraint no plan meets
-    /// (`arrival_time_unreachable`, `distance_unreachable`, `target_unreachable`).
+    /// (`arrival_time_unreachable`, `distance_unreachable`, `target_unreachable`,
+    /// `step_too_steep`).
     pub async fn plan_horizon(&self, request: &PlanRequest) -> Result<HorizonOut, Error> {
+        Self::needs_horizon(request)?;
+        Self::json(self.post("/control/plan", request)?).await
+    }
+
+    /// `POST /control/plan` with `horizon` and `Accept: image/svg+xml`: the N-step plan drawn
+    /// (speed, push-off and step length by step, the ground beneath, the reacting walker's
+    /// plan beside it with `compare: reactive`). Refused before it is sent without `horizon`.
+    ///
+    /// # Errors
+    /// As [`Client::plan_horizon`].
+    pub async fn plan_horizon_svg(&self, request: &PlanRequest) -> Result<String, Error> {
+        Self::needs_horizon(request)?;
+        Self::text(self.post("/control/plan", request)?, "image/svg+xml").await
+    }
+
+    fn needs_horizon(request: &PlanRequest) -> Result<(), Error> {
         if request.horizon.is_none() {
             return Err(Error::Request(
-                "plan_horizon needs a request with `horizon` (use plan for the fewest steps)"
+                "an N-step plan needs a request with `horizon` (use plan for the fewest steps)"
                     .to_owned(),
             ));
         }
-        Self::json(self.post("/control/plan", request)?).await
+        Ok(())
     }
 
     /// `POST /control/table`, as JSON.

@@ -56,16 +56,26 @@
 //!    a step that would leave the feasible set is cut at the boundary and the blocking
 //!    constraint (P = 0, P = max_push_off, a force margin, a half-angle bound) made active; an
 //!    active constraint whose multiplier has the wrong sign at convergence is released.
-//!    Iteration stops at a KKT residual of [`KKT_TOL`] (reported as met).
+//!    Iteration stops at a KKT residual of [`KKT_TOL`]; where rounding stops it improving
+//!    first, a residual up to [`KKT_ACCEPT`] is accepted. The answer reports the residual and
+//!    which of the two it met ([`Optimality::kkt_tolerance`]); above that the plan is refused.
 //! 3. The answer is built by the library's own step map ([`take_step_on`]): each step's P is
 //!    recomputed from the speed the previous step really reached, so the steps chain exactly.
 //!
 //! # Optimality
-//! The DP is global on its grid; the Newton refinement is a local optimum near the DP's path.
-//! [`Optimality`] reports the grid (points and spacing) and the final KKT residual: the plan is
-//! the global optimum up to the grid's resolution (the DP cannot miss a basin wider than the
-//! spacing), and a stationary point to the residual. With θ free the DP's grid is over speeds
-//! at a uniform step length only; the tests compare against brute force on small horizons.
+//! What is global and what is local, exactly: for a fixed step length the DP is the exact
+//! minimum over its grid of speeds of `J + λ Σ T` at the λ the search found, the path whose
+//! time is nearest `arrival_time` among the DP's paths; the Newton refinement then meets the
+//! constraints exactly and is a local optimum (a KKT point) near that path. So the plan is the
+//! global optimum up to the grid's resolution in speed (a basin narrower than the spacing can be
+//! missed) wherever the constrained optimum is also a minimiser of the Lagrangian at its λ
+//! (true when Σ T(λ) passes the arrival time continuously, as on the benches' curbs; a jump of
+//! Σ T across the arrival time would leave a gap the DP's paths do not see). With θ free the
+//! DP's grid is over speeds at a uniform step length only, and θ is freed by Newton: global in
+//! the speeds, local in the step lengths. [`Optimality`] reports the grid (points and spacing),
+//! the final KKT residual and the tolerance met; the tests compare against brute force on small
+//! horizons (2 steps with θ free, 3 and 4 with θ fixed, against a push-off limit, and 3 steps
+//! with θ free over a curb).
 //!
 //! # Anticipation and reaction
 //! [`plan_reactive`] walks with the nominal controls (θ₀, P₀) until it has taken the first
@@ -97,7 +107,7 @@ pub const KKT_TOL: f64 = 1e-12;
 
 /// A residual Newton may stop at when it no longer improves (rounding); above it the plan is
 /// refused as not converged.
-const KKT_ACCEPT: f64 = 1e-9;
+pub const KKT_ACCEPT: f64 = 1e-9;
 
 /// Newton iterations (each active-set change counts one).
 const NEWTON_MAX_ITERATIONS: usize = 80;
@@ -336,6 +346,9 @@ pub struct Optimality {
     pub grid_spacing: f64,
     /// The largest KKT residual at the answer (|∂L/∂x| over the free variables, |constraint|).
     pub kkt_residual: f64,
+    /// The tolerance it met: [`KKT_TOL`], or [`KKT_ACCEPT`] when Newton stopped improving
+    /// (rounding) between the two; a plan above [`KKT_ACCEPT`] is refused, not answered.
+    pub kkt_tolerance: f64,
     /// Newton iterations taken.
     pub newton_iterations: usize,
     /// Step constraints active at the answer (P on a bound, a margin at its minimum, θ on a
@@ -446,6 +459,11 @@ pub fn plan_horizon(spec: &HorizonSpec) -> Result<HorizonPlan, GaitError> {
             grid_points: DP_GRID,
             grid_spacing: fine.spacing,
             kkt_residual: report.residual,
+            kkt_tolerance: if report.residual <= KKT_TOL {
+                KKT_TOL
+            } else {
+                KKT_ACCEPT
+            },
             newton_iterations: report.iterations,
             active_constraints: state.active.len()
                 + (0..n)
@@ -1121,6 +1139,34 @@ impl Tables {
     }
 }
 
+/// The limits that bound how fast or slow a plan can walk, for a refusal's text: "with
+/// push-off at most 0.25, every ground-force margin at least 0.05 and the step length fixed"
+/// (the margins always bound it: the walker's feet must stay on the ground).
+fn bounds_in_force(spec: &HorizonSpec) -> String {
+    let limits = &spec.limits;
+    let mut parts = Vec::new();
+    if let Some(p) = limits.max_push_off() {
+        parts.push(format!("push-off at most {p}"));
+    }
+    parts.push(format!(
+        "every ground-force margin at least {}",
+        limits.required_margin()
+    ));
+    match spec.fixed_theta {
+        Some(t) => parts.push(format!("the half-angle fixed at {t}")),
+        None => {
+            let (lo, hi) = limits.half_angle_range();
+            parts.push(format!("half-angles in [{lo}, {hi:.6}]"));
+        }
+    }
+    let last = parts.pop().unwrap_or_default();
+    if parts.is_empty() {
+        format!("with {last}")
+    } else {
+        format!("with {} and {last}", parts.join(", "))
+    }
+}
+
 /// What the global search found: a path, the λ it was found at (the total weight of Σ T; NaN
 /// when the arrival time lies beyond the grid's fastest or slowest path, whose path it then
 /// is), and in that case the refusal to give if the refinement cannot reach the time either
@@ -1167,7 +1213,8 @@ fn global_search(spec: &HorizonSpec, coarse: &Tables, fine: &Tables) -> Result<S
             fast,
             f64::NAN,
             Some(refuse(format!(
-                "the arrival time {want} is too short: the fastest {n} steps over this terrain within the limits take about {t_fast:.6} (to the plan's grid)"
+                "the arrival time {want} is too short: the fastest {n} steps over this terrain {} take about {t_fast:.6} (to the plan's grid)",
+                bounds_in_force(spec)
             ))),
         ));
     }
@@ -1177,7 +1224,8 @@ fn global_search(spec: &HorizonSpec, coarse: &Tables, fine: &Tables) -> Result<S
             slow,
             f64::NAN,
             Some(refuse(format!(
-                "the arrival time {want} is too long: the slowest {n} steps over this terrain within the limits take about {t_slow:.6} (to the plan's grid)"
+                "the arrival time {want} is too long: the slowest {n} steps over this terrain {} take about {t_slow:.6} (to the plan's grid)",
+                bounds_in_force(spec)
             ))),
         ));
     }
@@ -2105,6 +2153,79 @@ mod tests {
         assert!(best >= plan.cost() - 1e-12, "{best} < {}", plan.cost());
         assert!(
             best - plan.cost() < 2e-4,
+            "the grid comes close: {best} vs {}",
+            plan.cost()
+        );
+    }
+
+    #[test]
+    fn no_point_of_a_grid_beats_a_three_step_plan_with_both_inputs_free_over_a_curb() {
+        // N = 3 with time and distance: three degrees of freedom once the constraints hold.
+        // On a grid of (w₁, w₂, θ₀), θ₂ covers the distance left for each θ₁, and the θ₁ that
+        // meets the time is refined from the sign changes of a scan.
+        let (g, mut input) = curb_input(3, 1, 0.05);
+        input.limits = Limits::NONE;
+        let want_d = 3.0 * g.step_length;
+        input.distance = Some(want_d);
+        let plan = plan_horizon(&HorizonSpec::new(input.clone()).unwrap()).unwrap();
+        assert_sound(&plan, &input);
+        let terrain = input.terrain.clone();
+        let want_t = input.arrival_time.unwrap();
+        let w0 = g.midstance_speed;
+        let eval = |w: [f64; 2], th0: f64, th1: f64| -> Option<(f64, f64)> {
+            let left =
+                want_d - horizontal_length(th0, &terrain[0]) - horizontal_length(th1, &terrain[1]);
+            let th2 = brent(|t| horizontal_length(t, &terrain[2]) - left, 1e-6, 0.84).ok()?;
+            let speeds = [w0, w[0], w[1], w0];
+            let mut work = 0.0;
+            let mut time = 0.0;
+            for (k, th) in [th0, th1, th2].into_iter().enumerate() {
+                let p = required_push_off_on(speeds[k], speeds[k + 1], th, &terrain[k]).ok()?;
+                if p < 0.0 {
+                    return None;
+                }
+                let s = take_step_on(speeds[k], th, p, &terrain[k], &Limits::NONE).ok()?;
+                work += s.energy.push_off_work;
+                time += s.step_time;
+            }
+            Some((work, time - want_t))
+        };
+        let mut best = f64::INFINITY;
+        const W: usize = 24;
+        const TH: usize = 16;
+        for i in 0..W {
+            for j in 0..W {
+                // Around the nominal gait (w₀ 0.37, θ₀ 0.375), where every plan of this walk lies.
+                let w = [
+                    0.28 + 0.2 * (i as f64 + 0.5) / W as f64,
+                    0.28 + 0.2 * (j as f64 + 0.5) / W as f64,
+                ];
+                for l in 0..TH {
+                    let th0 = 0.32 + 0.12 * (l as f64 + 0.5) / TH as f64;
+                    let mut prev: Option<(f64, f64)> = None;
+                    for m in 0..=24 {
+                        let th1 = 0.3 + 0.16 * m as f64 / 24.0;
+                        let f = eval(w, th0, th1).map_or(f64::NAN, |e| e.1);
+                        if let Some((pt, pf)) = prev
+                            && pf.is_finite()
+                            && f.is_finite()
+                            && pf.signum() != f.signum()
+                            && let Ok(r) =
+                                brent(|t| eval(w, th0, t).map_or(f64::NAN, |e| e.1), pt, th1)
+                            && let Some((work, _)) = eval(w, th0, r)
+                        {
+                            best = best.min(work);
+                        }
+                        prev = Some((th1, f));
+                    }
+                }
+            }
+        }
+        assert!(best.is_finite(), "the grid found no feasible plan");
+        assert!(best >= plan.cost() - 1e-12, "{best} < {}", plan.cost());
+        assert!(
+            // A coarse grid in three dimensions: within 1 % (6e-4 here).
+            best - plan.cost() < 1e-3,
             "the grid comes close: {best} vs {}",
             plan.cost()
         );

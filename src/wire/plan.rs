@@ -274,6 +274,9 @@ pub struct OptimalityOut {
     pub grid_spacing: f64,
     /// The largest residual of the optimality (KKT) conditions at the answer.
     pub kkt_residual: f64,
+    /// The tolerance the residual met: 1e-12, or 1e-9 where rounding stopped Newton improving
+    /// before 1e-12 (a plan above 1e-9 is refused).
+    pub kkt_tolerance: f64,
     /// Newton iterations taken.
     pub newton_iterations: usize,
     /// Step constraints active at the answer (a push-off or half-angle on its bound, a margin at
@@ -309,6 +312,7 @@ impl From<&Optimality> for OptimalityOut {
             grid_points: o.grid_points,
             grid_spacing: o.grid_spacing,
             kkt_residual: o.kkt_residual,
+            kkt_tolerance: o.kkt_tolerance,
             newton_iterations: o.newton_iterations,
             active_constraints: o.active_constraints,
         }

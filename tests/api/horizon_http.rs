@@ -252,6 +252,15 @@ async fn a_plan_no_steps_can_make_says_which_constraint_fails() {
         };
         let p = problem(s.api.plan_horizon(&req).await, 422);
         assert_eq!(p.reason, Some(Reason::ArrivalTimeUnreachable), "{p:?}");
+        // The text names the limits that bound the walk.
+        if let Some(most) = max_push_off {
+            assert!(
+                p.detail.contains(&format!("push-off at most {most}")),
+                "{}",
+                p.detail
+            );
+        }
+        assert!(p.detail.contains("the half-angle fixed at"), "{}", p.detail);
     }
     // A fixed step length covers what it covers.
     let req = PlanRequest {
@@ -644,4 +653,46 @@ async fn the_arrival_time_and_distance_may_be_given_in_seconds_and_metres() {
             .unwrap_or_default();
         assert!(pointers.contains(&pointer), "{body}: {p}");
     }
+}
+
+#[tokio::test]
+async fn the_client_draws_a_plan_and_keeps_the_two_kinds_of_plan_apart() {
+    let s = Server::start().await;
+    let (theta, w0, t0) = nominal(&s).await;
+    let mut req = request(w0, t0, curb(), fixed(theta));
+    req.compare = Some(Compare::Reactive);
+    let svg = s.api.plan_horizon_svg(&req).await.expect("the picture");
+    let doc = roxmltree::Document::parse(&svg).expect("an SVG document");
+    let text: String = doc
+        .descendants()
+        .filter(|n| n.is_text())
+        .filter_map(|n| n.text())
+        .collect::<Vec<_>>()
+        .join(" ");
+    // The four panels (speed, push-off, step length, the ground beneath) and both plans.
+    for label in [
+        "An optimal plan of 15 steps",
+        "mid-stance speed w",
+        "push-off P",
+        "step length D",
+        "ground height",
+        "anticipating (the optimal plan)",
+        "reacting",
+    ] {
+        assert!(text.contains(label), "{label} not drawn: {text}");
+    }
+    // Without compare the reacting walker is not drawn.
+    req.compare = None;
+    let svg = s.api.plan_horizon_svg(&req).await.expect("the picture");
+    assert!(!svg.contains("reacting"));
+    // Each method refuses the other kind of plan before sending it.
+    assert!(matches!(
+        s.api.plan(&req).await,
+        Err(compass_gait::client::Error::Request(_))
+    ));
+    req.horizon = None;
+    assert!(matches!(
+        s.api.plan_horizon_svg(&req).await,
+        Err(compass_gait::client::Error::Request(_))
+    ));
 }
