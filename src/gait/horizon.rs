@@ -95,7 +95,8 @@ use super::{
 };
 
 /// The longest horizon a plan may ask for: 200 steps (a DP of 200 × 48² transitions per
-/// multiplier, well under a second).
+/// multiplier; the 100-step bench plans in about 2 ms, so 200 steps take milliseconds, far
+/// below the heavy routes' time limit).
 pub const MAX_HORIZON: usize = 200;
 
 /// Speeds per intermediate node in the dynamic programme.

@@ -83,7 +83,8 @@ impl From<Strategy> for Stepper {
 }
 
 /// The most plan steps a receding-horizon walk may plan in all, Σₖ min(N, step_count − k):
-/// about a second and a half of planning at 70 µs a plan step.
+/// about half a second of planning at the ~20 µs a plan step of the horizon benches (15 steps
+/// in 0.3 ms, 100 in 2.1 ms), well below the heavy routes' time limit.
 pub const MAX_RECEDING_PLAN_STEPS: usize = 20_000;
 
 /// A receding-horizon walker ([`Stepper::Plan`]).
