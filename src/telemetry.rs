@@ -2,16 +2,19 @@
 //!
 //! Logging never blocks a request, whatever standard output does. A request's thread formats
 //! its line and appends it to a bounded in-memory queue under a lock held for the copy only
-//! ([`LogWriter`]); it never wakes anyone. One writer thread looks at the queue every
-//! [`LOG_FLUSH_EVERY`] (sooner when a request's line fills half of it), takes everything
-//! queued and writes it to standard output in batches (one `write` per batch, not per line).
-//! A line so waits at most a few milliseconds, and a request pays no system call for it: with a
-//! writer woken per line (`tracing-appender`'s non-blocking writer, used before) the wake-up
-//! was most of an access-log line's cost. When standard output is slow or stuck (a pipe nobody
-//! drains) the writer thread waits, the queue fills, and further lines are dropped and counted
-//! in `compass_gait_log_lines_dropped_total{reason="buffer_full"}`; lines the writer thread
-//! cannot write (`EPIPE`, `ENOSPC`, a closed descriptor) are counted with
-//! `reason="write_failed"`. Nothing in logging panics or prints on its own failures.
+//! ([`LogWriter`]); it makes no system call. One writer thread looks at the queue every
+//! [`LOG_FLUSH_EVERY`] while lines come ([`LOG_IDLE_EVERY`] after a look that found none; at
+//! once when a line fills half of it), takes everything queued and writes it to standard output
+//! in one `write` loop. A line so waits at most a few milliseconds (tens when the service was
+//! idle): with a writer woken per line (`tracing-appender`'s non-blocking writer, used before)
+//! the wake-up was most of an access-log line's cost. The queue holds at most
+//! `--log-buffer-lines` lines and [`LOG_QUEUE_MAX_BYTES`] bytes (a line carries a URI the
+//! client chose). When standard output is slow or stuck (a pipe nobody drains) the writer
+//! thread waits, the queue fills, and further lines are dropped and counted in
+//! `compass_gait_log_lines_dropped_total{reason="buffer_full"}`; lines the writer thread cannot
+//! write (`EPIPE`, `ENOSPC`, a closed descriptor) are counted with `reason="write_failed"`, and
+//! lines logged once the writer has stopped (at shutdown) with `reason="closed"`. Nothing in
+//! logging panics or prints on its own failures.
 
 use std::io::{self, IsTerminal, Write};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -40,11 +43,21 @@ const METRICS_UPKEEP_EVERY: Duration = Duration::from_secs(5);
 /// The name of the thread that does it.
 pub const METRICS_UPKEEP_THREAD: &str = "metrics-upkeep";
 
-/// What the writer thread gathers before one `write` to standard output.
+/// The writer thread's buffer is kept at most this large between looks (a burst may grow it).
 const OUTPUT_BATCH_BYTES: usize = 64 * 1024;
 
-/// How often the writer thread looks at the log queue: the longest a line waits.
+/// How often the writer thread looks at the log queue while lines come.
 pub const LOG_FLUSH_EVERY: Duration = Duration::from_millis(2);
+
+/// How long it sleeps after a look that found the queue empty (an idle service wakes it 50
+/// times a second, not 500): the longest the first line after a quiet spell waits.
+pub const LOG_IDLE_EVERY: Duration = Duration::from_millis(20);
+
+/// The most bytes the log queue holds (besides its line limit): 8 MiB.
+pub const LOG_QUEUE_MAX_BYTES: usize = 8 << 20;
+
+/// How long dropping a [`LogGuard`] waits for the writer thread to write out the queue.
+const LOG_GUARD_WAIT: Duration = Duration::from_secs(1);
 
 /// The guard of the process's log writer thread, once logs are installed.
 static LOG_GUARD: OnceLock<Mutex<Option<LogGuard>>> = OnceLock::new();
@@ -117,7 +130,7 @@ where
 /// Writes out the queued log lines and stops the writer thread, waiting at most `within`
 /// (the writer may be stuck on a standard output nobody reads: then the lines are lost, and
 /// the caller goes on). Returns whether everything was written in time. Lines logged after
-/// this are dropped (and counted).
+/// this are dropped (and counted, `reason="closed"`).
 pub fn flush_logs(within: Duration) -> bool {
     let Some(guard) = LOG_GUARD
         .get()
@@ -125,58 +138,61 @@ pub fn flush_logs(within: Duration) -> bool {
     else {
         return true;
     };
-    // Dropping the guard waits for the writer thread (up to 1.1 s, and then it may print to a
-    // stuck stdout): on a thread of its own, so that this wait is bounded by `within`.
-    let (done, flushed) = std::sync::mpsc::channel();
-    let flusher = std::thread::Builder::new()
-        .name("compass-gait-log-flush".to_owned())
-        .spawn(move || {
-            drop(guard);
-            let _ = done.send(());
-        });
-    flusher.is_ok() && flushed.recv_timeout(within).is_ok()
+    guard.close(within)
 }
 
-/// A log writer for the subscriber (lines go through a bounded queue of `buffer_lines` to a
-/// thread that writes them to `output`) and the guard of that thread (dropped, it writes out
-/// what is queued and stops). Lines that find the queue full are dropped and counted in
-/// [`LOG_LINES_DROPPED`].
+/// A log writer for the subscriber (lines go through a bounded queue of `buffer_lines` lines
+/// and [`LOG_QUEUE_MAX_BYTES`] bytes to a thread that writes them to `output`) and the guard of
+/// that thread (closed or dropped, it writes out what is queued and stops). Lines that find the
+/// queue full are dropped and counted in [`LOG_LINES_DROPPED`].
 pub fn log_writer<T: Write + Send + 'static>(
     output: T,
     buffer_lines: usize,
 ) -> (LogWriter, LogGuard) {
     // The counters live in the Prometheus registry: install it first.
     let _ = metrics();
-    let shared = Arc::new(Queue {
+    let queue = Arc::new(Queue {
         lines: Mutex::new(Lines::default()),
         limit: buffer_lines.max(1),
         closing: AtomicBool::new(false),
-        dropped: metrics::counter!(LOG_LINES_DROPPED, "reason" => "buffer_full"),
+        full: metrics::counter!(LOG_LINES_DROPPED, "reason" => "buffer_full"),
+        closed: metrics::counter!(LOG_LINES_DROPPED, "reason" => "closed"),
     });
-    let queue = Arc::clone(&shared);
-    let thread = std::thread::Builder::new()
-        .name("compass-gait-log".to_owned())
-        .spawn(move || write_out(&queue, output))
-        .ok();
+    let (done, finished) = std::sync::mpsc::channel();
+    let thread = {
+        let queue = Arc::clone(&queue);
+        std::thread::Builder::new()
+            .name("compass-gait-log".to_owned())
+            .spawn(move || {
+                write_out(&queue, output);
+                let _ = done.send(());
+            })
+            .ok()
+    };
+    if thread.is_none() {
+        // Without its thread nothing would empty the queue: every line is refused (counted).
+        queue.lock().closed = true;
+    }
     let writer = LogWriter {
-        queue: Arc::clone(&shared),
-        // Without its thread, nothing would ever empty the queue: lines are dropped (counted).
+        queue: Arc::clone(&queue),
         thread: thread.as_ref().map(|t| t.thread().clone()),
     };
     (
         writer,
         LogGuard {
-            queue: shared,
+            queue,
             thread,
+            finished,
         },
     )
 }
 
-/// The queued lines, as one byte buffer.
+/// The queued lines, as one byte buffer; `closed` once the writer has taken its last batch.
 #[derive(Default)]
 struct Lines {
     bytes: Vec<u8>,
     count: usize,
+    closed: bool,
 }
 
 /// The queue between the requests' threads and the writer thread.
@@ -184,9 +200,10 @@ struct Queue {
     lines: Mutex<Lines>,
     /// The most lines queued at once.
     limit: usize,
-    /// Set by the guard's drop: write out what is queued and stop.
+    /// Set by the guard: write out what is queued and stop.
     closing: AtomicBool,
-    dropped: metrics::Counter,
+    full: metrics::Counter,
+    closed: metrics::Counter,
 }
 
 impl Queue {
@@ -197,7 +214,8 @@ impl Queue {
     }
 }
 
-/// The writer thread: every [`LOG_FLUSH_EVERY`] (or when woken) everything queued, written out.
+/// The writer thread: looks at the queue, writes out everything queued, sleeps; at the guard's
+/// word, one last look (which closes the queue under its lock: no line can slip in after it).
 fn write_out<T: Write>(queue: &Queue, mut output: T) {
     let mut batch = Vec::new();
     loop {
@@ -206,40 +224,65 @@ fn write_out<T: Write>(queue: &Queue, mut output: T) {
             let mut lines = queue.lock();
             std::mem::swap(&mut lines.bytes, &mut batch);
             lines.count = 0;
+            lines.closed = closing;
         }
-        if !batch.is_empty() {
-            // `Output` gathers into 64 KiB writes; a write error is counted there.
+        let idle = batch.is_empty();
+        if !idle {
+            // `Output` counts what it cannot write.
             let _ = output.write_all(&batch);
             let _ = output.flush();
             batch.clear();
-            // A burst may have left a large buffer behind: keep at most one batch's worth.
+            // A burst may have left a large buffer behind: keep at most a batch's worth.
             batch.shrink_to(OUTPUT_BATCH_BYTES);
         }
         if closing {
             return;
         }
-        std::thread::park_timeout(LOG_FLUSH_EVERY);
+        std::thread::park_timeout(if idle {
+            LOG_IDLE_EVERY
+        } else {
+            LOG_FLUSH_EVERY
+        });
     }
 }
 
-/// The writer thread's guard: dropped, the thread writes out what is queued and stops (the
-/// drop waits for it).
+/// The writer thread's guard: closed (or dropped, waiting at most a second), the thread writes
+/// out what is queued and stops.
 pub struct LogGuard {
     queue: Arc<Queue>,
     thread: Option<JoinHandle<()>>,
+    finished: std::sync::mpsc::Receiver<()>,
+}
+
+impl LogGuard {
+    /// Tells the writer thread to write out what is queued and stop, and waits for it at most
+    /// `within` (it may be stuck writing to a standard output nobody reads: then it is left to
+    /// finish on its own). Returns whether it finished in time.
+    pub fn close(mut self, within: Duration) -> bool {
+        self.stop(within)
+    }
+
+    fn stop(&mut self, within: Duration) -> bool {
+        let Some(thread) = self.thread.take() else {
+            return true;
+        };
+        self.queue.closing.store(true, Ordering::Release);
+        thread.thread().unpark();
+        let finished = self.finished.recv_timeout(within).is_ok();
+        if finished {
+            let _ = thread.join();
+        }
+        finished
+    }
 }
 
 impl Drop for LogGuard {
     fn drop(&mut self) {
-        self.queue.closing.store(true, Ordering::Release);
-        if let Some(thread) = self.thread.take() {
-            thread.thread().unpark();
-            let _ = thread.join();
-        }
+        self.stop(LOG_GUARD_WAIT);
     }
 }
 
-/// The subscriber's writer: each line onto the log queue, never waiting.
+/// The subscriber's writer: each line onto the log queue, never waiting (beyond the copy).
 #[derive(Clone)]
 pub struct LogWriter {
     queue: Arc<Queue>,
@@ -259,32 +302,43 @@ impl<'a> MakeWriter<'a> for LogWriter {
     }
 }
 
+/// Why a line was not queued.
+enum Refused {
+    Full,
+    Closed,
+}
+
 impl Write for LogLine<'_> {
     fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
-        // Lossy: never blocks (beyond the copy under the lock), never fails; a full queue (or a
-        // closed one, or one without its thread) drops the line and counts it.
+        // Lossy: never blocks (beyond the copy under the lock), never fails; a full or closed
+        // queue drops the line and counts it. Whether it is closed is decided under the lock,
+        // with the writer's last look.
         let w = self.writer;
         let queue = &w.queue;
-        let open = w.thread.is_some() && !queue.closing.load(Ordering::Relaxed);
         let queued = {
             let mut lines = queue.lock();
-            if open && lines.count < queue.limit {
+            if lines.closed {
+                Err(Refused::Closed)
+            } else if lines.count >= queue.limit
+                || lines.bytes.len() + buf.len() > LOG_QUEUE_MAX_BYTES
+            {
+                Err(Refused::Full)
+            } else {
                 lines.bytes.extend_from_slice(buf);
                 lines.count += 1;
-                Some(lines.count)
-            } else {
-                None
+                Ok(lines.count)
             }
         };
         match queued {
             // Half full: wake the writer now rather than at its next look.
-            Some(count) if count == queue.limit / 2 + 1 => {
+            Ok(count) if count == queue.limit / 2 + 1 => {
                 if let Some(t) = &w.thread {
                     t.unpark();
                 }
             }
-            Some(_) => {}
-            None => queue.dropped.increment(1),
+            Ok(_) => {}
+            Err(Refused::Full) => queue.full.increment(1),
+            Err(Refused::Closed) => queue.closed.increment(1),
         }
         Ok(buf.len())
     }
@@ -296,10 +350,9 @@ impl Write for LogLine<'_> {
 
 /// Where the writer thread puts lines: standard output (its own descriptor, a duplicate of
 /// fd 1, so that nothing waits on `std::io::stdout()`'s lock while this thread is stuck in a
-/// write), in batches. Never returns an error: lines it cannot write are counted.
+/// write). Never returns an error: lines it cannot write are counted.
 pub struct Output {
     file: Option<std::fs::File>,
-    batch: Vec<u8>,
     failed: metrics::Counter,
 }
 
@@ -316,14 +369,16 @@ impl Output {
         let _ = metrics();
         Output {
             file,
-            batch: Vec::with_capacity(OUTPUT_BATCH_BYTES),
             failed: metrics::counter!(LOG_LINES_DROPPED, "reason" => "write_failed"),
         }
     }
+}
 
-    /// Writes the batch out; what cannot be written is counted and discarded.
-    fn write_batch(&mut self) {
-        let mut rest = &self.batch[..];
+impl Write for Output {
+    /// Writes all of `lines` (the writer thread's batch); what cannot be written is counted
+    /// and discarded.
+    fn write(&mut self, lines: &[u8]) -> io::Result<usize> {
+        let mut rest = lines;
         if let Some(file) = self.file.as_mut() {
             while !rest.is_empty() {
                 match file.write(rest) {
@@ -335,27 +390,13 @@ impl Output {
             }
         }
         if !rest.is_empty() {
-            let lines = rest.iter().filter(|&&b| b == b'\n').count().max(1);
-            self.failed.increment(lines as u64);
+            let lost = rest.iter().filter(|&&b| b == b'\n').count().max(1);
+            self.failed.increment(lost as u64);
         }
-        self.batch.clear();
-    }
-}
-
-impl Write for Output {
-    fn write(&mut self, line: &[u8]) -> io::Result<usize> {
-        if self.batch.len() + line.len() > OUTPUT_BATCH_BYTES && !self.batch.is_empty() {
-            self.write_batch();
-        }
-        self.batch.extend_from_slice(line);
-        Ok(line.len())
+        Ok(lines.len())
     }
 
-    /// The writer thread flushes after each look at the queue.
     fn flush(&mut self) -> io::Result<()> {
-        if !self.batch.is_empty() {
-            self.write_batch();
-        }
         Ok(())
     }
 }
@@ -376,7 +417,7 @@ pub fn metrics() -> PrometheusHandle {
             // Fails only if another recorder was installed first; the handle still renders ours.
             let _ = metrics::set_global_recorder(recorder);
             // Present from the start, at 0, so that an alert can watch it.
-            for reason in ["buffer_full", "write_failed"] {
+            for reason in ["buffer_full", "write_failed", "closed"] {
                 metrics::counter!(LOG_LINES_DROPPED, "reason" => reason).increment(0);
             }
             // A histogram keeps every sample until it is drained into its buckets, which
@@ -395,4 +436,88 @@ pub fn metrics() -> PrometheusHandle {
             handle
         })
         .clone()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::mpsc;
+
+    /// An output that keeps what it is given, and blocks every write until told to go on.
+    struct Held {
+        kept: Arc<Mutex<Vec<u8>>>,
+        go: Option<mpsc::Receiver<()>>,
+    }
+
+    impl Write for Held {
+        fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+            if let Some(go) = &self.go {
+                let _ = go.recv();
+            }
+            self.kept.lock().unwrap().extend_from_slice(buf);
+            Ok(buf.len())
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+
+    fn line(writer: &LogWriter, text: &str) {
+        writer.make_writer().write_all(text.as_bytes()).unwrap();
+    }
+
+    #[test]
+    fn every_line_before_close_is_written_and_none_after() {
+        let kept = Arc::new(Mutex::new(Vec::new()));
+        let output = Held {
+            kept: Arc::clone(&kept),
+            go: None,
+        };
+        let (writer, guard) = log_writer(output, 1000);
+        for i in 0..500 {
+            line(&writer, &format!("line {i}\n"));
+        }
+        assert!(guard.close(Duration::from_secs(10)), "the writer finished");
+        line(&writer, "after close\n");
+        let text = String::from_utf8(kept.lock().unwrap().clone()).unwrap();
+        assert_eq!(text.lines().count(), 500);
+        assert!(
+            text.lines()
+                .enumerate()
+                .all(|(i, l)| l == format!("line {i}"))
+        );
+        assert!(!text.contains("after close"));
+    }
+
+    #[test]
+    fn a_stuck_output_costs_lines_never_unbounded_memory_or_a_wait() {
+        let kept = Arc::new(Mutex::new(Vec::new()));
+        let (go, held) = mpsc::channel();
+        let output = Held {
+            kept: Arc::clone(&kept),
+            go: Some(held),
+        };
+        let (writer, guard) = log_writer(output, 1_000_000);
+        // The writer takes the first line and blocks writing it; then 16 MiB of 64 KiB lines
+        // (a long URI each) arrive: the queue keeps at most 8 MiB of them.
+        line(&writer, "first\n");
+        std::thread::sleep(Duration::from_millis(100));
+        let long = format!("{}\n", "x".repeat(64 * 1024 - 1));
+        let started = std::time::Instant::now();
+        for _ in 0..256 {
+            line(&writer, &long);
+        }
+        assert!(started.elapsed() < Duration::from_secs(5), "a line waited");
+        let queued = writer.queue.lock().bytes.len();
+        assert!(queued <= LOG_QUEUE_MAX_BYTES, "{queued} bytes queued");
+        assert!(
+            queued >= LOG_QUEUE_MAX_BYTES - long.len(),
+            "{queued} bytes queued"
+        );
+        // Unblocked, it writes out what it kept.
+        drop(go);
+        assert!(guard.close(Duration::from_secs(10)));
+        let written = kept.lock().unwrap().len();
+        assert_eq!(written, "first\n".len() + queued);
+    }
 }

@@ -131,7 +131,10 @@ async fn the_form_solves_a_gait_in_a_real_browser() {
     assert!(
         dom.contains(r#"id="result" data-status="ok""#),
         "no answer shown: {}",
-        &dom[dom.find("id=\"result\"").unwrap_or(0)..][..300.min(dom.len())]
+        dom[dom.find("id=\"result\"").unwrap_or(0)..]
+            .chars()
+            .take(300)
+            .collect::<String>()
     );
     // The README's answer for this gait: P₀ and w₀ to every digit.
     assert!(dom.contains("0.20534798184572292"), "P₀ not shown");
@@ -233,7 +236,7 @@ async fn the_second_form_plans_a_walk_over_a_curb_and_draws_it_in_a_real_browser
     assert!(
         dom.contains(r#"id="plan-result" data-status="ok""#),
         "no plan shown: {}",
-        &dom[at..][..400.min(dom.len() - at)]
+        dom[at..].chars().take(400).collect::<String>()
     );
     // The numbers the page shows are the service's, to every digit.
     let p = plan_by_client(&base, (1.2, 12, 0.05, 6)).await;
@@ -256,7 +259,7 @@ async fn the_second_form_plans_a_walk_over_a_curb_and_draws_it_in_a_real_browser
             .trim_start_matches(r#"id="plan-picture">"#)
             .starts_with("<svg "),
         "{}",
-        &picture[..200.min(picture.len())]
+        picture.chars().take(200).collect::<String>()
     );
 }
 

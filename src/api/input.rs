@@ -223,6 +223,15 @@ fn time_and_distance(
             );
             None
         }
+        // The SI value is checked as given (the spec's range is in SI); the plan then checks
+        // the converted one.
+        (None, Some(x), Some(_)) if !(x > 0.0 && x <= 1e6) => {
+            errors.push(
+                format!("/{si_name}"),
+                "must be a number in (0, 1e6]".to_owned(),
+            );
+            None
+        }
         (None, Some(x), Some(_)) => Some(Some(x * per_si)),
         (plain, None, _) => Some(plain),
     };

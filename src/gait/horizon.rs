@@ -122,7 +122,7 @@ pub const DP_COARSE_GRID: usize = 16;
 
 const _: () = assert!(DP_GRID.is_multiple_of(DP_COARSE_GRID));
 
-/// Evaluations of the DP in each phase (bracketing, bisection) of the search on the time
+/// Evaluations of the DP in each phase (bracketing, regula falsi) of the search on the time
 /// multiplier.
 const MULTIPLIER_SEARCH_ITERATIONS: usize = 24;
 
@@ -1141,8 +1141,9 @@ impl Tables {
 }
 
 /// The limits that bound how fast or slow a plan can walk, for a refusal's text: "with
-/// push-off at most 0.25, every ground-force margin at least 0.05 and the step length fixed"
-/// (the margins always bound it: the walker's feet must stay on the ground).
+/// push-off at most 0.25, every ground-force margin at least 0.05 and the half-angle fixed at
+/// 0.3754" (the margins always bound it: the walker's feet must stay on the ground). With the
+/// step length free, the fastest and slowest times are the DP's at its starting half-angles.
 fn bounds_in_force(spec: &HorizonSpec) -> String {
     let limits = &spec.limits;
     let mut parts = Vec::new();

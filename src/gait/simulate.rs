@@ -15,7 +15,9 @@
 //! all its steps): each plan gets what is left, so N must reach the walk's end. Without
 //! pushes the walk is the first plan, step by step (Bellman: the tail of an optimal plan is
 //! the optimal plan of the tail). A walker that cannot plan (the time left is too short after
-//! a push, a target out of reach) falls, with the planner's reason.
+//! a push, a target out of reach) falls, with the planner's reason. With the step length fixed
+//! and an arrival time, the last step has no freedom left (its time is what its speeds make
+//! it): a push there is a fall, and without one the time left matches to rounding.
 
 use super::cancel::Cancel;
 use super::control::{Control, Objective, Strategy, control_on};
@@ -178,9 +180,7 @@ impl Receding {
                 "plans more than 20000 steps over the walk (the sum over its steps of min(horizon, steps left))",
             );
         }
-        if n == 0 {
-            return Ok(());
-        }
+        // A walk of no steps still has its words checked (as a plan of one step).
         let target = sim
             .schedule
             .target_change_at(0)

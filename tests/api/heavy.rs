@@ -335,8 +335,8 @@ async fn work_past_the_time_limit_stops_with_its_503_and_gives_its_slot_back() {
         let a = poll(Duration::from_secs(5), capture, |a| a.status == 200).await;
         a.ok();
     }
-    // The grid on a server whose limit no machine computes a million cells within (an idle
-    // one computes and encodes them within 400 ms).
+    // The grid on a server whose limit no machine computes and encodes a million cells within
+    // (an idle one does it within 400 ms).
     let quick =
         Server::with_args(&["--heavy-concurrency", "1", "--request-timeout-ms", "25"]).await;
     let a = quick.get("/figures/basin?grid=true&resolution=1000").await;
