@@ -561,6 +561,11 @@ async fn a_receding_horizon_request_is_refused_at_each_word_that_does_not_belong
             json!({"strategy": "plan", "horizon": 10, "limits": {}}),
             "/distance",
         ),
+        // A walk of no steps still has its words checked.
+        (
+            json!({"strategy": "plan", "horizon": 5, "step_count": 0, "arrival_time": -1.0}),
+            "/arrival_time",
+        ),
         // Σ min(horizon, steps left) over 10000 steps of 200-step plans.
         (
             json!({"strategy": "plan", "horizon": 200, "step_count": 10000}),
