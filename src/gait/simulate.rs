@@ -118,7 +118,8 @@ impl Receding {
             .max(1);
         let ahead = sim.schedule.terrain_from(k);
         let left = |total: Option<f64>, spent: f64, reason, what: &str| match total {
-            Some(t) if t - spent <= 0.0 => Err(GaitError::physical(
+            // Before the first step the value is the request's, for the plan to validate.
+            Some(t) if k > 0 && t - spent <= 0.0 => Err(GaitError::physical(
                 reason,
                 format!(
                     "the {k} steps taken so far need {spent}, the walk's {what} is {t}: nothing is left for the steps to go"
