@@ -114,16 +114,126 @@ where
         .with_writer(writer);
     match format {
         LogFormat::Text => Box::new(builder.finish()),
+        // The request's span once, under `span` (`span.request_id`): not again in `spans`, the
+        // list of every span the event is in, which here is the same one. [`JsonLine`] writes
+        // tracing-subscriber's `json().flatten_event(true).with_current_span(true)
+        // .with_span_list(false)` line without parsing the span's fields back per line.
         LogFormat::Json => Box::new(
             builder
-                .json()
-                .flatten_event(true)
-                .with_current_span(true)
-                // The request's span once, under `span` (`span.request_id`): not again in
-                // `spans`, the list of every span the event is in, which here is the same one.
-                .with_span_list(false)
+                .fmt_fields(tracing_subscriber::fmt::format::JsonFields::new())
+                .event_format(JsonLine)
                 .finish(),
         ),
+    }
+}
+
+/// The JSON log line: `{"timestamp", "level", the event's fields, "span": {its fields,
+/// "name"}}`, the layout of tracing-subscriber's JSON format with a flattened event and the
+/// current span only. The span's fields are stored by [`JsonFields`] as a JSON object when the
+/// span is made; they are copied into each line as they are, where tracing-subscriber's own
+/// formatter parses them back into a `serde_json::Value` for every line.
+///
+/// [`JsonFields`]: tracing_subscriber::fmt::format::JsonFields
+pub struct JsonLine;
+
+impl<S, N> tracing_subscriber::fmt::FormatEvent<S, N> for JsonLine
+where
+    S: tracing::Subscriber + for<'a> tracing_subscriber::registry::LookupSpan<'a>,
+    N: for<'a> tracing_subscriber::fmt::FormatFields<'a> + 'static,
+{
+    fn format_event(
+        &self,
+        ctx: &tracing_subscriber::fmt::FmtContext<'_, S, N>,
+        mut writer: tracing_subscriber::fmt::format::Writer<'_>,
+        event: &tracing::Event<'_>,
+    ) -> std::fmt::Result {
+        use tracing_subscriber::fmt::time::{FormatTime, SystemTime};
+        let mut timestamp = String::new();
+        SystemTime.format_time(&mut tracing_subscriber::fmt::format::Writer::new(
+            &mut timestamp,
+        ))?;
+        let mut line = Vec::with_capacity(384);
+        line.extend_from_slice(b"{\"timestamp\":");
+        json_string(&mut line, &timestamp);
+        line.extend_from_slice(b",\"level\":\"");
+        line.extend_from_slice(event.metadata().level().as_str().as_bytes());
+        line.push(b'"');
+        event.record(&mut JsonFieldsOf(&mut line));
+        let span = event
+            .parent()
+            .and_then(|id| ctx.span(id))
+            .or_else(|| ctx.lookup_current());
+        if let Some(span) = span {
+            line.extend_from_slice(b",\"span\":{");
+            let extensions = span.extensions();
+            let stored = extensions
+                .get::<tracing_subscriber::fmt::FormattedFields<N>>()
+                .map(|f| f.fields.trim());
+            if let Some(body) = stored
+                .and_then(|f| f.strip_prefix('{'))
+                .and_then(|f| f.strip_suffix('}'))
+                .filter(|b| !b.trim().is_empty())
+            {
+                line.extend_from_slice(body.as_bytes());
+                line.push(b',');
+            }
+            line.extend_from_slice(b"\"name\":");
+            json_string(&mut line, span.metadata().name());
+            line.push(b'}');
+        }
+        line.extend_from_slice(b"}\n");
+        // Only JSON text and UTF-8 strings went in.
+        writer.write_str(std::str::from_utf8(&line).map_err(|_| std::fmt::Error)?)
+    }
+}
+
+/// `s` as a JSON string.
+fn json_string(out: &mut Vec<u8>, s: &str) {
+    // Writing to a Vec cannot fail.
+    let _ = serde_json::to_writer(&mut *out, s);
+}
+
+/// An event's fields as `,"name":value` pairs.
+struct JsonFieldsOf<'a>(&'a mut Vec<u8>);
+
+impl JsonFieldsOf<'_> {
+    fn key(&mut self, field: &tracing::field::Field) {
+        self.0.push(b',');
+        json_string(self.0, field.name());
+        self.0.push(b':');
+    }
+}
+
+impl tracing::field::Visit for JsonFieldsOf<'_> {
+    fn record_debug(&mut self, field: &tracing::field::Field, value: &dyn std::fmt::Debug) {
+        self.key(field);
+        json_string(self.0, &format!("{value:?}"));
+    }
+
+    fn record_str(&mut self, field: &tracing::field::Field, value: &str) {
+        self.key(field);
+        json_string(self.0, value);
+    }
+
+    fn record_i64(&mut self, field: &tracing::field::Field, value: i64) {
+        self.key(field);
+        let _ = serde_json::to_writer(&mut *self.0, &value);
+    }
+
+    fn record_u64(&mut self, field: &tracing::field::Field, value: u64) {
+        self.key(field);
+        let _ = serde_json::to_writer(&mut *self.0, &value);
+    }
+
+    fn record_f64(&mut self, field: &tracing::field::Field, value: f64) {
+        self.key(field);
+        // serde_json writes a non-finite number as null, as tracing-subscriber's line does.
+        let _ = serde_json::to_writer(&mut *self.0, &value);
+    }
+
+    fn record_bool(&mut self, field: &tracing::field::Field, value: bool) {
+        self.key(field);
+        let _ = serde_json::to_writer(&mut *self.0, &value);
     }
 }
 
@@ -460,6 +570,102 @@ mod tests {
         fn flush(&mut self) -> io::Result<()> {
             Ok(())
         }
+    }
+
+    /// A writer into a shared buffer, for a subscriber.
+    #[derive(Clone, Default)]
+    struct Captured(Arc<Mutex<Vec<u8>>>);
+
+    impl<'a> MakeWriter<'a> for Captured {
+        type Writer = CapturedLine;
+        fn make_writer(&'a self) -> CapturedLine {
+            CapturedLine(Arc::clone(&self.0))
+        }
+    }
+
+    struct CapturedLine(Arc<Mutex<Vec<u8>>>);
+
+    impl Write for CapturedLine {
+        fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+            self.0.lock().unwrap().extend_from_slice(buf);
+            Ok(buf.len())
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+
+    /// The same events, inside and outside a span with fields of every kind, as JSON lines.
+    fn lines_of(
+        subscriber: impl tracing::Subscriber + Send + Sync,
+        out: &Captured,
+    ) -> Vec<serde_json::Value> {
+        tracing::subscriber::with_default(subscriber, || {
+            tracing::info!(plain = 1u64, "outside any span");
+            let span = tracing::info_span!(
+                "request",
+                method = "POST",
+                uri = %"/gait?x=\"quoted\"\n",
+                id = 7i64,
+                ratio = 0.25f64,
+                ok = true,
+            );
+            let _entered = span.enter();
+            tracing::info!(
+                status = 200u64,
+                latency = %"12µs",
+                fraction = -1.5f64,
+                flag = false,
+                debug = ?Some("x"),
+                "finished processing request"
+            );
+            tracing::warn!(nan = f64::NAN, "a \"quoted\" message\twith a tab");
+            let empty = tracing::info_span!("bare");
+            let _inner = empty.enter();
+            tracing::info!("in a span without fields");
+        });
+        let text = String::from_utf8(out.0.lock().unwrap().clone()).unwrap();
+        text.lines()
+            .map(|l| {
+                let mut v: serde_json::Value = serde_json::from_str(l).expect(l);
+                v.as_object_mut().unwrap().remove("timestamp");
+                v
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_json_line_is_tracing_subscribers_json_line() {
+        let theirs = Captured::default();
+        let ours = Captured::default();
+        let them = tracing_subscriber::fmt()
+            .with_target(false)
+            .with_writer(theirs.clone())
+            .json()
+            .flatten_event(true)
+            .with_current_span(true)
+            .with_span_list(false)
+            .finish();
+        let us = tracing_subscriber::fmt()
+            .with_target(false)
+            .with_writer(ours.clone())
+            .fmt_fields(tracing_subscriber::fmt::format::JsonFields::new())
+            .event_format(JsonLine)
+            .finish();
+        let (want, got) = (lines_of(them, &theirs), lines_of(us, &ours));
+        assert_eq!(want.len(), 4);
+        assert_eq!(got, want);
+        // The keys in the same order too: timestamp, level, the event's fields, the span.
+        let text = String::from_utf8(ours.0.lock().unwrap().clone()).unwrap();
+        let second = text.lines().nth(1).unwrap();
+        assert!(second.starts_with("{\"timestamp\":\""), "{second}");
+        assert!(
+            second.contains(
+                "\"level\":\"INFO\",\"message\":\"finished processing request\",\"status\":200"
+            ),
+            "{second}"
+        );
+        assert!(second.ends_with("\"name\":\"request\"}}"), "{second}");
     }
 
     fn line(writer: &LogWriter, text: &str) {
