@@ -6,7 +6,8 @@ import json
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1] / "target" / "criterion"
+import os
+ROOT = Path(os.environ.get("CRITERION_HOME", Path(__file__).resolve().parents[1] / "target" / "criterion"))
 
 
 def fmt(ns: float) -> str:

@@ -85,6 +85,10 @@ fn run(
     router: &Router,
     make: fn() -> Request,
 ) {
+    // As the service does (`api::router` ends in `with_state`, and `into_make_service` does
+    // it too): the handlers turned into routes, each wrapped in its layers, once. A `Router`
+    // called without it turns them into routes, layers and all, on every request.
+    let router = router.clone().with_state(());
     group.bench_function(name, |b| {
         b.iter(|| {
             let response = rt.block_on(router.clone().oneshot(make())).unwrap();
