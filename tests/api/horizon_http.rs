@@ -315,19 +315,8 @@ async fn a_plan_request_that_mixes_the_two_kinds_is_refused_at_each_word() {
             "/arrival_time",
         ),
     ];
-    for (extra, pointer) in cases {
-        let mut body = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.37});
-        body.as_object_mut()
-            .unwrap()
-            .extend(extra.as_object().unwrap().clone());
-        let a = s.post("/control/plan", &body).await;
-        let p = a.problem(422);
-        let pointers: Vec<&str> = p["errors"]
-            .as_array()
-            .map(|e| e.iter().filter_map(|e| e["pointer"].as_str()).collect())
-            .unwrap_or_default();
-        assert!(pointers.contains(&pointer), "{body}: {p}");
-    }
+    let base = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.37});
+    refused_at(&s, "/control/plan", &base, &cases).await;
     // The client does not send a fewest-steps request to the plan_horizon method.
     let req = PlanRequest {
         nominal: human(),
@@ -572,22 +561,11 @@ async fn a_receding_horizon_request_is_refused_at_each_word_that_does_not_belong
             "/horizon",
         ),
     ];
-    for (extra, pointer) in cases {
-        let mut body = json!({
-            "nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37, "step_count": 10,
-            "limits": {"min_half_angle": 0.37, "max_half_angle": 0.37},
-        });
-        body.as_object_mut()
-            .unwrap()
-            .extend(extra.as_object().unwrap().clone());
-        let a = s.post("/simulate", &body).await;
-        let p = a.problem(422);
-        let pointers: Vec<&str> = p["errors"]
-            .as_array()
-            .map(|e| e.iter().filter_map(|e| e["pointer"].as_str()).collect())
-            .unwrap_or_default();
-        assert!(pointers.contains(&pointer), "{body}: {p}");
-    }
+    let base = json!({
+        "nominal": {"human_speed_mps": 1.3}, "initial_speed": 0.37, "step_count": 10,
+        "limits": {"min_half_angle": 0.37, "max_half_angle": 0.37},
+    });
+    refused_at(&s, "/simulate", &base, &cases).await;
 }
 
 #[tokio::test]
@@ -635,7 +613,7 @@ async fn the_arrival_time_and_distance_may_be_given_in_seconds_and_metres() {
     // Both forms, SI without units, a negative time: refused at the SI name.
     let base = json!({"nominal": {"human_speed_mps": 1.3}, "measured_speed": 0.37, "horizon": 5,
         "limits": {"min_half_angle": 0.37, "max_half_angle": 0.37}});
-    for (extra, pointer) in [
+    let cases = [
         (
             json!({"arrival_time": 9.0, "arrival_time_s": 3.0, "units": {}}),
             "/arrival_time_s",
@@ -646,18 +624,8 @@ async fn the_arrival_time_and_distance_may_be_given_in_seconds_and_metres() {
             json!({"arrival_time_s": -3.0, "units": {}}),
             "/arrival_time_s",
         ),
-    ] {
-        let mut body = base.clone();
-        body.as_object_mut()
-            .unwrap()
-            .extend(extra.as_object().unwrap().clone());
-        let p = s.post("/control/plan", &body).await.problem(422).clone();
-        let pointers: Vec<&str> = p["errors"]
-            .as_array()
-            .map(|e| e.iter().filter_map(|e| e["pointer"].as_str()).collect())
-            .unwrap_or_default();
-        assert!(pointers.contains(&pointer), "{body}: {p}");
-    }
+    ];
+    refused_at(&s, "/control/plan", &base, &cases).await;
 }
 
 #[tokio::test]
@@ -700,4 +668,26 @@ async fn the_client_draws_a_plan_and_keeps_the_two_kinds_of_plan_apart() {
         s.api.plan_horizon_svg(&req).await,
         Err(compass_gait::client::Error::Request(_))
     ));
+}
+
+/// Each `(extra, pointer)`: `base` with `extra`'s keys over it, posted to `path`, is a 422 that
+/// names `pointer` among its errors.
+async fn refused_at(
+    s: &Server,
+    path: &str,
+    base: &serde_json::Value,
+    cases: &[(serde_json::Value, &str)],
+) {
+    for (extra, pointer) in cases {
+        let mut body = base.clone();
+        body.as_object_mut()
+            .unwrap()
+            .extend(extra.as_object().unwrap().clone());
+        let p = s.post(path, &body).await.problem(422).clone();
+        let pointers: Vec<&str> = p["errors"]
+            .as_array()
+            .map(|e| e.iter().filter_map(|e| e["pointer"].as_str()).collect())
+            .unwrap_or_default();
+        assert!(pointers.contains(pointer), "{body}: {p}");
+    }
 }
