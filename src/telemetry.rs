@@ -2,9 +2,10 @@
 //!
 //! Logging never blocks a request, whatever standard output does. A request's thread formats
 //! its line and appends it to a bounded in-memory queue under a lock held for the copy only
-//! ([`LogWriter`]); it makes no system call. One writer thread looks at the queue every
+//! ([`LogWriter`]); it makes no system call, but for the one line that fills half the queue
+//! (in lines or in bytes), which wakes the writer. One writer thread looks at the queue every
 //! [`LOG_FLUSH_EVERY`] while lines come ([`LOG_IDLE_EVERY`] after a look that found none; at
-//! once when a line fills half of it), takes everything queued and writes it to standard output
+//! once when woken), takes everything queued and writes it to standard output
 //! in one `write` loop. A line so waits at most a few milliseconds (tens when the service was
 //! idle): with a writer woken per line (`tracing-appender`'s non-blocking writer, used before)
 //! the wake-up was most of an access-log line's cost. The queue holds at most
@@ -44,7 +45,7 @@ const METRICS_UPKEEP_EVERY: Duration = Duration::from_secs(5);
 pub const METRICS_UPKEEP_THREAD: &str = "metrics-upkeep";
 
 /// The writer thread's buffer is kept at most this large between looks (a burst may grow it).
-const OUTPUT_BATCH_BYTES: usize = 64 * 1024;
+const KEPT_BUFFER_BYTES: usize = 64 * 1024;
 
 /// How often the writer thread looks at the log queue while lines come.
 pub const LOG_FLUSH_EVERY: Duration = Duration::from_millis(2);
@@ -342,8 +343,8 @@ fn write_out<T: Write>(queue: &Queue, mut output: T) {
             let _ = output.write_all(&batch);
             let _ = output.flush();
             batch.clear();
-            // A burst may have left a large buffer behind: keep at most a batch's worth.
-            batch.shrink_to(OUTPUT_BATCH_BYTES);
+            // A burst may have left a large buffer behind: keep at most 64 KiB of it.
+            batch.shrink_to(KEPT_BUFFER_BYTES);
         }
         if closing {
             return;
@@ -425,28 +426,33 @@ impl Write for LogLine<'_> {
         // with the writer's last look.
         let w = self.writer;
         let queue = &w.queue;
-        let queued = {
-            let mut lines = queue.lock();
-            if lines.closed {
-                Err(Refused::Closed)
-            } else if lines.count >= queue.limit
-                || lines.bytes.len() + buf.len() > LOG_QUEUE_MAX_BYTES
+        let queued =
             {
-                Err(Refused::Full)
-            } else {
-                lines.bytes.extend_from_slice(buf);
-                lines.count += 1;
-                Ok(lines.count)
-            }
-        };
+                let mut lines = queue.lock();
+                if lines.closed {
+                    Err(Refused::Closed)
+                } else if lines.count >= queue.limit
+                    || lines.bytes.len() + buf.len() > LOG_QUEUE_MAX_BYTES
+                {
+                    Err(Refused::Full)
+                } else {
+                    let half_bytes = LOG_QUEUE_MAX_BYTES / 2;
+                    let below = lines.bytes.len() < half_bytes;
+                    lines.bytes.extend_from_slice(buf);
+                    lines.count += 1;
+                    // This line made the queue half full, in lines or in bytes.
+                    Ok(lines.count == queue.limit / 2 + 1
+                        || (below && lines.bytes.len() >= half_bytes))
+                }
+            };
         match queued {
             // Half full: wake the writer now rather than at its next look.
-            Ok(count) if count == queue.limit / 2 + 1 => {
+            Ok(true) => {
                 if let Some(t) = &w.thread {
                     t.unpark();
                 }
             }
-            Ok(_) => {}
+            Ok(false) => {}
             Err(Refused::Full) => queue.full.increment(1),
             Err(Refused::Closed) => queue.closed.increment(1),
         }
