@@ -13,6 +13,11 @@
 #   BIN=/tmp/old/compass-gait bench/load.sh   # another build of the service, same run
 #   LOOP=1 bench/load.sh            # also the bare routes under compass-gait's accept loop
 #                                   # (connection cap, header-read and write timeouts)
+#   BEFORE_BIN=/tmp/old/compass-gait bench/load.sh   # an older build too, in the same run
+#   ALSO_LOG=warn bench/load.sh     # the same build a second time at another log level
+#
+# Every server runs side by side in each run, route by route, the order rotated between runs,
+# so that the machine's drift (10–40 % here) falls on all of them alike.
 #
 # On a machine with at least 2 CPUs the servers are pinned to CPU 0 and wrk to CPU 1 (taskset),
 # so that the load generator does not steal the servers' time; PIN=0 turns that off.
@@ -69,6 +74,18 @@ if [ "$LOOP" = 1 ]; then
     pids+=($!)
     servers+=("loop|$loop_port")
 fi
+if [ -n "${BEFORE_BIN:-}" ]; then
+    before_port=$(free_port)
+    "${server_cpu[@]}" "$BEFORE_BIN" --addr "127.0.0.1:$before_port" --log "$LOG" >/dev/null 2>&1 &
+    pids+=($!)
+    servers+=("before|$before_port")
+fi
+if [ -n "${ALSO_LOG:-}" ]; then
+    also_port=$(free_port)
+    "${server_cpu[@]}" "$BIN" --addr "127.0.0.1:$also_port" --log "$ALSO_LOG" >/dev/null 2>&1 &
+    pids+=($!)
+    servers+=("also|$also_port")
+fi
 for s in "${servers[@]}"; do wait_up "${s#*|}"; done
 
 nominal='{"human_speed_mps": 1.3}'
@@ -111,16 +128,14 @@ raw=$(mktemp)
 for run in $(seq "$RUNS"); do
     for entry in "${routes[@]}"; do
         IFS='|' read -r name path body <<<"$entry"
-        # Alternate which server goes first, so that a drift of the machine's speed during a
+        # Rotate which server goes first, so that a drift of the machine's speed during a
         # run does not always favour the same one.
-        order=("${servers[@]}")
-        if [ $((run % 2)) = 0 ]; then
-            order=("${servers[1]}" "${servers[0]}" "${servers[@]:2}")
-        fi
+        k=$(((run - 1) % ${#servers[@]}))
+        order=("${servers[@]:k}" "${servers[@]:0:k}")
         for s in "${order[@]}"; do
             who=${s%%|*} port=${s#*|}
             target=$path
-            [ "$who" != cg ] && [ -n "$body" ] && target=/echo
+            case $who in bare | loop) [ -n "$body" ] && target=/echo ;; esac
             read -r rps _ p99 errs <<<"$(measure "$port" "$target" "$body" "$CONNECTIONS" "$THREADS")"
             read -r _ p50_1 p99_1 errs_1 <<<"$(measure "$port" "$target" "$body" 1 1)"
             printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$run" "$name" "$who" "$rps" "$p99" \
@@ -131,7 +146,7 @@ for run in $(seq "$RUNS"); do
     done
 done
 
-python3 - "$raw" <<'PY'
+python3 - "$raw" "${ALSO_LOG:-}" <<'PY'
 import statistics as st
 import sys
 from collections import defaultdict
@@ -159,13 +174,13 @@ def ratio(a, b, key):
         text += f" ({min(rs):.2f}–{max(rs):.2f})"
     return text
 
-def table(ours, title):
+def table(ours, title, base="bare"):
     print(f"\n{title} ({runs} run{'s' if runs > 1 else ''}; medians, ratios as median (min–max) of the per-run ratios)\n")
-    print("| route | req/s, 64 conn | bare | ratio | p99 µs, 64 conn | bare | ratio "
-          "| p50 µs, 1 conn | bare | ratio | p99 µs, 1 conn | bare | ratio | errors |")
+    print(f"| route | req/s, 64 conn | {base} | ratio | p99 µs, 64 conn | {base} | ratio "
+          f"| p50 µs, 1 conn | {base} | ratio | p99 µs, 1 conn | {base} | ratio | errors |")
     print("| --- |" + " ---: |" * 13)
     for route in order:
-        a, b = rows[route].get(ours), rows[route].get("bare")
+        a, b = rows[route].get(ours), rows[route].get(base)
         if not a or not b:
             continue
         col = lambda xs, i: cell([x[i] for x in xs])
@@ -177,5 +192,11 @@ def table(ours, title):
 table("cg", "compass-gait against bare axum (each POST against the bare echo of the same body)")
 if any("loop" in r for r in rows.values()):
     table("loop", "bare axum's routes under compass-gait's accept loop, against axum::serve")
+if any("before" in r for r in rows.values()):
+    table("before", "the BEFORE_BIN build against bare axum")
+    table("cg", "this build against the BEFORE_BIN build (the same routes)", base="before")
+if any("also" in r for r in rows.values()):
+    table("also", f"this build at --log {sys.argv[2]} against bare axum")
+    table("also", f"this build at --log {sys.argv[2]} against itself at the run's log level", base="cg")
 PY
 rm -f "$raw"

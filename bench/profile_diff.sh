@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Where a loaded server's time goes, and what one setting adds: the release service under
+# `wrk -t1 -c64` on POST /gait, profiled with `perf record` once at --log A and once at --log B
+# (default: warn, info), then each symbol's cost per request (its share of the samples times
+# CPU-time per request, from the run's req/s: the server is pinned to one busy CPU) for both,
+# and their difference, largest first.
+#
+#   bench/profile_diff.sh               # warn against info, 5 s each
+#   A=warn B=info DURATION=8 TOP=60 bench/profile_diff.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+A=${A:-warn} B=${B:-info} DURATION=${DURATION:-5} TOP=${TOP:-40}
+if [ -z "${BIN:-}" ]; then
+    cargo build --release --locked --quiet --bin compass-gait
+fi
+BIN=${BIN:-target/release/compass-gait}
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+for level in "$A" "$B"; do
+    port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+    taskset -c 0 "$BIN" --log "$level" --addr "127.0.0.1:$port" >/dev/null 2>&1 &
+    server=$!
+    for _ in $(seq 100); do curl -sf "http://127.0.0.1:$port/healthz" >/dev/null && break; sleep 0.1; done
+    perf record -q -F 4000 -o "$dir/$level.data" -p "$server" -- sleep "$DURATION" 2>/dev/null &
+    recorder=$!
+    BODY='{"step_length": 0.73, "speed": 0.41}' taskset -c 1 wrk -t1 -c64 -d"${DURATION}s" \
+        -s bench/post.lua "http://127.0.0.1:$port/gait" | awk '/Requests\/sec/ {print $2}' >"$dir/$level.rps"
+    wait "$recorder" || true
+    kill "$server"
+    wait "$server" 2>/dev/null || true
+    perf report -i "$dir/$level.data" --no-children --sort sym --stdio -g none 2>/dev/null \
+        | grep -v '^#' | grep '%' >"$dir/$level.txt"
+done
+python3 - "$dir" "$A" "$B" "$TOP" <<'PY'
+import re
+import sys
+
+d, a, b, top = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+
+def load(level):
+    us = 1e6 / float(open(f"{d}/{level}.rps").read())
+    costs = {}
+    for line in open(f"{d}/{level}.txt"):
+        m = re.match(r"\s*([\d.]+)%\s+\[(.)\]\s+(.*)", line)
+        if m:
+            name = m.group(3).strip()[:100]
+            costs[name] = costs.get(name, 0) + float(m.group(1)) * us / 100
+    return us, costs
+
+(ua, ca), (ub, cb) = load(a), load(b)
+print(f"POST /gait under wrk -t1 -c64: {1e6/ua:,.0f} req/s at --log {a} ({ua:.1f} µs of CPU a request), "
+      f"{1e6/ub:,.0f} at --log {b} ({ub:.1f} µs)\n")
+print(f"| µs a request at {a} | at {b} | difference | symbol |")
+print("| ---: | ---: | ---: | --- |")
+for k in sorted(set(ca) | set(cb), key=lambda k: -(cb.get(k, 0) - ca.get(k, 0)))[:top]:
+    print(f"| {ca.get(k, 0):.2f} | {cb.get(k, 0):.2f} | {cb.get(k, 0) - ca.get(k, 0):+.2f} | `{k}` |")
+PY
