@@ -3,28 +3,37 @@
 # `wrk -t1 -c64` on POST /gait, profiled with `perf record` once at --log A and once at --log B
 # (default: warn, info), then each symbol's cost per request (its share of the samples times
 # CPU-time per request, from the run's req/s: the server is pinned to one busy CPU) for both,
-# and their difference, largest first.
+# and their difference, largest first. A or B may be `bare`: bare axum (bench/baseline.rs)
+# echoing the same body, the framework's floor.
 #
 #   bench/profile_diff.sh               # warn against info, 5 s each
+#   A=bare B=warn bench/profile_diff.sh # what the service at --log warn adds to bare axum
 #   A=warn B=info DURATION=8 TOP=60 bench/profile_diff.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 A=${A:-warn} B=${B:-info} DURATION=${DURATION:-5} TOP=${TOP:-40}
-if [ -z "${BIN:-}" ]; then
-    cargo build --release --locked --quiet --bin compass-gait
+if [ -z "${BIN:-}" ] || [ -z "${BASE_BIN:-}" ]; then
+    cargo build --release --locked --quiet --bin compass-gait --example bare-axum
 fi
 BIN=${BIN:-target/release/compass-gait}
+BASE_BIN=${BASE_BIN:-target/release/examples/bare-axum}
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 for level in "$A" "$B"; do
     port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-    taskset -c 0 "$BIN" --log "$level" --addr "127.0.0.1:$port" >/dev/null 2>&1 &
+    path=/gait
+    if [ "$level" = bare ]; then
+        taskset -c 0 "$BASE_BIN" "127.0.0.1:$port" >/dev/null 2>&1 &
+        path=/echo
+    else
+        taskset -c 0 "$BIN" --log "$level" --addr "127.0.0.1:$port" >/dev/null 2>&1 &
+    fi
     server=$!
     for _ in $(seq 100); do curl -sf "http://127.0.0.1:$port/healthz" >/dev/null && break; sleep 0.1; done
     perf record -q -F 4000 -o "$dir/$level.data" -p "$server" -- sleep "$DURATION" 2>/dev/null &
     recorder=$!
     BODY='{"step_length": 0.73, "speed": 0.41}' taskset -c 1 wrk -t1 -c64 -d"${DURATION}s" \
-        -s bench/post.lua "http://127.0.0.1:$port/gait" | awk '/Requests\/sec/ {print $2}' >"$dir/$level.rps"
+        -s bench/post.lua "http://127.0.0.1:$port$path" | awk '/Requests\/sec/ {print $2}' >"$dir/$level.rps"
     wait "$recorder" || true
     kill "$server"
     wait "$server" 2>/dev/null || true
@@ -48,8 +57,9 @@ def load(level):
     return us, costs
 
 (ua, ca), (ub, cb) = load(a), load(b)
-print(f"POST /gait under wrk -t1 -c64: {1e6/ua:,.0f} req/s at --log {a} ({ua:.1f} µs of CPU a request), "
-      f"{1e6/ub:,.0f} at --log {b} ({ub:.1f} µs)\n")
+name = lambda level: "bare axum (POST /echo)" if level == "bare" else f"--log {level}"
+print(f"POST /gait under wrk -t1 -c64: {1e6/ua:,.0f} req/s at {name(a)} ({ua:.1f} µs of CPU a request), "
+      f"{1e6/ub:,.0f} at {name(b)} ({ub:.1f} µs)\n")
 print(f"| µs a request at {a} | at {b} | difference | symbol |")
 print("| ---: | ---: | ---: | --- |")
 for k in sorted(set(ca) | set(cb), key=lambda k: -(cb.get(k, 0) - ca.get(k, 0)))[:top]:

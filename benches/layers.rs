@@ -8,7 +8,9 @@
 //! - `stack/…`: the layers added one at a time, without a log subscriber, then the whole stack
 //!   with the service's own subscriber (`telemetry::log_subscriber`, writing through
 //!   `telemetry::log_writer` to a sink) at `--log warn`, `info` text and `info` JSON, then
-//!   with CORS configured, for requests without and with `Origin`.
+//!   with CORS configured, for requests without and with `Origin`; and load shedding (the
+//!   heavy routes' admission: the body read into memory, a slot taken) alone on the bare
+//!   routes (row 13, against row 1).
 //! - `json/…`: what the JSON costs: `POST` of the same body to a handler that takes it as bytes
 //!   and answers "ok", against the echo.
 //! - `replaced/…`: the off-the-shelf layers the service used before (tower-http's trace,
@@ -32,10 +34,11 @@ use axum::middleware::{Next, from_fn, from_fn_with_state};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
+use compass_gait::api::AppState;
 use compass_gait::api::error::ApiError;
 use compass_gait::api::extract::BodyLimit;
 use compass_gait::api::middleware::{self as mw, REQUEST_ID};
-use compass_gait::config::LogFormat;
+use compass_gait::config::{Config, LogFormat};
 use compass_gait::telemetry;
 use criterion::{
     BenchmarkGroup, Criterion, criterion_group, criterion_main, measurement::WallTime,
@@ -50,6 +53,11 @@ const TIMEOUT: Duration = Duration::from_secs(10);
 
 /// The bare routes.
 fn routes() -> Router {
+    routes_in()
+}
+
+/// The bare routes, under any state (the heavy group's admission needs the service's).
+fn routes_in<S: Clone + Send + Sync + 'static>() -> Router<S> {
     mw::fallbacks(
         Router::new()
             .route("/healthz", get(|| async { "ok" }))
@@ -160,6 +168,30 @@ fn stack(c: &mut Criterion) {
             });
         });
     }
+    // Load shedding (the heavy routes' admission: the body read into memory, a slot taken
+    // and held until the answer is written), alone on the bare routes, as the heavy routes
+    // have it; its own row 1 to compare with.
+    let config = Config::from_args::<&str>(&[]).unwrap();
+    let state = AppState::new(
+        config,
+        Arc::new(AtomicBool::new(false)),
+        telemetry::metrics(),
+    );
+    let shed: Router = mw::shed_load(routes_in(), &state).with_state(state);
+    run(
+        &mut group,
+        &rt,
+        "healthz/13 bare +load shedding",
+        &shed,
+        healthz,
+    );
+    run(
+        &mut group,
+        &rt,
+        "echo/13 bare +load shedding",
+        &shed,
+        || post_to("/echo"),
+    );
     run(
         &mut group,
         &rt,

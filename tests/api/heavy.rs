@@ -350,15 +350,14 @@ async fn work_past_the_time_limit_stops_with_its_503_and_gives_its_slot_back() {
         "{:?}",
         answered.elapsed()
     );
-    // The simulation, at least, was stopped and counted (when the work noticed its
-    // cancellation, which may be just after its slot is free). The grid may have been computed
-    // within the limit and timed out while its 1e6 cells were encoded: then nothing was
-    // cancelled, and nothing is counted.
+    // The simulation and the grid were both stopped and counted (when the work noticed its
+    // cancellation, which may be just after its slot is free): no machine computes the
+    // million cells within 25 ms, so the grid is cancelled while it computes.
     let count = || cancelled("abandoned") + cancelled("time_limit");
     let deadline = Instant::now() + Duration::from_secs(2);
-    while count() < before + 1.0 && Instant::now() < deadline {
+    while count() < before + 2.0 && Instant::now() < deadline {
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
     let after = count();
-    assert!(after >= before + 1.0, "{before} → {after}");
+    assert!(after >= before + 2.0, "{before} → {after}");
 }
