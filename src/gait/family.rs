@@ -471,8 +471,13 @@ impl Family {
 
     /// The θ in the monotone piece [a, b] where P(θ) = level, if any.
     pub(crate) fn level_in(&self, a: f64, b: f64, level: f64) -> Option<f64> {
+        let (fa, fb) = (self.p(a) - level, self.p(b) - level);
+        self.level_in_with(a, fa, b, fb, level)
+    }
+
+    /// [`Self::level_in`] with P − level already known at both ends.
+    fn level_in_with(&self, a: f64, fa: f64, b: f64, fb: f64, level: f64) -> Option<f64> {
         let f = |t: f64| self.p(t) - level;
-        let (fa, fb) = (f(a), f(b));
         if fa == 0.0 {
             return Some(a);
         }
@@ -504,7 +509,7 @@ impl Family {
             let (fa, fb) = (self.p(self.lo) - level, self.p(hi) - level);
             if fa * fb < 0.0 {
                 return self
-                    .level_in(self.lo, hi, level)
+                    .level_in_with(self.lo, fa, hi, fb, level)
                     .into_iter()
                     .filter(|&t| t > 0.0)
                     .collect();
