@@ -2,7 +2,10 @@
 //! hyper and tokio) as the service, for `bench/load.sh` to measure side by side with it.
 //!
 //! - `GET /healthz` answers `ok`;
-//! - `POST /echo` parses its JSON body into a `serde_json::Value` and answers it back as JSON.
+//! - `POST /echo` parses its JSON body into a `serde_json::Value` and answers it back as JSON;
+//! - `POST /gait` is the service's own handler (`compass_gait::api::gait::post_gait`) with none
+//!   of its layers: the work of a `/gait` without the stack, to price the stack under load
+//!   (`bench/cpu_per_request.sh`).
 //!
 //! ```sh
 //! cargo run --release --example bare-axum -- 127.0.0.1:8081
@@ -27,7 +30,8 @@ async fn main() -> std::io::Result<()> {
         .route(
             "/echo",
             post(|Json(body): Json<Value>| async { Json(body) }),
-        );
+        )
+        .route("/gait", post(compass_gait::api::gait::post_gait));
     let listener = tokio::net::TcpListener::bind(&addr).await?;
     println!("listening on {}", listener.local_addr()?);
     let stop = async {

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # What a request costs the server under load, in CPU time and system calls: bare axum
-# (bench/baseline.rs), the service at --log warn and at --log info, side by side, each under
+# (bench/baseline.rs: its echo, and the service's own /gait handler with none of the layers:
+# "bare+work"), the service at --log warn and at --log info, side by side, each under
 # `wrk -t1 -c64` for DURATION seconds while `perf stat` counts the server process (all its
 # threads: the log writer's and the metrics upkeep's time is in the total).
 #
-#   bench/cpu_per_request.sh                  # GET /healthz and POST /gait (bare: /echo), 2 rounds
+#   bench/cpu_per_request.sh                  # GET /healthz and POST /gait (bare: /echo and /gait), 2 rounds
 #   ROUNDS=3 DURATION=8 bench/cpu_per_request.sh
 #   BIN=/tmp/old/compass-gait bench/cpu_per_request.sh
 #
@@ -52,17 +53,21 @@ printf '| round | route | server | req/s | CPU µs / request | recvfrom | writev
 printf '| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n'
 for round in $(seq "$ROUNDS"); do
     for route in "GET /healthz" "POST /gait"; do
-        for name in bare warn info; do
-            path=/healthz lua=()
+        for name in bare bare+work warn info; do
+            server=$name path=/healthz lua=()
+            if [ "$name" = bare+work ]; then
+                [ "$route" = "POST /gait" ] || continue
+                server=bare
+            fi
             if [ "$route" = "POST /gait" ]; then
                 path=/gait lua=(-s bench/post.lua)
                 [ "$name" = bare ] && path=/echo
             fi
             stat=$(mktemp)
-            perf stat -x, -e "$events" -p "${pid[$name]}" -o "$stat" -- sleep "$DURATION" &
+            perf stat -x, -e "$events" -p "${pid[$server]}" -o "$stat" -- sleep "$DURATION" &
             perf_pid=$!
             out=$(BODY='{"step_length": 0.73, "speed": 0.41}' taskset -c 1 \
-                wrk -t1 -c64 -d"${DURATION}s" "${lua[@]}" "http://127.0.0.1:${port[$name]}$path")
+                wrk -t1 -c64 -d"${DURATION}s" "${lua[@]}" "http://127.0.0.1:${port[$server]}$path")
             wait "$perf_pid"
             requests=$(echo "$out" | awk '/requests in/ {print $1}')
             python3 - "$stat" "$requests" "$DURATION" "$round" "$route" "$name" <<'PY'
