@@ -757,6 +757,11 @@ struct Slope {
 /// Sample points of the scans for roots on a slope (log-spaced from the shortest step).
 const SLOPE_SCAN_POINTS: usize = 96;
 
+/// Below this mid-stance speed the push-off branch's scan takes the step time itself rather
+/// than its bounds: near the branch's end (w₀ → 0) the time grows without bound, and where it
+/// stops being defined the scan must stop too.
+const SLOPE_BOUND_MIN_SPEED: f64 = 1e-6;
+
 impl Slope {
     fn new(gamma: f64) -> Result<Self, GaitError> {
         let ground = Ground::slope(gamma)?;
@@ -795,9 +800,8 @@ impl Slope {
 
     /// T₀ = T½(w, θ − γ) + T½(w, θ + γ), when defined.
     fn time(&self, w: f64, theta: f64) -> Option<f64> {
-        let (_, tilt, v_minus, v_plus) = self.speeds(w, theta)?;
-        let (t1, t2) = half_step_times_tilted((w, v_minus, tilt.before), (w, v_plus, tilt.after));
-        Some(t1? + t2?)
+        let tilt = Tilt::new(&self.ground, Angle::new(theta))?;
+        time_tilted(w, &tilt)
     }
 
     /// The gait (θ₀, w₀) on the slope, P₀ from the closed form unless given, checked.
@@ -902,27 +906,7 @@ impl Slope {
     fn push_off_branch(&self, theta: f64, p: f64) -> Result<f64, Reason> {
         let angle = Angle::new(theta);
         let tilt = Tilt::new(&self.ground, angle).ok_or(Reason::StepTooSteep)?;
-        // P² − 2h, factored uphill where it can cancel.
-        let disc = if tilt.rise > 0.0 {
-            let q = (2.0 * tilt.rise).sqrt();
-            (p - q) * (p + q)
-        } else {
-            p * p - 2.0 * tilt.rise
-        };
-        if !(disc >= 0.0) {
-            return Err(Reason::FallsBack);
-        }
-        let (sin2, cos2) = angle.double();
-        let v = (p * cos2 + disc.sqrt()) / sin2;
-        let two_s = 2.0 * tilt.before.s;
-        let w_sq = (v - two_s) * (v + two_s);
-        if w_sq > 0.0 && w_sq.is_finite() {
-            Ok(w_sq.sqrt())
-        } else if w_sq == 0.0 {
-            Err(Reason::AtRest)
-        } else {
-            Err(Reason::FallsBack)
-        }
+        push_off_branch_tilted(angle, &tilt, p)
     }
 
     /// (θ₀, P₀) on the slope.
@@ -1031,19 +1015,53 @@ impl Slope {
     }
 
     /// (P₀, V₀) or (P₀, T₀): along the push-off branch θ ↦ w₀(θ), the roots of `value` on a
-    /// scan, the longest feasible one.
+    /// scan, the longest feasible one. `value(T₀, V₀, θ)` must be monotone in T₀ (with
+    /// V₀ = D₀/T₀): so it is for both routes.
+    ///
+    /// The scan's samples skip the step time where its bounds settle the sign: T½(w, φ) =
+    /// ∫₀^φ dψ/√(w² + 4 sin²(ψ/2)) lies between φ/v(φ) and φ/w (the speed rises from w at
+    /// mid-stance to v(φ)), so T₀ lies between (θ − γ)/v⁻ + (θ + γ)/v⁺ and 2θ/w₀, and where
+    /// `value` has one sign at both ends it has that sign at T₀. Only the samples near a root
+    /// need the two R_F; the roots are the same as from every sample's exact value.
     fn by_push_off_and(
         &self,
         p: f64,
         value: impl Fn(f64, f64, f64) -> f64,
     ) -> Result<SteadyGait, GaitError> {
-        let f = |th: f64| match self.push_off_branch(th, p) {
+        let exact = |th: f64| match self.push_off_branch(th, p) {
             Ok(w) => self
                 .time(w, th)
                 .map_or(f64::NAN, |t| value(t, self.length(th) / t, th)),
             Err(_) => f64::NAN,
         };
-        let roots = scan_roots(f, self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
+        let gamma = self.ground.slope_angle().unwrap_or(0.0);
+        let scan = |th: f64| {
+            let angle = Angle::new(th);
+            let Some(tilt) = Tilt::new(&self.ground, angle) else {
+                return f64::NAN;
+            };
+            let Ok(w) = push_off_branch_tilted(angle, &tilt, p) else {
+                return f64::NAN;
+            };
+            let length = self.length(th);
+            if w > SLOPE_BOUND_MIN_SPEED {
+                let v_minus = (w * w + tilt.before.rise()).sqrt();
+                let v_plus = (w * w + tilt.after.rise()).sqrt();
+                // Widened by 1e-12 for the rounding of the bounds themselves.
+                let t_lo = ((th - gamma) / v_minus + (th + gamma) / v_plus) * (1.0 - 1e-12);
+                let t_hi = (2.0 * th / w) * (1.0 + 1e-12);
+                let (a, b) = (
+                    value(t_lo, length / t_lo, th),
+                    value(t_hi, length / t_hi, th),
+                );
+                if a.is_finite() && b.is_finite() && a != 0.0 && a.signum() == b.signum() {
+                    return a;
+                }
+            }
+            // The same bits as `exact`: the same angle, tilt and w₀, the same step time.
+            time_tilted(w, &tilt).map_or(f64::NAN, |t| value(t, length / t, th))
+        };
+        let roots = scan_roots_by(scan, exact, self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
         self.longest(
             roots,
             |th| {
@@ -1078,11 +1096,61 @@ impl Slope {
     }
 }
 
+/// w₀ on the push-off branch at a step of known [`Angle`] and [`Tilt`] (see
+/// [`Slope::push_off_branch`]).
+#[inline]
+fn push_off_branch_tilted(angle: Angle, tilt: &Tilt, p: f64) -> Result<f64, Reason> {
+    // P² − 2h, factored uphill where it can cancel.
+    let disc = if tilt.rise > 0.0 {
+        let q = (2.0 * tilt.rise).sqrt();
+        (p - q) * (p + q)
+    } else {
+        p * p - 2.0 * tilt.rise
+    };
+    if !(disc >= 0.0) {
+        return Err(Reason::FallsBack);
+    }
+    let (sin2, cos2) = angle.double();
+    let v = (p * cos2 + disc.sqrt()) / sin2;
+    let two_s = 2.0 * tilt.before.s;
+    let w_sq = (v - two_s) * (v + two_s);
+    if w_sq > 0.0 && w_sq.is_finite() {
+        Ok(w_sq.sqrt())
+    } else if w_sq == 0.0 {
+        Err(Reason::AtRest)
+    } else {
+        Err(Reason::FallsBack)
+    }
+}
+
+/// T½(w, θ − γ) + T½(w, θ + γ) for a step of known [`Tilt`], when defined.
+#[inline]
+fn time_tilted(w: f64, tilt: &Tilt) -> Option<f64> {
+    let v_minus = (w * w + tilt.before.rise()).sqrt();
+    let v_plus = (w * w + tilt.after.rise()).sqrt();
+    let (t1, t2) = half_step_times_tilted((w, v_minus, tilt.before), (w, v_plus, tilt.after));
+    Some(t1? + t2?)
+}
+
 /// The roots of `f` on [lo, hi]: sign changes on a scan ([`SLOPE_SCAN_POINTS`] evenly
 /// spaced, as many log-spaced from `lo` over nine decades), each refined by Brent's method.
 /// Where `f` stops being defined between two samples (a branch that ends), the last defined
 /// point is found by bisection and scanned too.
 fn scan_roots(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
+    scan_roots_by(&f, &f, lo, hi)
+}
+
+/// [`scan_roots`] with a cheaper `scan` for the samples: wherever `exact` is defined, `scan` is
+/// too and has its sign (its size may differ: a bound), and wherever `exact` is not, neither is
+/// `scan`. Each sign change is confirmed and refined on `exact`, from `exact`'s values at the
+/// two samples, so the roots are the same, bit for bit, as [`scan_roots`] on `exact` finds.
+fn scan_roots_by(
+    scan: impl Fn(f64) -> f64,
+    exact: impl Fn(f64) -> f64,
+    lo: f64,
+    hi: f64,
+) -> Vec<f64> {
+    let f = scan;
     let n = SLOPE_SCAN_POINTS;
     // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence: one `powf`, not one a point.
     let ratio = 10f64.powf(9.0 / n as f64);
@@ -1132,13 +1200,17 @@ fn scan_roots(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
         if !(prev.1.is_finite() && cur.1.is_finite()) {
             continue;
         }
-        if cur.1 == 0.0 {
-            out.push(cur.0);
-        } else if prev.1 != 0.0
-            && prev.1.signum() != cur.1.signum()
-            && let Ok(r) = brent_with(&f, prev.0, prev.1, cur.0, cur.1)
-        {
-            out.push(r);
+        if cur.1 == 0.0 || (prev.1 != 0.0 && prev.1.signum() != cur.1.signum()) {
+            // The same test on `exact`'s own values (a bound has the sign, not the size).
+            let (prev, cur) = ((prev.0, exact(prev.0)), (cur.0, exact(cur.0)));
+            if cur.1 == 0.0 {
+                out.push(cur.0);
+            } else if prev.1 != 0.0
+                && prev.1.signum() != cur.1.signum()
+                && let Ok(r) = brent_with(&exact, prev.0, prev.1, cur.0, cur.1)
+            {
+                out.push(r);
+            }
         }
     }
     out
@@ -1258,6 +1330,67 @@ mod tests {
         }
         every_route_agrees_on(0.1, 0.5, 0.4);
         every_route_agrees_on(-0.05, 0.3, 0.3);
+    }
+
+    /// The push-off branch's routes as they were before the scan used the step time's
+    /// bounds: every sample's exact value.
+    fn by_push_off_and_every_sample_exact(
+        slope: &Slope,
+        p: f64,
+        value: impl Fn(f64, f64, f64) -> f64,
+    ) -> Result<SteadyGait, GaitError> {
+        let f = |th: f64| match slope.push_off_branch(th, p) {
+            Ok(w) => slope
+                .time(w, th)
+                .map_or(f64::NAN, |t| value(t, slope.length(th) / t, th)),
+            Err(_) => f64::NAN,
+        };
+        let roots = scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
+        slope.longest(
+            roots,
+            |th| {
+                let w = slope
+                    .push_off_branch(th, p)
+                    .map_err(|_| numeric_failure("w₀"))?;
+                slope.assemble(th, w, Some(p))
+            },
+            || format!("on this slope no steady gait with P₀ = {p} has the other value asked for"),
+        )
+    }
+
+    #[test]
+    fn the_bounded_scan_of_the_push_off_branch_finds_what_the_exact_scan_finds() {
+        let mut compared = 0;
+        for gamma in [-0.2, -0.08, -0.02, -1e-4, 1e-4, 0.03, 0.1] {
+            let slope = Slope::new(gamma).unwrap();
+            for p in [0.0, 0.02, 0.1, 0.2, 0.35, 0.6] {
+                for v in [0.05, 0.2, 0.35, 0.41, 0.5, 0.7, 1.2] {
+                    let by_speed = |_: f64, speed: f64, _: f64| speed - v;
+                    let bounded = slope.by_push_off_and(p, by_speed);
+                    let exact = by_push_off_and_every_sample_exact(&slope, p, by_speed);
+                    // The same gait to the bit, or the same error.
+                    assert_eq!(
+                        format!("{bounded:?}"),
+                        format!("{exact:?}"),
+                        "γ {gamma} P {p} V {v}"
+                    );
+                    compared += usize::from(bounded.is_ok());
+                    let t = 2.0 * v;
+                    let by_time = |time: f64, _: f64, _: f64| time - t;
+                    let bounded = slope.by_push_off_and(p, by_time);
+                    let exact = by_push_off_and_every_sample_exact(&slope, p, by_time);
+                    // The same gait to the bit, or the same error.
+                    assert_eq!(
+                        format!("{bounded:?}"),
+                        format!("{exact:?}"),
+                        "γ {gamma} P {p} T {t}"
+                    );
+                    compared += usize::from(bounded.is_ok());
+                }
+            }
+        }
+        // Enough of the grid has gaits for the comparison to mean something.
+        assert!(compared > 60, "{compared}");
     }
 
     #[test]
