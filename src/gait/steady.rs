@@ -1028,12 +1028,7 @@ impl Slope {
         p: f64,
         value: impl Fn(f64, f64, f64) -> f64,
     ) -> Result<SteadyGait, GaitError> {
-        let exact = |th: f64| match self.push_off_branch(th, p) {
-            Ok(w) => self
-                .time(w, th)
-                .map_or(f64::NAN, |t| value(t, self.length(th) / t, th)),
-            Err(_) => f64::NAN,
-        };
+        let exact = |th: f64| self.push_off_value(p, &value, th);
         let gamma = self.ground.slope_angle().unwrap_or(0.0);
         let scan = |th: f64| {
             let angle = Angle::new(th);
@@ -1062,6 +1057,21 @@ impl Slope {
             time_tilted(w, &tilt).map_or(f64::NAN, |t| value(t, length / t, th))
         };
         let roots = scan_roots_by(scan, exact, self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
+        self.push_off_gait(p, roots)
+    }
+
+    /// `value` at θ on the push-off branch, from the exact step time; NaN off the branch.
+    fn push_off_value(&self, p: f64, value: impl Fn(f64, f64, f64) -> f64, th: f64) -> f64 {
+        match self.push_off_branch(th, p) {
+            Ok(w) => self
+                .time(w, th)
+                .map_or(f64::NAN, |t| value(t, self.length(th) / t, th)),
+            Err(_) => f64::NAN,
+        }
+    }
+
+    /// The gait at the longest feasible root on the push-off branch of `p`.
+    fn push_off_gait(&self, p: f64, roots: Vec<f64>) -> Result<SteadyGait, GaitError> {
         self.longest(
             roots,
             |th| {
@@ -1332,60 +1342,35 @@ mod tests {
         every_route_agrees_on(-0.05, 0.3, 0.3);
     }
 
-    /// The push-off branch's routes as they were before the scan used the step time's
-    /// bounds: every sample's exact value.
-    fn by_push_off_and_every_sample_exact(
-        slope: &Slope,
-        p: f64,
-        value: impl Fn(f64, f64, f64) -> f64,
-    ) -> Result<SteadyGait, GaitError> {
-        let f = |th: f64| match slope.push_off_branch(th, p) {
-            Ok(w) => slope
-                .time(w, th)
-                .map_or(f64::NAN, |t| value(t, slope.length(th) / t, th)),
-            Err(_) => f64::NAN,
-        };
-        let roots = scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
-        slope.longest(
-            roots,
-            |th| {
-                let w = slope
-                    .push_off_branch(th, p)
-                    .map_err(|_| numeric_failure("w₀"))?;
-                slope.assemble(th, w, Some(p))
-            },
-            || format!("on this slope no steady gait with P₀ = {p} has the other value asked for"),
-        )
-    }
-
     #[test]
     fn the_bounded_scan_of_the_push_off_branch_finds_what_the_exact_scan_finds() {
+        // The push-off branch's routes as they were before the scan used the step time's
+        // bounds: every sample's exact value.
+        let every_sample_exact = |slope: &Slope, p: f64, value: &dyn Fn(f64, f64, f64) -> f64| {
+            let f = |th: f64| slope.push_off_value(p, value, th);
+            slope.push_off_gait(p, scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)))
+        };
         let mut compared = 0;
         for gamma in [-0.2, -0.08, -0.02, -1e-4, 1e-4, 0.03, 0.1] {
             let slope = Slope::new(gamma).unwrap();
             for p in [0.0, 0.02, 0.1, 0.2, 0.35, 0.6] {
                 for v in [0.05, 0.2, 0.35, 0.41, 0.5, 0.7, 1.2] {
-                    let by_speed = |_: f64, speed: f64, _: f64| speed - v;
-                    let bounded = slope.by_push_off_and(p, by_speed);
-                    let exact = by_push_off_and_every_sample_exact(&slope, p, by_speed);
-                    // The same gait to the bit, or the same error.
-                    assert_eq!(
-                        format!("{bounded:?}"),
-                        format!("{exact:?}"),
-                        "γ {gamma} P {p} V {v}"
-                    );
-                    compared += usize::from(bounded.is_ok());
                     let t = 2.0 * v;
+                    let by_speed = |_: f64, speed: f64, _: f64| speed - v;
                     let by_time = |time: f64, _: f64, _: f64| time - t;
-                    let bounded = slope.by_push_off_and(p, by_time);
-                    let exact = by_push_off_and_every_sample_exact(&slope, p, by_time);
-                    // The same gait to the bit, or the same error.
-                    assert_eq!(
-                        format!("{bounded:?}"),
-                        format!("{exact:?}"),
-                        "γ {gamma} P {p} T {t}"
-                    );
-                    compared += usize::from(bounded.is_ok());
+                    let routes: [(&str, &dyn Fn(f64, f64, f64) -> f64); 2] =
+                        [("V", &by_speed), ("T", &by_time)];
+                    for (name, value) in routes {
+                        let bounded = slope.by_push_off_and(p, value);
+                        let exact = every_sample_exact(&slope, p, value);
+                        // The same gait to the bit, or the same error.
+                        assert_eq!(
+                            format!("{bounded:?}"),
+                            format!("{exact:?}"),
+                            "γ {gamma} P {p}: {name} (V {v} or T {t})"
+                        );
+                        compared += usize::from(bounded.is_ok());
+                    }
                 }
             }
         }
