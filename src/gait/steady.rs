@@ -1342,11 +1342,14 @@ mod tests {
         every_route_agrees_on(-0.05, 0.3, 0.3);
     }
 
+    /// A push-off branch route's value of (T₀, V₀, θ).
+    type Value = dyn Fn(f64, f64, f64) -> f64;
+
     #[test]
     fn the_bounded_scan_of_the_push_off_branch_finds_what_the_exact_scan_finds() {
         // The push-off branch's routes as they were before the scan used the step time's
         // bounds: every sample's exact value.
-        let every_sample_exact = |slope: &Slope, p: f64, value: &dyn Fn(f64, f64, f64) -> f64| {
+        let every_sample_exact = |slope: &Slope, p: f64, value: &Value| {
             let f = |th: f64| slope.push_off_value(p, value, th);
             slope.push_off_gait(p, scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)))
         };
@@ -1356,10 +1359,9 @@ mod tests {
             for p in [0.0, 0.02, 0.1, 0.2, 0.35, 0.6] {
                 for v in [0.05, 0.2, 0.35, 0.41, 0.5, 0.7, 1.2] {
                     let t = 2.0 * v;
-                    let by_speed = |_: f64, speed: f64, _: f64| speed - v;
-                    let by_time = |time: f64, _: f64, _: f64| time - t;
-                    let routes: [(&str, &dyn Fn(f64, f64, f64) -> f64); 2] =
-                        [("V", &by_speed), ("T", &by_time)];
+                    let by_speed = move |_: f64, speed: f64, _: f64| speed - v;
+                    let by_time = move |time: f64, _: f64, _: f64| time - t;
+                    let routes: [(&str, &Value); 2] = [("V", &by_speed), ("T", &by_time)];
                     for (name, value) in routes {
                         let bounded = slope.by_push_off_and(p, value);
                         let exact = every_sample_exact(&slope, p, value);
