@@ -3,7 +3,10 @@
 //! driven with `oneshot` (no socket), with the service's own layers added one at a time, in
 //! the order `api::middleware::wrap` stacks them (innermost first). Each row's cost over the
 //! row before is that layer's. The layers are the production constructors
-//! (`compass_gait::api::middleware::*`), not copies.
+//! (`compass_gait::api::middleware::*`), not copies, composed as `wrap` composes them: each
+//! row's layers one `tower::ServiceBuilder` under one `Router::layer`. Row 7b is the whole stack
+//! with one `Router::layer` per layer, as `wrap` had it before 18 December (each call one more
+//! boxed route per request).
 //!
 //! - `stack/…`: the layers added one at a time, without a log subscriber, then the whole stack
 //!   with the service's own subscriber (`telemetry::log_subscriber`, writing through
@@ -44,7 +47,7 @@ use criterion::{
     BenchmarkGroup, Criterion, criterion_group, criterion_main, measurement::WallTime,
 };
 use serde_json::Value;
-use tower::ServiceExt;
+use tower::{ServiceBuilder, ServiceExt};
 use tracing_subscriber::EnvFilter;
 
 const BODY: &str = r#"{"step_length": 0.73, "speed": 0.41}"#;
@@ -125,18 +128,64 @@ fn stack(c: &mut Criterion) {
         .unwrap();
     let _ = telemetry::metrics();
 
-    // Innermost first, as `wrap` stacks them; each adds one layer.
+    // Innermost first, as `wrap` stacks them; each row adds one layer. As in `wrap`, each
+    // row's layers are one `ServiceBuilder` put on the routes with one `Router::layer` (each
+    // `Router::layer` call wraps every route in one more boxed `Route`).
     let bare = routes();
-    let timeout = bare.clone().layer(mw::request_timeout(TIMEOUT));
-    let admission = timeout.clone().layer(mw::admission(LIMIT));
-    let panic = admission.clone().layer(mw::catch_panic());
-    let metrics = panic.clone().layer(mw::record_metrics());
-    let log = metrics.clone().layer(mw::access_log());
-    let full = log.clone().layer(mw::request_ids());
-    let cors = full
+    let timeout = bare
         .clone()
-        .layer(mw::cors(&["https://allowed.example"]).unwrap());
-    let steps: [(&str, &Router); 7] = [
+        .layer(ServiceBuilder::new().layer(mw::request_timeout(TIMEOUT)));
+    let admission = bare.clone().layer(
+        ServiceBuilder::new()
+            .layer(mw::admission(LIMIT))
+            .layer(mw::request_timeout(TIMEOUT)),
+    );
+    let panic = bare.clone().layer(
+        ServiceBuilder::new()
+            .layer(mw::catch_panic())
+            .layer(mw::admission(LIMIT))
+            .layer(mw::request_timeout(TIMEOUT)),
+    );
+    let metrics = bare.clone().layer(
+        ServiceBuilder::new()
+            .layer(mw::record_metrics())
+            .layer(mw::catch_panic())
+            .layer(mw::admission(LIMIT))
+            .layer(mw::request_timeout(TIMEOUT)),
+    );
+    let log = bare.clone().layer(
+        ServiceBuilder::new()
+            .layer(mw::access_log())
+            .layer(mw::record_metrics())
+            .layer(mw::catch_panic())
+            .layer(mw::admission(LIMIT))
+            .layer(mw::request_timeout(TIMEOUT)),
+    );
+    let stack = || {
+        ServiceBuilder::new()
+            .layer(mw::request_ids())
+            .layer(mw::access_log())
+            .layer(mw::record_metrics())
+            .layer(mw::catch_panic())
+            .layer(mw::admission(LIMIT))
+            .layer(mw::request_timeout(TIMEOUT))
+    };
+    let full = bare.clone().layer(stack());
+    let cors = bare.clone().layer(
+        ServiceBuilder::new()
+            .option_layer(mw::cors(&["https://allowed.example"]))
+            .layer(stack()),
+    );
+    // The whole stack as `wrap` put it on before 18 December: one `Router::layer` per layer.
+    let nested = bare
+        .clone()
+        .layer(mw::request_timeout(TIMEOUT))
+        .layer(mw::admission(LIMIT))
+        .layer(mw::catch_panic())
+        .layer(mw::record_metrics())
+        .layer(mw::access_log())
+        .layer(mw::request_ids());
+    let steps: [(&str, &Router); 8] = [
         ("1 bare", &bare),
         ("2 +request timeout", &timeout),
         ("3 +admission (head, body limits)", &admission),
@@ -144,6 +193,7 @@ fn stack(c: &mut Criterion) {
         ("5 +metrics", &metrics),
         ("6 +span and access log, no subscriber", &log),
         ("7 +request id (the whole stack)", &full),
+        ("7b the whole stack, one Router::layer per layer", &nested),
     ];
 
     let mut group = c.benchmark_group("stack");

@@ -9,7 +9,11 @@
 //! [`request_timeout`], [`cors`]), which `wrap` uses and `benches/layers.rs` adds one at a
 //! time, so that what is measured is what runs.
 //!
-//! What a request costs here, and why (BENCHMARKS.md has the figures): each layer is a plain
+//! What a request costs here, and why (BENCHMARKS.md has the figures): the layers are one
+//! `tower::ServiceBuilder`, put on the routes with one `Router::layer` (each `Router::layer`
+//! call wraps every route in one more boxed `Route`, and each such level costs a request a
+//! clone of its boxed service and a boxed future: six calls cost about 0.7–1.7 µs more than one
+//! in process); each layer is a plain
 //! `tower` service with a named future (no box per request, unlike `axum::middleware::from_fn`);
 //! none changes the response body type (so axum does not box the body again); the request id
 //! is generated without `format!`; the metric handles of each route, method and status are
@@ -43,6 +47,7 @@ mod timeout;
 
 use axum::Router;
 use axum::http::Uri;
+use tower::ServiceBuilder;
 
 pub use access_log::{AccessLog, AccessLogFuture, AccessLogService, access_log};
 pub use admission::{Admission, AdmissionService, MAX_HEADER_BYTES, MAX_URI_BYTES, admission};
@@ -67,17 +72,16 @@ use super::state::AppState;
 /// unknown paths and methods.
 pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
     let config = &state.config;
-    let router = fallbacks(routes)
-        .layer(request_timeout(config.request_timeout()))
-        .layer(admission(config.body_limit_bytes))
-        .layer(catch_panic())
-        .layer(record_metrics())
-        .layer(access_log())
-        .layer(request_ids());
-    match cors(&config.cors_origins()) {
-        Some(cors) => router.layer(cors),
-        None => router,
-    }
+    fallbacks(routes).layer(
+        ServiceBuilder::new()
+            .option_layer(cors(&config.cors_origins()))
+            .layer(request_ids())
+            .layer(access_log())
+            .layer(record_metrics())
+            .layer(catch_panic())
+            .layer(admission(config.body_limit_bytes))
+            .layer(request_timeout(config.request_timeout())),
+    )
 }
 
 /// `routes` with problem+json answers for unknown paths (404) and methods (405).
