@@ -176,10 +176,6 @@ pub fn capture_on(speed: f64, ground: &Ground, limits: &Limits) -> Result<Captur
         return capture(speed, limits);
     }
     let wi = positive("speed", speed)?;
-    let lo = shortest_step(ground);
-    if !(lo < FRAC_PI_4) {
-        return Err(too_steep(lo, ground));
-    }
     let tilted = |t: f64| {
         let a = Angle::new(t);
         match Tilt::new(ground, a) {
@@ -215,41 +211,22 @@ pub fn capture_on(speed: f64, ground: &Ground, limits: &Limits) -> Result<Captur
         (wi * wi * cos2 * cos2 - 2.0 * h) * k - before_k * sin2 * sin2
     };
     let hi = FRAC_PI_4;
-    let (g_lo, g_hi) = (g(lo), g(hi));
-    let bracket = if g_lo > 0.0 {
-        Some((lo, g_lo, hi, g_hi))
-    } else if ground.is_step() {
-        None
-    } else {
-        // On a slope: the first change of sign on a log-spaced scan from the shortest step.
-        let n = tol::TERRAIN_SCAN_POINTS;
-        let at = |k: usize| lo + (hi - lo) * 10f64.powf(-7.0 * (1.0 - k as f64 / n as f64));
-        let mut prev = (lo, g_lo);
-        let mut found = None;
-        for k in 0..=n {
-            let t = if k == n { hi } else { at(k) };
-            let cur = (t, g(t));
-            if prev.1 <= 0.0 && cur.1 > 0.0 {
-                // g rises through 0 here: the capture root is where it falls again.
-                prev = cur;
-                continue;
-            }
-            if prev.1 > 0.0 && cur.1 <= 0.0 {
-                found = Some((prev.0, prev.1, cur.0, cur.1));
-                break;
-            }
-            prev = cur;
-        }
-        found
-    };
-    let Some((a, ga, b, gb)) = bracket else {
-        return Err(GaitError::physical(
-            Reason::FallsBack,
-            format!(
-                "from mid-stance speed {wi} no passive step onto this ground reaches the next mid-stance: even the shortest step the ground allows (θ = {lo:.6}) falls back; stopping needs a push-off"
-            ),
-            None,
-        ));
+    // For a step height, as on level ground, first a tight bracket about the small-angle
+    // root: with sin δ ≈ h/(2θ), 4 sin²((θ − δ)/2) sin² 2θ ≈ (2θ² − h)² and cos 2θ ≈ 1, so
+    // wᵢ² ≈ (2θ² − h)² + 2h and θ ≈ √((h + √(wᵢ² − 2h))/2) (level ground's √(wᵢ/2)). g falls
+    // on the whole range, so a sign change in the bracket is the root; where the bracket does
+    // not hold (an end too steep for the step gives NaN) the wide one from the shortest step.
+    let tight = height
+        .map(|h| (0.5 * (h + (wi * wi - 2.0 * h).sqrt())).sqrt())
+        .filter(|t| t.is_finite() && *t > 0.0)
+        .and_then(|t| {
+            let (a, b) = ((0.5 * t).max(tol::MIN_HALF_ANGLE), (2.0 * t).min(hi));
+            let (ga, gb) = (g(a), g(b));
+            (a < b && ga > 0.0 && gb < 0.0).then_some((a, ga, b, gb))
+        });
+    let (a, ga, b, gb) = match tight {
+        Some(bracket) => bracket,
+        None => wide_bracket(&g, wi, ground)?,
     };
     let theta = brent_with(g, a, ga, b, gb)
         .map_err(|_| GaitError::no_solution(format!("no capture step found from {wi}")))?;
@@ -311,6 +288,55 @@ pub fn capture_on(speed: f64, ground: &Ground, limits: &Limits) -> Result<Captur
         first_half_time,
         energy: Energy::on_terrain(0.0, v_minus, v_plus, step_length, tilt.rise),
         ground_force,
+    })
+}
+
+/// The capture root's bracket on (θ_min, π/4), θ_min the shortest step `ground` allows: the
+/// whole range for a step height (g falls on it: one root when g(θ_min) > 0); on a slope the
+/// first change of sign from + to − on a log-spaced scan from the shortest step.
+fn wide_bracket(
+    g: &impl Fn(f64) -> f64,
+    wi: f64,
+    ground: &Ground,
+) -> Result<(f64, f64, f64, f64), GaitError> {
+    let (lo, hi) = (shortest_step(ground), FRAC_PI_4);
+    if !(lo < hi) {
+        return Err(too_steep(lo, ground));
+    }
+    let (g_lo, g_hi) = (g(lo), g(hi));
+    let bracket = if g_lo > 0.0 {
+        Some((lo, g_lo, hi, g_hi))
+    } else if ground.is_step() {
+        None
+    } else {
+        let n = tol::TERRAIN_SCAN_POINTS;
+        let at = |k: usize| lo + (hi - lo) * 10f64.powf(-7.0 * (1.0 - k as f64 / n as f64));
+        let mut prev = (lo, g_lo);
+        let mut found = None;
+        for k in 0..=n {
+            let t = if k == n { hi } else { at(k) };
+            let cur = (t, g(t));
+            if prev.1 <= 0.0 && cur.1 > 0.0 {
+                // g rises through 0 here: the capture root is where it falls again.
+                prev = cur;
+                continue;
+            }
+            if prev.1 > 0.0 && cur.1 <= 0.0 {
+                found = Some((prev.0, prev.1, cur.0, cur.1));
+                break;
+            }
+            prev = cur;
+        }
+        found
+    };
+    bracket.ok_or_else(|| {
+        GaitError::physical(
+            Reason::FallsBack,
+            format!(
+                "from mid-stance speed {wi} no passive step onto this ground reaches the next mid-stance: even the shortest step the ground allows (θ = {lo:.6}) falls back; stopping needs a push-off"
+            ),
+            None,
+        )
     })
 }
 

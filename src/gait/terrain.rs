@@ -241,8 +241,10 @@ impl Tilt {
     /// The tilt of a step of half-angle θ (given by its [`Angle`]) on `ground`; `None` when the
     /// step is too steep: |δ| ≥ θ, to rounding (the computed sin((θ ∓ δ)/2) is not positive).
     ///
-    /// sin((θ ∓ δ)/2) = sin(θ/2) cos(δ/2) ∓ cos(θ/2) sin(δ/2), with cos(δ/2) = √((1 + cos δ)/2)
-    /// and sin(δ/2) = sin δ / (2 cos(δ/2)): algebraic, accurate for small δ, no `asin`.
+    /// sin((θ ∓ δ)/2) = sin(θ/2) cos(δ/2) ∓ cos(θ/2) sin(δ/2), for a step height with
+    /// cos(δ/2) = (√(1 + sin δ) + √(1 − sin δ))/2 and sin(δ/2) = sin δ / (2 cos(δ/2)) (two
+    /// square roots side by side, not one under the other), on a slope from the slope's own
+    /// half-angle: algebraic, accurate for small δ, no `asin`.
     #[inline]
     pub(crate) fn new(ground: &Ground, a: Angle) -> Option<Tilt> {
         let (sd2, cd2, sin_delta, cos_delta, rise) = match ground.kind {
@@ -254,9 +256,11 @@ impl Tilt {
                     return None;
                 }
                 let sigma = height / (2.0 * sin_t);
-                let cos_delta = ((1.0 - sigma) * (1.0 + sigma)).sqrt();
-                let cd2 = (0.5 * (1.0 + cos_delta)).sqrt();
-                (0.5 * sigma / cd2, cd2, sigma, cos_delta, height)
+                // With p = √(1 + σ), m = √(1 − σ) (side by side, not in series):
+                // cos(δ/2) = (p + m)/2, sin(δ/2) = σ/(p + m), cos δ = p m.
+                let (p, m) = ((1.0 + sigma).sqrt(), (1.0 - sigma).sqrt());
+                let sum = p + m;
+                (sigma / sum, 0.5 * sum, sigma, p * m, height)
             }
             Kind::Slope { s, c, .. } => {
                 let sin_delta = 2.0 * s * c;
