@@ -349,3 +349,70 @@ fn at_rest(wi: f64) -> GaitError {
         None,
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The capture root by bisection on the condition as MODEL.md writes it,
+    /// v⁻(θ) cos 2θ = 2 sin((θ + δ)/2), over the whole range from the shortest step: `None`
+    /// when even the shortest step falls back.
+    fn reference_root(wi: f64, ground: &Ground) -> Option<f64> {
+        let f = |t: f64| {
+            let tilt = Tilt::new(ground, Angle::new(t)).expect("not too steep");
+            let v_minus = (wi * wi + 4.0 * tilt.before.s * tilt.before.s).sqrt();
+            v_minus * (2.0 * t).cos() - 2.0 * tilt.after.s
+        };
+        let (mut lo, mut hi) = (shortest_step(ground), FRAC_PI_4);
+        if !(f(lo) > 0.0) {
+            return None;
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if f(mid) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Some(0.5 * (lo + hi))
+    }
+
+    /// The tight bracket about the small-angle root and the wide one from the shortest step
+    /// must find the same root: each capture step onto a step up or down against bisection
+    /// over the whole range, and each "falls back" where bisection finds no root either.
+    #[test]
+    fn the_capture_step_onto_a_step_is_the_root_of_its_condition_over_the_whole_range() {
+        let mut found = 0;
+        for h in [-0.1, -0.05, -0.02, -0.005, 0.001, 0.005, 0.02, 0.05, 0.1] {
+            let ground = Ground::step(h).unwrap();
+            for k in 1..=40 {
+                let wi = 0.0225 * f64::from(k);
+                let reference = reference_root(wi, &ground);
+                match capture_on(wi, &ground, &Limits::NONE) {
+                    Ok(c) => {
+                        let t = reference.expect("a capture step where bisection finds none");
+                        assert!(
+                            (c.half_angle - t).abs() < 1e-12,
+                            "h {h}, w {wi}: {} against {t}",
+                            c.half_angle
+                        );
+                        found += 1;
+                    }
+                    Err(e) if e.reason() == Some(Reason::FallsBack) => {
+                        assert_eq!(reference, None, "h {h}, w {wi}: {e}");
+                    }
+                    // The root leaves the ground: a margin broken there, not a root missed.
+                    Err(e) => assert!(
+                        matches!(
+                            e.reason(),
+                            Some(Reason::TakeoffBeforeHeelStrike | Reason::TakeoffAfterHeelStrike)
+                        ) && reference.is_some(),
+                        "h {h}, w {wi}: {e}"
+                    ),
+                }
+            }
+        }
+        assert!(found > 200, "only {found} capture steps");
+    }
+}
