@@ -15,6 +15,9 @@
 #                                   # (connection cap, header-read and write timeouts)
 #   BEFORE_BIN=/tmp/old/compass-gait bench/load.sh   # an older build too, in the same run
 #   ALSO_LOG=warn bench/load.sh     # the same build a second time at another log level
+#   WORK=1 bench/load.sh            # also POST /gait on bare axum serving the service's own
+#                                   # /gait handler with none of its layers: the stack's own
+#                                   # cost under load, the same work on both sides
 #
 # Every server runs side by side in each run, route by route, the order rotated between runs,
 # so that the machine's drift (10–40 % here) falls on all of them alike.
@@ -86,6 +89,10 @@ if [ -n "${ALSO_LOG:-}" ]; then
     pids+=($!)
     servers+=("also|$also_port")
 fi
+if [ "${WORK:-0}" = 1 ]; then
+    # The bare server's /gait route (bench/baseline.rs): measured on POST /gait only.
+    servers+=("work|$base_port")
+fi
 for s in "${servers[@]}"; do wait_up "${s#*|}"; done
 
 nominal='{"human_speed_mps": 1.3}'
@@ -135,7 +142,10 @@ for run in $(seq "$RUNS"); do
         for s in "${order[@]}"; do
             who=${s%%|*} port=${s#*|}
             target=$path
-            case $who in bare | loop) [ -n "$body" ] && target=/echo ;; esac
+            case $who in
+                bare | loop) [ -n "$body" ] && target=/echo ;;
+                work) [ "$path" = /gait ] || continue ;;
+            esac
             read -r rps _ p99 errs <<<"$(measure "$port" "$target" "$body" "$CONNECTIONS" "$THREADS")"
             read -r _ p50_1 p99_1 errs_1 <<<"$(measure "$port" "$target" "$body" 1 1)"
             printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$run" "$name" "$who" "$rps" "$p99" \
@@ -195,6 +205,8 @@ if any("loop" in r for r in rows.values()):
 if any("before" in r for r in rows.values()):
     table("before", "the BEFORE_BIN build against bare axum")
     table("cg", "this build against the BEFORE_BIN build (the same routes)", base="before")
+if any("work" in r for r in rows.values()):
+    table("cg", "compass-gait's POST /gait against bare axum serving the same handler without the stack", base="work")
 if any("also" in r for r in rows.values()):
     table("also", f"this build at --log {sys.argv[2]} against bare axum")
     table("also", f"this build at --log {sys.argv[2]} against itself at the run's log level", base="cg")
