@@ -12,8 +12,8 @@
 //! What a request costs here, and why (BENCHMARKS.md has the figures): the layers are one
 //! `tower::ServiceBuilder`, put on the routes with one `Router::layer` (each `Router::layer`
 //! call wraps every route in one more boxed `Route`, and each such level costs a request a
-//! clone of its boxed service and a boxed future: six calls cost about 0.7–1.7 µs more than one
-//! in process); each layer is a plain
+//! clone of its boxed service and a boxed future: six calls cost 0.6–1.1 µs a request more
+//! than one, in process); each layer is a plain
 //! `tower` service with a named future (no box per request, unlike `axum::middleware::from_fn`);
 //! none changes the response body type (so axum does not box the body again); the request id
 //! is generated without `format!`; the metric handles of each route, method and status are
