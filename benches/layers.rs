@@ -5,7 +5,7 @@
 //! row before is that layer's. The layers are the production constructors
 //! (`compass_gait::api::middleware::*`), not copies, composed as `wrap` composes them: each
 //! row's layers one `tower::ServiceBuilder` under one `Router::layer`. Row 7b is the whole stack
-//! with one `Router::layer` per layer, as `wrap` had it before 18 December (each call one more
+//! with one `Router::layer` per layer, as `wrap` had it up to `13dc57f` (each call one more
 //! boxed route per request).
 //!
 //! - `stack/…`: the layers added one at a time, without a log subscriber, then the whole stack
@@ -173,10 +173,10 @@ fn stack(c: &mut Criterion) {
     let full = bare.clone().layer(stack());
     let cors = bare.clone().layer(
         ServiceBuilder::new()
-            .option_layer(mw::cors(&["https://allowed.example"]))
+            .option_layer(Some(mw::cors(&["https://allowed.example"]).unwrap()))
             .layer(stack()),
     );
-    // The whole stack as `wrap` put it on before 18 December: one `Router::layer` per layer.
+    // The whole stack as `wrap` put it on up to 13dc57f: one `Router::layer` per layer.
     let nested = bare
         .clone()
         .layer(mw::request_timeout(TIMEOUT))

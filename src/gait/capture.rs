@@ -221,8 +221,11 @@ pub fn capture_on(speed: f64, ground: &Ground, limits: &Limits) -> Result<Captur
         .filter(|t| t.is_finite() && *t > 0.0)
         .and_then(|t| {
             let (a, b) = ((0.5 * t).max(tol::MIN_HALF_ANGLE), (2.0 * t).min(hi));
+            if !(a < b) {
+                return None;
+            }
             let (ga, gb) = (g(a), g(b));
-            (a < b && ga > 0.0 && gb < 0.0).then_some((a, ga, b, gb))
+            (ga > 0.0 && gb < 0.0).then_some((a, ga, b, gb))
         });
     let (a, ga, b, gb) = match tight {
         Some(bracket) => bracket,
