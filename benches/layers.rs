@@ -161,21 +161,13 @@ fn stack(c: &mut Criterion) {
             .layer(mw::admission(LIMIT))
             .layer(mw::request_timeout(TIMEOUT)),
     );
-    let stack = || {
-        ServiceBuilder::new()
-            .layer(mw::request_ids())
-            .layer(mw::access_log())
-            .layer(mw::record_metrics())
-            .layer(mw::catch_panic())
-            .layer(mw::admission(LIMIT))
-            .layer(mw::request_timeout(TIMEOUT))
-    };
-    let full = bare.clone().layer(stack());
-    let cors = bare.clone().layer(
-        ServiceBuilder::new()
-            .option_layer(Some(mw::cors(&["https://allowed.example"]).unwrap()))
-            .layer(stack()),
-    );
+    // The whole stack: what `wrap` puts on the service's routes.
+    let full = bare.clone().layer(mw::layers(LIMIT, TIMEOUT, None));
+    let cors = bare.clone().layer(mw::layers(
+        LIMIT,
+        TIMEOUT,
+        Some(mw::cors(&["https://allowed.example"]).unwrap()),
+    ));
     // The whole stack as `wrap` put it on up to 13dc57f: one `Router::layer` per layer.
     let nested = bare
         .clone()

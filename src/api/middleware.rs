@@ -4,7 +4,8 @@
 //!
 //! [`wrap`] and [`shed_load`] are public so that tests (and anyone embedding the service) can
 //! put routes of their own behind exactly the layers the service uses: [`crate::api::router`]
-//! is `wrap(light.merge(shed_load(heavy)))`. Each layer has its own constructor
+//! is `wrap(light.merge(shed_load(heavy)))`, and [`layers`] is what `wrap` puts on them. Each
+//! layer has its own constructor
 //! ([`request_ids`], [`access_log`], [`record_metrics`], [`catch_panic`], [`admission`],
 //! [`request_timeout`], [`cors`]), which `wrap` uses and `benches/layers.rs` adds one at a
 //! time, so that what is measured is what runs.
@@ -47,7 +48,11 @@ mod timeout;
 
 use axum::Router;
 use axum::http::Uri;
+use std::time::Duration;
+
 use tower::ServiceBuilder;
+use tower::layer::util::{Identity, Stack};
+use tower::util::Either;
 
 pub use access_log::{AccessLog, AccessLogFuture, AccessLogService, access_log};
 pub use admission::{Admission, AdmissionService, MAX_HEADER_BYTES, MAX_URI_BYTES, admission};
@@ -72,16 +77,42 @@ use super::state::AppState;
 /// unknown paths and methods.
 pub fn wrap(routes: Router<AppState>, state: &AppState) -> Router<AppState> {
     let config = &state.config;
-    fallbacks(routes).layer(
-        ServiceBuilder::new()
-            .option_layer(cors(&config.cors_origins()))
-            .layer(request_ids())
-            .layer(access_log())
-            .layer(record_metrics())
-            .layer(catch_panic())
-            .layer(admission(config.body_limit_bytes))
-            .layer(request_timeout(config.request_timeout())),
-    )
+    fallbacks(routes).layer(layers(
+        config.body_limit_bytes,
+        config.request_timeout(),
+        cors(&config.cors_origins()),
+    ))
+}
+
+/// The type of [`layers`]: every layer of [`wrap`] in one `tower::ServiceBuilder`.
+pub type Layers = ServiceBuilder<
+    Stack<
+        RequestTimeout,
+        Stack<
+            Admission,
+            Stack<
+                CatchPanic,
+                Stack<
+                    RecordMetrics,
+                    Stack<AccessLog, Stack<RequestIds, Stack<Either<Cors, Identity>, Identity>>>,
+                >,
+            >,
+        >,
+    >,
+>;
+
+/// The layers [`wrap`] puts on the routes, with this body limit, request timeout and CORS
+/// (`None`: off), for one `Router::layer` (see the module's notes on cost).
+#[must_use]
+pub fn layers(body_limit: usize, timeout: Duration, cors: Option<Cors>) -> Layers {
+    ServiceBuilder::new()
+        .option_layer(cors)
+        .layer(request_ids())
+        .layer(access_log())
+        .layer(record_metrics())
+        .layer(catch_panic())
+        .layer(admission(body_limit))
+        .layer(request_timeout(timeout))
 }
 
 /// `routes` with problem+json answers for unknown paths (404) and methods (405).
