@@ -1006,12 +1006,20 @@ impl Slope {
             self.time(w, th)
                 .map_or(f64::NAN, |h| self.length(th) / h - v)
         };
-        let roots = scan_roots(f, self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
-        self.longest(
-            roots,
+        longest_root(
+            f,
+            f,
+            |th| f(th).is_finite(),
+            (self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+            self.feasible_hi(),
             |th| self.assemble(th, w, None),
             || format!("on this slope no steady gait at w₀ = {w} has V₀ = {v}"),
         )
+    }
+
+    /// The bound above which no steady gait on this slope is feasible ([`feasible_bound`]).
+    fn feasible_hi(&self) -> f64 {
+        feasible_bound(self.ground.slope_angle().unwrap_or(0.0))
     }
 
     /// (P₀, V₀) or (P₀, T₀): along the push-off branch θ ↦ w₀(θ), the roots of `value` on a
@@ -1056,8 +1064,12 @@ impl Slope {
             // The same bits as `exact`: the same angle, tilt and w₀, the same step time.
             time_tilted(w, &tilt).map_or(f64::NAN, |t| value(t, length / t, th))
         };
-        let roots = scan_roots_by(scan, exact, self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON));
-        self.push_off_gait(p, roots)
+        let on_branch = |th: f64| {
+            let angle = Angle::new(th);
+            Tilt::new(&self.ground, angle)
+                .is_some_and(|tilt| push_off_branch_tilted(angle, &tilt, p).is_ok())
+        };
+        self.push_off_gait(p, scan, exact, on_branch)
     }
 
     /// `value` at θ on the push-off branch, from the exact step time; NaN off the branch.
@@ -1070,18 +1082,32 @@ impl Slope {
         }
     }
 
-    /// The gait at the longest feasible root on the push-off branch of `p`.
-    fn push_off_gait(&self, p: f64, roots: Vec<f64>) -> Result<SteadyGait, GaitError> {
-        self.longest(
-            roots,
-            |th| {
-                let w = self
-                    .push_off_branch(th, p)
-                    .map_err(|_| numeric_failure("w₀"))?;
-                self.assemble(th, w, Some(p))
-            },
-            || format!("on this slope no steady gait with P₀ = {p} has the other value asked for"),
+    /// The gait at the longest feasible root on the push-off branch of `p`, from a scan of
+    /// `scan` refined on `exact` (see [`RootScan`]), `on_branch` saying where they are defined.
+    fn push_off_gait(
+        &self,
+        p: f64,
+        scan: impl Fn(f64) -> f64,
+        exact: impl Fn(f64) -> f64,
+        on_branch: impl Fn(f64) -> bool,
+    ) -> Result<SteadyGait, GaitError> {
+        longest_root(
+            scan,
+            exact,
+            on_branch,
+            (self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+            self.feasible_hi(),
+            |th| self.push_off_gait_at(p, th),
+            || no_push_off_gait(p),
         )
+    }
+
+    /// The gait at θ on the push-off branch of `p`, checked.
+    fn push_off_gait_at(&self, p: f64, th: f64) -> Result<SteadyGait, GaitError> {
+        let w = self
+            .push_off_branch(th, p)
+            .map_err(|_| numeric_failure("w₀"))?;
+        self.assemble(th, w, Some(p))
     }
 
     /// The gait at the longest root that is feasible, else the longest root's error, else
@@ -1104,6 +1130,11 @@ impl Slope {
         }
         Err(first_error.unwrap_or_else(|| GaitError::no_solution(none())))
     }
+}
+
+/// The error's detail when no root on the push-off branch of `p` is a gait.
+fn no_push_off_gait(p: f64) -> String {
+    format!("on this slope no steady gait with P₀ = {p} has the other value asked for")
 }
 
 /// w₀ on the push-off branch at a step of known [`Angle`] and [`Tilt`] (see
@@ -1145,85 +1176,205 @@ fn time_tilted(w: f64, tilt: &Tilt) -> Option<f64> {
 /// The roots of `f` on [lo, hi]: sign changes on a scan ([`SLOPE_SCAN_POINTS`] evenly
 /// spaced, as many log-spaced from `lo` over nine decades), each refined by Brent's method.
 /// Where `f` stops being defined between two samples (a branch that ends), the last defined
-/// point is found by bisection and scanned too.
+/// point is found by bisection and scanned too. (The routes take the roots from the top down
+/// and stop at the first that is a gait: [`longest_root`]; this is every root, for the tests.)
+#[cfg(test)]
 fn scan_roots(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
-    scan_roots_by(&f, &f, lo, hi)
+    let mut roots = Vec::new();
+    RootScan::new(&f, &f, |t: f64| f(t).is_finite(), lo, hi).descending(0, |r| {
+        roots.push(r);
+        false
+    });
+    roots.reverse();
+    roots
 }
 
-/// [`scan_roots`] with a cheaper `scan` for the samples: wherever `exact` is defined, `scan` is
-/// too and has its sign (its size may differ: a bound), and wherever `exact` is not, neither is
-/// `scan`. Each sign change is confirmed and refined on `exact`, from `exact`'s values at the
-/// two samples, so the roots are the same, bit for bit, as [`scan_roots`] on `exact` finds.
-fn scan_roots_by(
+/// A feasible steady gait on a slope has both stance angles below arccos(2/3) (Eqns 3 and 7
+/// with w₀ = 0 at θ₀ + |γ|), so θ₀ < arccos(2/3) − |γ|: at and above this bound every root is
+/// an infeasible gait (a little above the bound, for rounding).
+fn feasible_bound(gamma: f64) -> f64 {
+    MAX_FEASIBLE_HALF_ANGLE - gamma.abs() + 1e-9
+}
+
+/// The gait at the longest root of `exact` on [lo, hi] that `gait` accepts, else the longest
+/// root's error, else no solution (`none`): the roots of [`RootScan`], taken from the top down.
+///
+/// Every root at or above `feasible_hi` is known to be refused (a margin fails there, see
+/// [`feasible_bound`]), so the scan starts at the first sample above it and goes down, and
+/// stops at the first root that is a gait; only when none below is one does it scan above, for
+/// the longest root's error. The answer is the one of taking every root of the whole scan,
+/// longest first: the same samples, windows and roots (the routes' tests compare the two).
+#[allow(clippy::too_many_arguments)]
+fn longest_root(
     scan: impl Fn(f64) -> f64,
     exact: impl Fn(f64) -> f64,
-    lo: f64,
-    hi: f64,
-) -> Vec<f64> {
-    let f = scan;
-    let n = SLOPE_SCAN_POINTS;
-    // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence: one `powf`, not one a point.
-    let ratio = 10f64.powf(9.0 / n as f64);
-    let mut offset = (hi - lo) * 1e-9;
-    let mut grid: Vec<f64> = (0..n)
-        .map(|_| {
-            let t = lo + offset;
-            offset *= ratio;
-            t
-        })
-        .chain((0..=n).map(|k| lo + (hi - lo) * (k as f64 / n as f64)))
-        .collect();
-    grid.sort_by(f64::total_cmp);
-    grid.dedup();
-    let mut samples: Vec<(f64, f64)> = Vec::with_capacity(grid.len() + 8);
-    for &t in &grid {
-        let cur = (t, f(t));
-        if let Some(&prev) = samples.last()
-            && prev.1.is_finite() != cur.1.is_finite()
-        {
-            // The edge of the domain, by bisection: its last defined point joins the scan.
-            let (mut inside, mut outside) = if prev.1.is_finite() {
-                (prev, cur)
-            } else {
-                (cur, prev)
-            };
-            for _ in 0..60 {
-                let mid = 0.5 * (inside.0 + outside.0);
-                if mid == inside.0 || mid == outside.0 {
-                    break;
-                }
-                let v = f(mid);
-                if v.is_finite() {
-                    inside = (mid, v);
-                } else {
-                    outside = (mid, v);
-                }
-            }
-            samples.push(inside);
+    defined: impl Fn(f64) -> bool,
+    (lo, hi): (f64, f64),
+    feasible_hi: f64,
+    gait: impl Fn(f64) -> Result<SteadyGait, GaitError>,
+    none: impl FnOnce() -> String,
+) -> Result<SteadyGait, GaitError> {
+    let scan = RootScan::new(scan, exact, defined, lo, hi);
+    let split = scan.grid.partition_point(|&t| t < feasible_hi);
+    let try_root = |r: f64, first_error: &mut Option<GaitError>| match gait(r) {
+        Ok(g) => Some(g),
+        Err(e) => {
+            first_error.get_or_insert(e);
+            None
         }
-        samples.push(cur);
+    };
+    // Below the bound (the window across it included), longest first.
+    let (mut found, mut below_error, mut above_error) = (None, None, None);
+    scan.descending_below(split, |r| {
+        found = try_root(r, &mut below_error);
+        found.is_some()
+    });
+    if let Some(g) = found {
+        return Ok(g);
     }
-    samples.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut out = Vec::new();
-    for pair in samples.windows(2) {
-        let (prev, cur) = (pair[0], pair[1]);
+    // Above it every root is refused; the longest one's error is the answer.
+    scan.descending(split, |r| {
+        found = try_root(r, &mut above_error);
+        found.is_some()
+    });
+    match found {
+        Some(g) => Ok(g),
+        None => Err(above_error
+            .or(below_error)
+            .unwrap_or_else(|| GaitError::no_solution(none()))),
+    }
+}
+
+/// The scan of [`scan_roots`], walked from the top down window by window. `scan` gives the
+/// samples: wherever `exact` is defined `scan` is too and has its sign (its size may differ:
+/// a bound), and wherever `exact` is not, neither is `scan`; `defined` says which, cheaply,
+/// for the bisection at a domain's edge. Each sign change is confirmed and refined on `exact`,
+/// from `exact`'s values at the two samples, so the roots are the same, bit for bit, as a scan
+/// of `exact` itself finds.
+struct RootScan<S, E, D> {
+    scan: S,
+    exact: E,
+    defined: D,
+    /// The sample points, increasing.
+    grid: Vec<f64>,
+}
+
+impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> bool> RootScan<S, E, D> {
+    fn new(scan: S, exact: E, defined: D, lo: f64, hi: f64) -> Self {
+        let n = SLOPE_SCAN_POINTS;
+        // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence: one `powf`, not one a point.
+        let ratio = 10f64.powf(9.0 / n as f64);
+        let mut offset = (hi - lo) * 1e-9;
+        let mut grid: Vec<f64> = (0..n)
+            .map(|_| {
+                let t = lo + offset;
+                offset *= ratio;
+                t
+            })
+            .chain((0..=n).map(|k| lo + (hi - lo) * (k as f64 / n as f64)))
+            .collect();
+        grid.sort_by(f64::total_cmp);
+        grid.dedup();
+        RootScan {
+            scan,
+            exact,
+            defined,
+            grid,
+        }
+    }
+
+    /// The roots in the windows between samples `from` and up (all of them for 0), from the
+    /// top down, each given to `root` until it returns true.
+    fn descending(&self, from: usize, root: impl FnMut(f64) -> bool) {
+        self.windows(from, self.grid.len().saturating_sub(1), root);
+    }
+
+    /// The roots in the windows up to sample `to` (the window across it included), from the
+    /// top down, each given to `root` until it returns true.
+    fn descending_below(&self, to: usize, root: impl FnMut(f64) -> bool) {
+        self.windows(0, to.min(self.grid.len().saturating_sub(1)), root);
+    }
+
+    /// The windows between samples `from` and `to`, from the top down.
+    fn windows(&self, from: usize, to: usize, mut root: impl FnMut(f64) -> bool) {
+        if to <= from {
+            return;
+        }
+        let sample = |t: f64| (t, (self.scan)(t));
+        let mut upper = sample(self.grid[to]);
+        for i in (from..to).rev() {
+            let lower = sample(self.grid[i]);
+            if lower.1.is_finite() != upper.1.is_finite() {
+                // The edge of the domain, by bisection: its last defined point splits the
+                // window in two.
+                let edge = self.edge(lower, upper);
+                if self.window(edge, upper, &mut root) || self.window(lower, edge, &mut root) {
+                    return;
+                }
+            } else if self.window(lower, upper, &mut root) {
+                return;
+            }
+            upper = lower;
+        }
+    }
+
+    /// The last defined point between a defined sample and an undefined one, by bisection on
+    /// `defined`, with its sample.
+    fn edge(&self, a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+        let (mut inside, mut outside) = if a.1.is_finite() {
+            (a.0, b.0)
+        } else {
+            (b.0, a.0)
+        };
+        for _ in 0..60 {
+            let mid = 0.5 * (inside + outside);
+            if mid == inside || mid == outside {
+                break;
+            }
+            if (self.defined)(mid) {
+                inside = mid;
+            } else {
+                outside = mid;
+            }
+        }
+        let v = (self.scan)(inside);
+        // `defined` and `scan` disagree only if `defined` is wrong: then the edge is the
+        // defined sample itself, which loses no root the samples show.
+        if v.is_finite() {
+            (inside, v)
+        } else if a.1.is_finite() {
+            a
+        } else {
+            b
+        }
+    }
+
+    /// The root in the window between samples `prev` and `cur` (below and above), if their
+    /// signs change (or `cur` is one), given to `root`; whether `root` returned true.
+    fn window(
+        &self,
+        prev: (f64, f64),
+        cur: (f64, f64),
+        root: &mut impl FnMut(f64) -> bool,
+    ) -> bool {
         if !(prev.1.is_finite() && cur.1.is_finite()) {
-            continue;
+            return false;
         }
         if cur.1 == 0.0 || (prev.1 != 0.0 && prev.1.signum() != cur.1.signum()) {
             // The same test on `exact`'s own values (a bound has the sign, not the size).
-            let (prev, cur) = ((prev.0, exact(prev.0)), (cur.0, exact(cur.0)));
+            let (prev, cur) = ((prev.0, (self.exact)(prev.0)), (cur.0, (self.exact)(cur.0)));
             if cur.1 == 0.0 {
-                out.push(cur.0);
-            } else if prev.1 != 0.0
+                return root(cur.0);
+            }
+            if prev.1 != 0.0
                 && prev.1.signum() != cur.1.signum()
-                && let Ok(r) = brent_with(&exact, prev.0, prev.1, cur.0, cur.1)
+                && let Ok(r) = brent_with(&self.exact, prev.0, prev.1, cur.0, cur.1)
             {
-                out.push(r);
+                return root(r);
             }
         }
+        false
     }
-    out
 }
 
 #[cfg(test)]
@@ -1348,10 +1499,15 @@ mod tests {
     #[test]
     fn the_bounded_scan_of_the_push_off_branch_finds_what_the_exact_scan_finds() {
         // The push-off branch's routes as they were before the scan used the step time's
-        // bounds: every sample's exact value.
+        // bounds and went from the top down: every sample's exact value, every root.
         let every_sample_exact = |slope: &Slope, p: f64, value: &Value| {
             let f = |th: f64| slope.push_off_value(p, value, th);
-            slope.push_off_gait(p, scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)))
+            // Every root of the whole scan, longest first.
+            slope.longest(
+                scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+                |th| slope.push_off_gait_at(p, th),
+                || no_push_off_gait(p),
+            )
         };
         let mut compared = 0;
         for gamma in [-0.2, -0.08, -0.02, -1e-4, 1e-4, 0.03, 0.1] {
@@ -1378,6 +1534,36 @@ mod tests {
         }
         // Enough of the grid has gaits for the comparison to mean something.
         assert!(compared > 60, "{compared}");
+    }
+
+    #[test]
+    fn the_speed_and_speed_route_finds_what_every_root_of_the_whole_scan_finds() {
+        let mut compared = 0;
+        for gamma in [-0.3, -0.1, -0.02, -1e-4, 1e-4, 0.03, 0.1, 0.3] {
+            let slope = Slope::new(gamma).unwrap();
+            for w in [0.01, 0.1, 0.3, 0.37, 0.6, 0.9] {
+                for v in [0.05, 0.2, 0.35, 0.41, 0.5, 0.7, 1.2] {
+                    let f = |th: f64| {
+                        slope
+                            .time(w, th)
+                            .map_or(f64::NAN, |h| slope.length(th) / h - v)
+                    };
+                    let every_root = slope.longest(
+                        scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+                        |th| slope.assemble(th, w, None),
+                        || format!("on this slope no steady gait at w₀ = {w} has V₀ = {v}"),
+                    );
+                    let top_down = slope.by_speed_speed(w, v);
+                    assert_eq!(
+                        format!("{top_down:?}"),
+                        format!("{every_root:?}"),
+                        "γ {gamma} w {w} V {v}"
+                    );
+                    compared += usize::from(top_down.is_ok());
+                }
+            }
+        }
+        assert!(compared > 20, "{compared}");
     }
 
     #[test]
