@@ -58,6 +58,18 @@ fn kernels(c: &mut Criterion) {
             )
         })
     });
+    // The same entry point as the step up's (a `Result`, the half-angle checked), on level
+    // ground: the terrain bench's level twin.
+    c.bench_function("required_push_off_on/level", |b| {
+        b.iter(|| {
+            required_push_off_on(
+                black_box(0.9 * w0),
+                black_box(w0),
+                black_box(th0),
+                &Ground::LEVEL,
+            )
+        })
+    });
     c.bench_function("required_push_off/step_up", |b| {
         b.iter(|| required_push_off_on(black_box(0.9 * w0), black_box(w0), black_box(th0), &up))
     });

@@ -1265,16 +1265,31 @@ impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> bool> RootScan<S, E, D>
         // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence: one `powf`, not one a point.
         let ratio = 10f64.powf(9.0 / n as f64);
         let mut offset = (hi - lo) * 1e-9;
-        let mut grid: Vec<f64> = (0..n)
+        let mut log_spaced = (0..n)
             .map(|_| {
                 let t = lo + offset;
                 offset *= ratio;
                 t
             })
-            .chain((0..=n).map(|k| lo + (hi - lo) * (k as f64 / n as f64)))
-            .collect();
-        grid.sort_by(f64::total_cmp);
-        grid.dedup();
+            .peekable();
+        let mut even = (0..=n)
+            .map(|k| lo + (hi - lo) * (k as f64 / n as f64))
+            .peekable();
+        // Both sequences increase: merged, not sorted, with repeats dropped.
+        let mut grid: Vec<f64> = Vec::with_capacity(2 * n + 1);
+        loop {
+            let next = match (log_spaced.peek(), even.peek()) {
+                (Some(a), Some(b)) if a.total_cmp(b).is_le() => log_spaced.next(),
+                (_, Some(_)) => even.next(),
+                (Some(_), None) => log_spaced.next(),
+                (None, None) => break,
+            };
+            if let Some(t) = next
+                && grid.last() != Some(&t)
+            {
+                grid.push(t);
+            }
+        }
         RootScan {
             scan,
             exact,
@@ -1564,6 +1579,27 @@ mod tests {
             }
         }
         assert!(compared > 20, "{compared}");
+    }
+
+    #[test]
+    fn the_scan_grid_is_both_sequences_sorted_without_repeats() {
+        for (lo, hi) in [(0.05, FRAC_PI_2), (1e-12, 0.8), (0.3, 0.300_000_000_1), (1.5, 1.5)] {
+            let n = SLOPE_SCAN_POINTS;
+            let ratio = 10f64.powf(9.0 / n as f64);
+            let mut offset = (hi - lo) * 1e-9;
+            let mut want: Vec<f64> = (0..n)
+                .map(|_| {
+                    let t = lo + offset;
+                    offset *= ratio;
+                    t
+                })
+                .chain((0..=n).map(|k| lo + (hi - lo) * (k as f64 / n as f64)))
+                .collect();
+            want.sort_by(f64::total_cmp);
+            want.dedup();
+            let scan = RootScan::new(|t: f64| t, |t: f64| t, |_: f64| true, lo, hi);
+            assert_eq!(scan.grid, want, "[{lo}, {hi}]");
+        }
     }
 
     #[test]
