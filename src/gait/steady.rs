@@ -1009,7 +1009,7 @@ impl Slope {
         longest_root(
             f,
             f,
-            |th| f(th).is_finite(),
+            |th| defined_or_not(f(th)),
             (self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
             self.feasible_hi(),
             |th| self.assemble(th, w, None),
@@ -1064,12 +1064,19 @@ impl Slope {
             // The same bits as `exact`: the same angle, tilt and w₀, the same step time.
             time_tilted(w, &tilt).map_or(f64::NAN, |t| value(t, length / t, th))
         };
-        let on_branch = |th: f64| {
-            let angle = Angle::new(th);
-            Tilt::new(&self.ground, angle)
-                .is_some_and(|tilt| push_off_branch_tilted(angle, &tilt, p).is_ok())
-        };
-        self.push_off_gait(p, scan, exact, on_branch)
+        self.push_off_gait(p, scan, exact, |th| self.branch_depth(p, th))
+    }
+
+    /// w₀² on the push-off branch of `p` at θ: positive exactly where the branch is defined
+    /// (see [`push_off_branch_tilted`]), continuous where it ends at w₀ = 0; NaN where P² < 2h
+    /// or the step is too steep.
+    fn branch_depth(&self, p: f64, th: f64) -> f64 {
+        let angle = Angle::new(th);
+        Tilt::new(&self.ground, angle).map_or(f64::NAN, |tilt| {
+            branch_speed_squared(angle, &tilt, p).map_or(f64::NAN, |w_sq| {
+                if w_sq.is_finite() { w_sq } else { f64::NAN }
+            })
+        })
     }
 
     /// `value` at θ on the push-off branch, from the exact step time; NaN off the branch.
@@ -1083,18 +1090,18 @@ impl Slope {
     }
 
     /// The gait at the longest feasible root on the push-off branch of `p`, from a scan of
-    /// `scan` refined on `exact` (see [`RootScan`]), `on_branch` saying where they are defined.
+    /// `scan` refined on `exact` (see [`RootScan`]), `depth` saying where they are defined.
     fn push_off_gait(
         &self,
         p: f64,
         scan: impl Fn(f64) -> f64,
         exact: impl Fn(f64) -> f64,
-        on_branch: impl Fn(f64) -> bool,
+        depth: impl Fn(f64) -> f64,
     ) -> Result<SteadyGait, GaitError> {
         longest_root(
             scan,
             exact,
-            on_branch,
+            depth,
             (self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
             self.feasible_hi(),
             |th| self.push_off_gait_at(p, th),
@@ -1141,6 +1148,20 @@ fn no_push_off_gait(p: f64) -> String {
 /// [`Slope::push_off_branch`]).
 #[inline]
 fn push_off_branch_tilted(angle: Angle, tilt: &Tilt, p: f64) -> Result<f64, Reason> {
+    let w_sq = branch_speed_squared(angle, tilt, p).ok_or(Reason::FallsBack)?;
+    if w_sq > 0.0 && w_sq.is_finite() {
+        Ok(w_sq.sqrt())
+    } else if w_sq == 0.0 {
+        Err(Reason::AtRest)
+    } else {
+        Err(Reason::FallsBack)
+    }
+}
+
+/// w₀² on the push-off branch (see [`Slope::push_off_branch`]), before its sign is checked;
+/// `None` where P² < 2h (no v⁻ at all).
+#[inline]
+fn branch_speed_squared(angle: Angle, tilt: &Tilt, p: f64) -> Option<f64> {
     // P² − 2h, factored uphill where it can cancel.
     let disc = if tilt.rise > 0.0 {
         let q = (2.0 * tilt.rise).sqrt();
@@ -1149,19 +1170,18 @@ fn push_off_branch_tilted(angle: Angle, tilt: &Tilt, p: f64) -> Result<f64, Reas
         p * p - 2.0 * tilt.rise
     };
     if !(disc >= 0.0) {
-        return Err(Reason::FallsBack);
+        return None;
     }
     let (sin2, cos2) = angle.double();
     let v = (p * cos2 + disc.sqrt()) / sin2;
     let two_s = 2.0 * tilt.before.s;
-    let w_sq = (v - two_s) * (v + two_s);
-    if w_sq > 0.0 && w_sq.is_finite() {
-        Ok(w_sq.sqrt())
-    } else if w_sq == 0.0 {
-        Err(Reason::AtRest)
-    } else {
-        Err(Reason::FallsBack)
-    }
+    Some((v - two_s) * (v + two_s))
+}
+
+/// A depth for [`RootScan`] from a value alone: 1 where it is defined, NaN where not (so the
+/// edge of its domain is found by bisection only).
+fn defined_or_not(v: f64) -> f64 {
+    if v.is_finite() { 1.0 } else { f64::NAN }
 }
 
 /// T½(w, θ − γ) + T½(w, θ + γ) for a step of known [`Tilt`], when defined.
@@ -1176,12 +1196,13 @@ fn time_tilted(w: f64, tilt: &Tilt) -> Option<f64> {
 /// The roots of `f` on [lo, hi]: sign changes on a scan ([`SLOPE_SCAN_POINTS`] evenly
 /// spaced, as many log-spaced from `lo` over nine decades), each refined by Brent's method.
 /// Where `f` stops being defined between two samples (a branch that ends), the last defined
-/// point is found by bisection and scanned too. (The routes take the roots from the top down
-/// and stop at the first that is a gait: [`longest_root`]; this is every root, for the tests.)
+/// point is found (see [`RootScan::edge`], with `depth`) and scanned too. (The routes take the
+/// roots from the top down and stop at the first that is a gait: [`longest_root`]; this is
+/// every root, for the tests.)
 #[cfg(test)]
-fn scan_roots(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
+fn scan_roots(f: impl Fn(f64) -> f64, depth: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
     let mut roots = Vec::new();
-    RootScan::new(&f, &f, |t: f64| f(t).is_finite(), lo, hi).descending(0, |r| {
+    RootScan::new(&f, &f, depth, lo, hi).descending(0, |r| {
         roots.push(r);
         false
     });
@@ -1208,13 +1229,13 @@ fn feasible_bound(gamma: f64) -> f64 {
 fn longest_root(
     scan: impl Fn(f64) -> f64,
     exact: impl Fn(f64) -> f64,
-    defined: impl Fn(f64) -> bool,
+    depth: impl Fn(f64) -> f64,
     (lo, hi): (f64, f64),
     feasible_hi: f64,
     gait: impl Fn(f64) -> Result<SteadyGait, GaitError>,
     none: impl FnOnce() -> String,
 ) -> Result<SteadyGait, GaitError> {
-    let scan = RootScan::new(scan, exact, defined, lo, hi);
+    let scan = RootScan::new(scan, exact, depth, lo, hi);
     let split = scan.grid.partition_point(|&t| t < feasible_hi);
     let try_root = |r: f64, first_error: &mut Option<GaitError>| match gait(r) {
         Ok(g) => Some(g),
@@ -1254,13 +1275,15 @@ fn longest_root(
 struct RootScan<S, E, D> {
     scan: S,
     exact: E,
-    defined: D,
+    /// Positive exactly where `scan` is defined; where the domain ends at its zero it is
+    /// continuous there (NaN where it cannot say).
+    depth: D,
     /// The sample points, increasing.
     grid: Vec<f64>,
 }
 
-impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> bool> RootScan<S, E, D> {
-    fn new(scan: S, exact: E, defined: D, lo: f64, hi: f64) -> Self {
+impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> f64> RootScan<S, E, D> {
+    fn new(scan: S, exact: E, depth: D, lo: f64, hi: f64) -> Self {
         let n = SLOPE_SCAN_POINTS;
         // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence: one `powf`, not one a point.
         let ratio = 10f64.powf(9.0 / n as f64);
@@ -1293,7 +1316,7 @@ impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> bool> RootScan<S, E, D>
         RootScan {
             scan,
             exact,
-            defined,
+            depth,
             grid,
         }
     }
@@ -1334,27 +1357,48 @@ impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> bool> RootScan<S, E, D>
     }
 
     /// The last defined point between a defined sample and an undefined one, by bisection on
-    /// `defined`, with its sample.
+    /// `depth`'s sign, with its sample. Where the domain ends at a zero of `depth` (finite and
+    /// of opposite signs at the two samples), Brent's root of `depth` first narrows the
+    /// bracket to a few units in the last place about it: the bisection then has a few steps
+    /// to go, not fifty, and ends at the same pair of neighbouring doubles wherever the
+    /// domain ends at one point of the bracket.
     fn edge(&self, a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
+        let defined = |t: f64| (self.depth)(t) > 0.0;
         let (mut inside, mut outside) = if a.1.is_finite() {
             (a.0, b.0)
         } else {
             (b.0, a.0)
         };
+        let (d_in, d_out) = ((self.depth)(inside), (self.depth)(outside));
+        if d_in > 0.0
+            && d_out < 0.0
+            && let Ok(r) = brent_with(&self.depth, inside, d_in, outside, d_out)
+        {
+            let step = 8.0 * f64::EPSILON * r.abs();
+            let (near_in, near_out) = if inside < outside {
+                (r - step, r + step)
+            } else {
+                (r + step, r - step)
+            };
+            let within = |t: f64| t > inside.min(outside) && t < inside.max(outside);
+            if within(near_in) && within(near_out) && defined(near_in) && !defined(near_out) {
+                (inside, outside) = (near_in, near_out);
+            }
+        }
         for _ in 0..60 {
             let mid = 0.5 * (inside + outside);
             if mid == inside || mid == outside {
                 break;
             }
-            if (self.defined)(mid) {
+            if defined(mid) {
                 inside = mid;
             } else {
                 outside = mid;
             }
         }
         let v = (self.scan)(inside);
-        // `defined` and `scan` disagree only if `defined` is wrong: then the edge is the
-        // defined sample itself, which loses no root the samples show.
+        // `depth` and `scan` disagree only if `depth` is wrong: then the edge is the defined
+        // sample itself, which loses no root the samples show.
         if v.is_finite() {
             (inside, v)
         } else if a.1.is_finite() {
@@ -1517,9 +1561,11 @@ mod tests {
         // bounds and went from the top down: every sample's exact value, every root.
         let every_sample_exact = |slope: &Slope, p: f64, value: &Value| {
             let f = |th: f64| slope.push_off_value(p, value, th);
-            // Every root of the whole scan, longest first.
+            // Every root of the whole scan, longest first (the domain's edge found as the
+            // route finds it).
+            let depth = |th: f64| slope.branch_depth(p, th);
             slope.longest(
-                scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+                scan_roots(f, depth, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
                 |th| slope.push_off_gait_at(p, th),
                 || no_push_off_gait(p),
             )
@@ -1564,7 +1610,12 @@ mod tests {
                             .map_or(f64::NAN, |h| slope.length(th) / h - v)
                     };
                     let every_root = slope.longest(
-                        scan_roots(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+                        scan_roots(
+                            f,
+                            |th| defined_or_not(f(th)),
+                            slope.lo,
+                            FRAC_PI_2 * (1.0 - f64::EPSILON),
+                        ),
                         |th| slope.assemble(th, w, None),
                         || format!("on this slope no steady gait at w₀ = {w} has V₀ = {v}"),
                     );
@@ -1583,7 +1634,12 @@ mod tests {
 
     #[test]
     fn the_scan_grid_is_both_sequences_sorted_without_repeats() {
-        for (lo, hi) in [(0.05, FRAC_PI_2), (1e-12, 0.8), (0.3, 0.300_000_000_1), (1.5, 1.5)] {
+        for (lo, hi) in [
+            (0.05, FRAC_PI_2),
+            (1e-12, 0.8),
+            (0.3, 0.300_000_000_1),
+            (1.5, 1.5),
+        ] {
             let n = SLOPE_SCAN_POINTS;
             let ratio = 10f64.powf(9.0 / n as f64);
             let mut offset = (hi - lo) * 1e-9;
@@ -1597,8 +1653,40 @@ mod tests {
                 .collect();
             want.sort_by(f64::total_cmp);
             want.dedup();
-            let scan = RootScan::new(|t: f64| t, |t: f64| t, |_: f64| true, lo, hi);
+            let scan = RootScan::new(|t: f64| t, |t: f64| t, |_: f64| 1.0, lo, hi);
             assert_eq!(scan.grid, want, "[{lo}, {hi}]");
+        }
+    }
+
+    #[test]
+    fn the_edge_of_a_domain_is_its_last_defined_double_found_in_a_few_steps() {
+        use std::cell::Cell;
+        for (edge_at, a, b) in [(0.3, 0.29, 0.31), (0.3, 0.31, 0.29), (1.2345, 1.0, 1.5)] {
+            // Defined below `edge_at` (or above, when a > b), with a depth that ends at a zero.
+            let sign = if a < b { 1.0 } else { -1.0 };
+            let calls = Cell::new(0);
+            let depth = |t: f64| {
+                calls.set(calls.get() + 1);
+                sign * (edge_at - t)
+            };
+            let f = |t: f64| if depth(t) > 0.0 { t } else { f64::NAN };
+            let by_zero = RootScan::new(f, f, depth, 0.1, 1.5).edge((a, f(a)), (b, f(b)));
+            let with_zero = calls.replace(0);
+            let by_sign = RootScan::new(f, f, |t: f64| defined_or_not(f(t)), 0.1, 1.5)
+                .edge((a, f(a)), (b, f(b)));
+            let with_sign = calls.replace(0);
+            assert_eq!(by_zero, by_sign, "edge at {edge_at} from [{a}, {b}]");
+            // The last defined double: its neighbour beyond it is not defined.
+            let beyond = if a < b {
+                f64::from_bits(by_zero.0.to_bits() + 1)
+            } else {
+                f64::from_bits(by_zero.0.to_bits() - 1)
+            };
+            assert!(by_zero.1.is_finite() && f(beyond).is_nan());
+            assert!(
+                with_zero < 25 && with_sign > 40,
+                "{with_zero} against {with_sign}"
+            );
         }
     }
 
