@@ -12,10 +12,14 @@ from pathlib import Path
 
 ROOT = Path(os.environ.get("CRITERION_HOME", Path(__file__).resolve().parents[1] / "target" / "criterion"))
 
-# terrain bench -> its level twin (the same inputs on level ground)
-TWINS = {
-    "take_step/step_up": "take_step",
-    "required_push_off/step_up": "required_push_off",
+# (terrain bench, its level twin: the same inputs on level ground)
+TWINS = [
+    ("take_step/step_up", "take_step"),
+    ("required_push_off/step_up", "required_push_off"),
+    # the same entry point as the step up's (a Result, the half-angle checked), on level ground
+    ("required_push_off/step_up", "required_push_off_on/level"),
+]
+TWINS += {
     "capture/step_up": "capture",
     "reachability/step_up": "reachability",
     "reachability/slope": "reachability",
@@ -38,10 +42,11 @@ TWINS = {
             "half_angle+push_off",
             "step_length+speed",
             "midstance_speed+push_off",
+            "midstance_speed+speed",
             "push_off+speed",
         ]
     },
-}
+}.items()
 
 
 def medians(root: Path) -> dict:
@@ -59,11 +64,13 @@ def fmt(ns: float) -> str:
 def main() -> int:
     root = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT
     m = medians(root)
-    print("| terrain bench | level | terrain | ratio |")
-    print("| --- | ---: | ---: | ---: |")
-    for terrain, level in TWINS.items():
+    print("| terrain bench | level twin | level | terrain | ratio |")
+    print("| --- | --- | ---: | ---: | ---: |")
+    for terrain, level in TWINS:
         if terrain in m and level in m:
-            print(f"| `{terrain}` | {fmt(m[level])} | {fmt(m[terrain])} | {m[terrain] / m[level]:.2f} |")
+            print(
+                f"| `{terrain}` | `{level}` | {fmt(m[level])} | {fmt(m[terrain])} | {m[terrain] / m[level]:.2f} |"
+            )
     return 0
 
 

@@ -171,6 +171,11 @@ fn steady(c: &mut Criterion) {
             Quantity::PushOff(s.push_off),
         ),
         (
+            "midstance_speed+speed",
+            Quantity::MidstanceSpeed(s.midstance_speed),
+            Quantity::Speed(s.speed),
+        ),
+        (
             "push_off+speed",
             Quantity::PushOff(s.push_off),
             Quantity::Speed(s.speed),

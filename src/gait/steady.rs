@@ -11,7 +11,11 @@
 //! `D₀ = 2 sin θ₀ cos γ`. The same ten routes solve it, each by a closed form or bracketed
 //! roots: where the slope makes a function non-monotone (uphill P(θ) at fixed w₀, V(θ), the
 //! push-off branch) the roots of a log-spaced scan are refined and the longest feasible gait
-//! among them is the answer. A slope of 0 is level ground: the level code, the same bits.
+//! among them is the answer. The scans ([`RootScan`]) go from the top down and stop at the
+//! first root that is a gait, starting at the bound arccos(2/3) − |γ| above which no steady gait
+//! keeps both margins (both stance angles must stay below arccos(2/3)); only when no root below
+//! it is a gait do they scan above it, for the longest root's error. A slope of 0 is level
+//! ground: the level code, the same bits.
 
 use std::f64::consts::FRAC_PI_2;
 
