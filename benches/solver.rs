@@ -60,6 +60,7 @@ fn kernels(c: &mut Criterion) {
     });
     // The same entry point as the step up's (a `Result`, the half-angle checked), on level
     // ground: the terrain bench's level twin.
+    assert!(required_push_off_on(0.9 * w0, w0, th0, &Ground::LEVEL).is_ok());
     c.bench_function("required_push_off_on/level", |b| {
         b.iter(|| {
             required_push_off_on(

@@ -11,7 +11,8 @@
 //! `D₀ = 2 sin θ₀ cos γ`. The same ten routes solve it, each by a closed form or bracketed
 //! roots: where the slope makes a function non-monotone (uphill P(θ) at fixed w₀, V(θ), the
 //! push-off branch) the roots of a log-spaced scan are refined and the longest feasible gait
-//! among them is the answer. The scans ([`RootScan`]) go from the top down and stop at the
+//! among them is the answer. The scans of V(θ) and of the push-off branch ([`RootScan`]; P(θ)
+//! is the push-off family's, `Family::levels`) go from the top down and stop at the
 //! first root that is a gait, starting at the bound arccos(2/3) − |γ| above which no steady gait
 //! keeps both margins (both stance angles must stay below arccos(2/3)); only when no root below
 //! it is a gait do they scan above it, for the longest root's error. A slope of 0 is level
@@ -1197,23 +1198,6 @@ fn time_tilted(w: f64, tilt: &Tilt) -> Option<f64> {
     Some(t1? + t2?)
 }
 
-/// The roots of `f` on [lo, hi]: sign changes on a scan ([`SLOPE_SCAN_POINTS`] evenly
-/// spaced, as many log-spaced from `lo` over nine decades), each refined by Brent's method.
-/// Where `f` stops being defined between two samples (a branch that ends), the last defined
-/// point is found (see [`RootScan::edge`], with `depth`) and scanned too. (The routes take the
-/// roots from the top down and stop at the first that is a gait: [`longest_root`]; this is
-/// every root, for the tests.)
-#[cfg(test)]
-fn scan_roots(f: impl Fn(f64) -> f64, depth: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
-    let mut roots = Vec::new();
-    RootScan::new(&f, &f, depth, lo, hi).descending(0, |r| {
-        roots.push(r);
-        false
-    });
-    roots.reverse();
-    roots
-}
-
 /// A feasible steady gait on a slope has both stance angles below arccos(2/3) (Eqns 3 and 7
 /// with w₀ = 0 at θ₀ + |γ|), so θ₀ < arccos(2/3) − |γ|: at and above this bound every root is
 /// an infeasible gait (a little above the bound, for rounding).
@@ -1226,10 +1210,9 @@ fn feasible_bound(gamma: f64) -> f64 {
 ///
 /// Every root at or above `feasible_hi` is known to be refused (a margin fails there, see
 /// [`feasible_bound`]), so the scan starts at the first sample above it and goes down, and
-/// stops at the first root that is a gait; only when none below is one does it scan above, for
-/// the longest root's error. The answer is the one of taking every root of the whole scan,
+/// stops at the first root that is a gait; only when none below is one does it scan above, to
+/// the longest root, for its error. The answer is the one of taking every root of the whole scan,
 /// longest first: the same samples, windows and roots (the routes' tests compare the two).
-#[allow(clippy::too_many_arguments)]
 fn longest_root(
     scan: impl Fn(f64) -> f64,
     exact: impl Fn(f64) -> f64,
@@ -1257,10 +1240,15 @@ fn longest_root(
     if let Some(g) = found {
         return Ok(g);
     }
-    // Above it every root is refused; the longest one's error is the answer.
+    // Above it every root is refused: the longest one's error is the answer, and the scan
+    // stops there.
     scan.descending(split, |r| {
         found = try_root(r, &mut above_error);
-        found.is_some()
+        debug_assert!(
+            found.is_none(),
+            "a gait above the feasible bound at θ₀ = {r}"
+        );
+        true
     });
     match found {
         Some(g) => Ok(g),
@@ -1270,10 +1258,13 @@ fn longest_root(
     }
 }
 
-/// The scan of [`scan_roots`], walked from the top down window by window. `scan` gives the
-/// samples: wherever `exact` is defined `scan` is too and has its sign (its size may differ:
-/// a bound), and wherever `exact` is not, neither is `scan`; `defined` says which, cheaply,
-/// for the bisection at a domain's edge. Each sign change is confirmed and refined on `exact`,
+/// A scan for roots on [lo, hi]: sign changes on a grid ([`SLOPE_SCAN_POINTS`] evenly spaced,
+/// as many log-spaced from `lo` over nine decades), each refined by Brent's method, walked from
+/// the top down window by window. Where the scanned function stops being defined between two
+/// samples (a branch that ends), the last defined point splits the window
+/// ([`RootScan::edge`]). `scan` gives the samples: wherever `exact` is defined `scan` is too
+/// and has its sign (its size may differ: a bound), and wherever `exact` is not, neither is
+/// `scan`; `depth` says which, cheaply, for the edge. Each sign change is confirmed and refined on `exact`,
 /// from `exact`'s values at the two samples, so the roots are the same, bit for bit, as a scan
 /// of `exact` itself finds.
 struct RootScan<S, E, D> {
@@ -1362,10 +1353,13 @@ impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> f64> RootScan<S, E, D> 
 
     /// The last defined point between a defined sample and an undefined one, by bisection on
     /// `depth`'s sign, with its sample. Where the domain ends at a zero of `depth` (finite and
-    /// of opposite signs at the two samples), Brent's root of `depth` first narrows the
-    /// bracket to a few units in the last place about it: the bisection then has a few steps
-    /// to go, not fifty, and ends at the same pair of neighbouring doubles wherever the
-    /// domain ends at one point of the bracket.
+    /// of opposite signs at the two samples), Brent's root of `depth` first marks a zone of a
+    /// few units in the last place about it, checked to be defined at its inner end and not at
+    /// its outer one; the bisection then takes the same midpoints as ever, but evaluates
+    /// `depth` only at those inside the zone and gives the others the side they lie on. So
+    /// where the domain ends within the zone (however `depth`'s rounding flickers there) it
+    /// ends at the same pair of neighbouring doubles as the plain bisection, from a handful
+    /// of evaluations instead of fifty.
     fn edge(&self, a: (f64, f64), b: (f64, f64)) -> (f64, f64) {
         let defined = |t: f64| (self.depth)(t) > 0.0;
         let (mut inside, mut outside) = if a.1.is_finite() {
@@ -1373,6 +1367,8 @@ impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> f64> RootScan<S, E, D> 
         } else {
             (b.0, a.0)
         };
+        // The zone (inner end, outer end), when Brent's root gives one.
+        let mut zone = None;
         let (d_in, d_out) = ((self.depth)(inside), (self.depth)(outside));
         if d_in > 0.0
             && d_out < 0.0
@@ -1386,15 +1382,29 @@ impl<S: Fn(f64) -> f64, E: Fn(f64) -> f64, D: Fn(f64) -> f64> RootScan<S, E, D> 
             };
             let within = |t: f64| t > inside.min(outside) && t < inside.max(outside);
             if within(near_in) && within(near_out) && defined(near_in) && !defined(near_out) {
-                (inside, outside) = (near_in, near_out);
+                zone = Some((near_in, near_out));
             }
         }
+        // Defined at `t`: outside the zone, the side of it `t` lies on.
+        let defined_at = |t: f64| match zone {
+            Some((near_in, near_out)) => {
+                let toward_out = (near_out - near_in).signum();
+                if (t - near_in) * toward_out <= 0.0 {
+                    true
+                } else if (t - near_out) * toward_out >= 0.0 {
+                    false
+                } else {
+                    defined(t)
+                }
+            }
+            None => defined(t),
+        };
         for _ in 0..60 {
             let mid = 0.5 * (inside + outside);
             if mid == inside || mid == outside {
                 break;
             }
-            if defined(mid) {
+            if defined_at(mid) {
                 inside = mid;
             } else {
                 outside = mid;
@@ -1556,20 +1566,90 @@ mod tests {
         every_route_agrees_on(-0.05, 0.3, 0.3);
     }
 
+    /// Every root of `f` on [lo, hi] as the routes found them before they went from the top
+    /// down (up to `a75dee8`): every sample of the same grid, sorted, each domain edge by plain
+    /// bisection on `f`'s finiteness, every window's root, in increasing order. Code of its own,
+    /// so that the routes' `RootScan` is compared with something other than itself.
+    fn every_root_of_the_whole_scan(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
+        let exact = &f;
+        let n = SLOPE_SCAN_POINTS;
+        // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence: one `powf`, not one a point.
+        let ratio = 10f64.powf(9.0 / n as f64);
+        let mut offset = (hi - lo) * 1e-9;
+        let mut grid: Vec<f64> = (0..n)
+            .map(|_| {
+                let t = lo + offset;
+                offset *= ratio;
+                t
+            })
+            .chain((0..=n).map(|k| lo + (hi - lo) * (k as f64 / n as f64)))
+            .collect();
+        grid.sort_by(f64::total_cmp);
+        grid.dedup();
+        let mut samples: Vec<(f64, f64)> = Vec::with_capacity(grid.len() + 8);
+        for &t in &grid {
+            let cur = (t, f(t));
+            if let Some(&prev) = samples.last()
+                && prev.1.is_finite() != cur.1.is_finite()
+            {
+                // The edge of the domain, by bisection: its last defined point joins the scan.
+                let (mut inside, mut outside) = if prev.1.is_finite() {
+                    (prev, cur)
+                } else {
+                    (cur, prev)
+                };
+                for _ in 0..60 {
+                    let mid = 0.5 * (inside.0 + outside.0);
+                    if mid == inside.0 || mid == outside.0 {
+                        break;
+                    }
+                    let v = f(mid);
+                    if v.is_finite() {
+                        inside = (mid, v);
+                    } else {
+                        outside = (mid, v);
+                    }
+                }
+                samples.push(inside);
+            }
+            samples.push(cur);
+        }
+        samples.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut out = Vec::new();
+        for pair in samples.windows(2) {
+            let (prev, cur) = (pair[0], pair[1]);
+            if !(prev.1.is_finite() && cur.1.is_finite()) {
+                continue;
+            }
+            if cur.1 == 0.0 || (prev.1 != 0.0 && prev.1.signum() != cur.1.signum()) {
+                // The same test on `exact`'s own values (a bound has the sign, not the size).
+                let (prev, cur) = ((prev.0, exact(prev.0)), (cur.0, exact(cur.0)));
+                if cur.1 == 0.0 {
+                    out.push(cur.0);
+                } else if prev.1 != 0.0
+                    && prev.1.signum() != cur.1.signum()
+                    && let Ok(r) = brent_with(exact, prev.0, prev.1, cur.0, cur.1)
+                {
+                    out.push(r);
+                }
+            }
+        }
+        out
+    }
+
     /// A push-off branch route's value of (T₀, V₀, θ).
     type Value = dyn Fn(f64, f64, f64) -> f64;
 
     #[test]
     fn the_bounded_scan_of_the_push_off_branch_finds_what_the_exact_scan_finds() {
         // The push-off branch's routes as they were before the scan used the step time's
-        // bounds and went from the top down: every sample's exact value, every root.
+        // bounds and went from the top down: every sample's exact value, every root, each
+        // domain edge by plain bisection.
         let every_sample_exact = |slope: &Slope, p: f64, value: &Value| {
             let f = |th: f64| slope.push_off_value(p, value, th);
-            // Every root of the whole scan, longest first (the domain's edge found as the
-            // route finds it).
-            let depth = |th: f64| slope.branch_depth(p, th);
+            // Every root of the whole scan, longest first.
             slope.longest(
-                scan_roots(f, depth, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+                every_root_of_the_whole_scan(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
                 |th| slope.push_off_gait_at(p, th),
                 || no_push_off_gait(p),
             )
@@ -1614,12 +1694,7 @@ mod tests {
                             .map_or(f64::NAN, |h| slope.length(th) / h - v)
                     };
                     let every_root = slope.longest(
-                        scan_roots(
-                            f,
-                            |th| defined_or_not(f(th)),
-                            slope.lo,
-                            FRAC_PI_2 * (1.0 - f64::EPSILON),
-                        ),
+                        every_root_of_the_whole_scan(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
                         |th| slope.assemble(th, w, None),
                         || format!("on this slope no steady gait at w₀ = {w} has V₀ = {v}"),
                     );
