@@ -1566,14 +1566,10 @@ mod tests {
         every_route_agrees_on(-0.05, 0.3, 0.3);
     }
 
-    /// Every root of `f` on [lo, hi] as the routes found them before they went from the top
-    /// down (up to `a75dee8`): every sample of the same grid, sorted, each domain edge by plain
-    /// bisection on `f`'s finiteness, every window's root, in increasing order. Code of its own,
-    /// so that the routes' `RootScan` is compared with something other than itself.
-    fn every_root_of_the_whole_scan(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
-        let exact = &f;
+    /// The scan's grid as it was made up to `a75dee8`: both sequences, sorted, repeats dropped.
+    fn sorted_grid(lo: f64, hi: f64) -> Vec<f64> {
         let n = SLOPE_SCAN_POINTS;
-        // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence: one `powf`, not one a point.
+        // lo + (hi − lo) · 10^(−9 (1 − k/n)), a geometric sequence.
         let ratio = 10f64.powf(9.0 / n as f64);
         let mut offset = (hi - lo) * 1e-9;
         let mut grid: Vec<f64> = (0..n)
@@ -1586,6 +1582,16 @@ mod tests {
             .collect();
         grid.sort_by(f64::total_cmp);
         grid.dedup();
+        grid
+    }
+
+    /// Every root of `f` on [lo, hi] as the routes found them before they went from the top
+    /// down (up to `a75dee8`): every sample of the same grid, sorted, each domain edge by plain
+    /// bisection on `f`'s finiteness, every window's root, in increasing order. Code of its own,
+    /// so that the routes' `RootScan` is compared with something other than itself.
+    fn every_root_of_the_whole_scan(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> Vec<f64> {
+        let exact = &f;
+        let grid = sorted_grid(lo, hi);
         let mut samples: Vec<(f64, f64)> = Vec::with_capacity(grid.len() + 8);
         for &t in &grid {
             let cur = (t, f(t));
@@ -1719,19 +1725,7 @@ mod tests {
             (0.3, 0.300_000_000_1),
             (1.5, 1.5),
         ] {
-            let n = SLOPE_SCAN_POINTS;
-            let ratio = 10f64.powf(9.0 / n as f64);
-            let mut offset = (hi - lo) * 1e-9;
-            let mut want: Vec<f64> = (0..n)
-                .map(|_| {
-                    let t = lo + offset;
-                    offset *= ratio;
-                    t
-                })
-                .chain((0..=n).map(|k| lo + (hi - lo) * (k as f64 / n as f64)))
-                .collect();
-            want.sort_by(f64::total_cmp);
-            want.dedup();
+            let want = sorted_grid(lo, hi);
             let scan = RootScan::new(|t: f64| t, |t: f64| t, |_: f64| 1.0, lo, hi);
             assert_eq!(scan.grid, want, "[{lo}, {hi}]");
         }
