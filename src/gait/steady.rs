@@ -1018,7 +1018,7 @@ impl Slope {
             (self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
             self.feasible_hi(),
             |th| self.assemble(th, w, None),
-            || format!("on this slope no steady gait at w₀ = {w} has V₀ = {v}"),
+            || no_speed_gait(w, v),
         )
     }
 
@@ -1144,6 +1144,11 @@ impl Slope {
     }
 }
 
+/// The error's detail when no root of V(θ) = V₀ at mid-stance speed `w` is a gait.
+fn no_speed_gait(w: f64, v: f64) -> String {
+    format!("on this slope no steady gait at w₀ = {w} has V₀ = {v}")
+}
+
 /// The error's detail when no root on the push-off branch of `p` is a gait.
 fn no_push_off_gait(p: f64) -> String {
     format!("on this slope no steady gait with P₀ = {p} has the other value asked for")
@@ -1264,9 +1269,9 @@ fn longest_root(
 /// samples (a branch that ends), the last defined point splits the window
 /// ([`RootScan::edge`]). `scan` gives the samples: wherever `exact` is defined `scan` is too
 /// and has its sign (its size may differ: a bound), and wherever `exact` is not, neither is
-/// `scan`; `depth` says which, cheaply, for the edge. Each sign change is confirmed and refined on `exact`,
-/// from `exact`'s values at the two samples, so the roots are the same, bit for bit, as a scan
-/// of `exact` itself finds.
+/// `scan`; `depth` says which, cheaply, for the edge. Each sign change is confirmed and refined
+/// on `exact`, from `exact`'s values at the two samples, so the roots are the same, bit for bit,
+/// as a scan of `exact` itself finds.
 struct RootScan<S, E, D> {
     scan: S,
     exact: E,
@@ -1702,7 +1707,7 @@ mod tests {
                     let every_root = slope.longest(
                         every_root_of_the_whole_scan(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
                         |th| slope.assemble(th, w, None),
-                        || format!("on this slope no steady gait at w₀ = {w} has V₀ = {v}"),
+                        || no_speed_gait(w, v),
                     );
                     let top_down = slope.by_speed_speed(w, v);
                     assert_eq!(
