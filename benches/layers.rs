@@ -21,6 +21,10 @@
 //!   timeout, axum's `DefaultBodyLimit` and an `Extension`), each alone on the bare router,
 //!   against ours alone: why each was rewritten.
 //!
+//! - `cold/…`: rows 1, 7, 8 and 9 of `stack` again, each hot (as there) and cold: before
+//!   each cold request 2 MiB are written over (one byte a cache line, outside its time), so
+//!   that its code and data come back from the shared cache or memory, as under load.
+//!
 //! The writer thread's own time (formatting happens on the request's thread, writing on the
 //! log thread) is not in these figures; under load it is (bench/load.sh).
 //!
@@ -266,6 +270,114 @@ fn stack(c: &mut Criterion) {
     );
     group.finish();
 }
+
+/// Times `router` answering `make()` requests, each with the CPU's caches emptied first of
+/// what the last request left there: [`COLD_BYTES`] written over, one byte a cache line, before
+/// each request and outside its time. Under load the kernel's network code, hyper's buffers and
+/// every other connection's state run between two requests of one connection; this prices the
+/// same request with its code and data fetched again from the shared cache or memory, which
+/// the hot loop of [`run`] never does. (The data written out evicts the per-core caches'
+/// unified level, L2, and the data cache; the instruction cache only keeps what fits in it.)
+fn run_cold(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    rt: &tokio::runtime::Runtime,
+    name: &str,
+    router: &Router,
+    make: fn() -> Request,
+) {
+    let router = router.clone().with_state(());
+    let mut scratch = vec![0u8; COLD_BYTES];
+    group.bench_function(name, |b| {
+        b.iter_custom(|iters| {
+            let mut total = Duration::ZERO;
+            for _ in 0..iters {
+                for line in scratch.iter_mut().step_by(64) {
+                    *line = line.wrapping_add(1);
+                }
+                std::hint::black_box(&mut scratch);
+                let request = make();
+                let started = Instant::now();
+                // As in `run`'s `b.iter`, the answer is dropped inside the time.
+                let status = rt
+                    .block_on(router.clone().oneshot(request))
+                    .unwrap()
+                    .status();
+                total += started.elapsed();
+                assert!(status.is_success(), "{name}: {status}");
+            }
+            total
+        })
+    });
+}
+
+/// Four times this machine's per-core L2 (512 KiB).
+const COLD_BYTES: usize = 2 << 20;
+
+/// Rows 1, 7, 8 and 9 of `stack`, hot (as there) and cold ([`run_cold`]), side by side.
+fn cold(c: &mut Criterion) {
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let _ = telemetry::metrics();
+    let bare = routes();
+    let full = bare.clone().layer(mw::layers(LIMIT, TIMEOUT, None));
+    let mut group = c.benchmark_group("cold");
+    // Each cold iteration spends tens of microseconds emptying the caches outside its time: a
+    // short measurement, so that the samples' iterations take seconds, not minutes.
+    group
+        .measurement_time(Duration::from_millis(300))
+        .warm_up_time(Duration::from_millis(100));
+    // Each row: its name, its router, and the log subscriber it runs under (none: no subscriber).
+    let rows: [(&str, &Router, Option<Logs>); 4] = [
+        ("1 bare", &bare, None),
+        ("7 the whole stack, no subscriber", &full, None),
+        (
+            "8 whole stack, --log warn",
+            &full,
+            Some((LogFormat::Text, "warn")),
+        ),
+        (
+            "9 whole stack, info text",
+            &full,
+            Some((LogFormat::Text, "info")),
+        ),
+    ];
+    for (name, router, logs) in rows {
+        let mut measure = || {
+            for (how, timed) in [("hot", run as Timed), ("cold", run_cold)] {
+                timed(
+                    &mut group,
+                    &rt,
+                    &format!("healthz/{name}, {how}"),
+                    router,
+                    healthz,
+                );
+                timed(
+                    &mut group,
+                    &rt,
+                    &format!("echo/{name}, {how}"),
+                    router,
+                    || post_to("/echo"),
+                );
+            }
+        };
+        match logs {
+            Some((format, filter)) => {
+                tracing::subscriber::with_default(subscriber(format, filter), measure);
+            }
+            None => measure(),
+        }
+    }
+    group.finish();
+}
+
+/// A log subscriber's format and filter.
+type Logs = (LogFormat, &'static str);
+
+/// [`run`] or [`run_cold`].
+type Timed =
+    fn(&mut BenchmarkGroup<'_, WallTime>, &tokio::runtime::Runtime, &str, &Router, fn() -> Request);
 
 fn replaced(c: &mut Criterion) {
     let rt = tokio::runtime::Builder::new_current_thread()
@@ -514,5 +626,5 @@ mod old {
     }
 }
 
-criterion_group!(benches, stack, replaced);
+criterion_group!(benches, stack, replaced, cold);
 criterion_main!(benches);
