@@ -21,14 +21,18 @@
 //!   timeout, axum's `DefaultBodyLimit` and an `Extension`), each alone on the bare router,
 //!   against ours alone: why each was rewritten.
 //!
-//! - `cold/…`: rows 1, 7, 8 and 9 of `stack` again, each hot (as there) and cold: before
-//!   each cold request 2 MiB are written over (one byte a cache line, outside its time), so
-//!   that its code and data come back from the shared cache or memory, as under load.
+//! - `cold/…`: rows 1, 7, 8 and 9 of `stack` again, each hot and cold, with one timing loop
+//!   for both: the request is built, then (cold only) 2 MiB are written over, one byte a cache
+//!   line, and only the request's answer is timed. Cold, what the request needs comes back
+//!   from the shared L3 or memory: its data, and its code as far as the per-core caches are
+//!   emptied with the data (on this machine's AMD EPYC the L2 holds what the L1s hold). Under
+//!   64 connections the code stays shared and hot, so the cold rows are an upper bound for
+//!   code misses, and near the truth for each connection's own data.
 //!
 //! The writer thread's own time (formatting happens on the request's thread, writing on the
 //! log thread) is not in these figures; under load it is (bench/load.sh).
 //!
-//! `cargo bench --bench layers`, then `bench/criterion_summary.py layers`.
+//! `cargo bench --bench layers`, then `bench/criterion_summary.py stack json replaced cold`.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -271,33 +275,30 @@ fn stack(c: &mut Criterion) {
     group.finish();
 }
 
-/// Times `router` answering `make()` requests, each with the CPU's caches emptied first of
-/// what the last request left there: [`COLD_BYTES`] written over, one byte a cache line, before
-/// each request and outside its time. Under load the kernel's network code, hyper's buffers and
-/// every other connection's state run between two requests of one connection; this prices the
-/// same request with its code and data fetched again from the shared cache or memory, which
-/// the hot loop of [`run`] never does. (The data written out evicts the per-core caches'
-/// unified level, L2, and the data cache; the instruction cache only keeps what fits in it.)
-fn run_cold(
+/// Times `router` answering `make()` requests, the request built outside the time and, when
+/// `cold`, the per-core caches emptied of what the last request left there before each one
+/// ([`COLD_BYTES`] written over, also outside the time). The answer is dropped inside it, as
+/// `b.iter` does in [`run`].
+fn run_timed(
     group: &mut BenchmarkGroup<'_, WallTime>,
     rt: &tokio::runtime::Runtime,
     name: &str,
     router: &Router,
     make: fn() -> Request,
+    cold: bool,
 ) {
     let router = router.clone().with_state(());
-    let mut scratch = vec![0u8; COLD_BYTES];
+    let mut scratch = vec![0u8; if cold { COLD_BYTES } else { 0 }];
     group.bench_function(name, |b| {
         b.iter_custom(|iters| {
             let mut total = Duration::ZERO;
             for _ in 0..iters {
+                let request = make();
                 for line in scratch.iter_mut().step_by(64) {
                     *line = line.wrapping_add(1);
                 }
                 std::hint::black_box(&mut scratch);
-                let request = make();
                 let started = Instant::now();
-                // As in `run`'s `b.iter`, the answer is dropped inside the time.
                 let status = rt
                     .block_on(router.clone().oneshot(request))
                     .unwrap()
@@ -313,7 +314,7 @@ fn run_cold(
 /// Four times this machine's per-core L2 (512 KiB).
 const COLD_BYTES: usize = 2 << 20;
 
-/// Rows 1, 7, 8 and 9 of `stack`, hot (as there) and cold ([`run_cold`]), side by side.
+/// Rows 1, 7, 8 and 9 of `stack`, hot and cold ([`run_timed`]), side by side.
 fn cold(c: &mut Criterion) {
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -324,10 +325,11 @@ fn cold(c: &mut Criterion) {
     let full = bare.clone().layer(mw::layers(LIMIT, TIMEOUT, None));
     let mut group = c.benchmark_group("cold");
     // Each cold iteration spends tens of microseconds emptying the caches outside its time: a
-    // short measurement, so that the samples' iterations take seconds, not minutes.
+    // short measurement (the same for the hot rows), so that the samples' iterations take
+    // seconds, not minutes.
     group
-        .measurement_time(Duration::from_millis(300))
-        .warm_up_time(Duration::from_millis(100));
+        .measurement_time(Duration::from_millis(500))
+        .warm_up_time(Duration::from_millis(200));
     // Each row: its name, its router, and the log subscriber it runs under (none: no subscriber).
     let rows: [(&str, &Router, Option<Logs>); 4] = [
         ("1 bare", &bare, None),
@@ -345,20 +347,22 @@ fn cold(c: &mut Criterion) {
     ];
     for (name, router, logs) in rows {
         let mut measure = || {
-            for (how, timed) in [("hot", run as Timed), ("cold", run_cold)] {
-                timed(
+            for (how, cold) in [("hot", false), ("cold", true)] {
+                run_timed(
                     &mut group,
                     &rt,
                     &format!("healthz/{name}, {how}"),
                     router,
                     healthz,
+                    cold,
                 );
-                timed(
+                run_timed(
                     &mut group,
                     &rt,
                     &format!("echo/{name}, {how}"),
                     router,
                     || post_to("/echo"),
+                    cold,
                 );
             }
         };
@@ -374,10 +378,6 @@ fn cold(c: &mut Criterion) {
 
 /// A log subscriber's format and filter.
 type Logs = (LogFormat, &'static str);
-
-/// [`run`] or [`run_cold`].
-type Timed =
-    fn(&mut BenchmarkGroup<'_, WallTime>, &tokio::runtime::Runtime, &str, &Router, fn() -> Request);
 
 fn replaced(c: &mut Criterion) {
     let rt = tokio::runtime::Builder::new_current_thread()
