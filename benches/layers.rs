@@ -129,12 +129,19 @@ fn subscriber(format: LogFormat, filter: &str) -> impl tracing::Subscriber + Sen
     telemetry::log_subscriber(format, EnvFilter::new(filter), writer, false)
 }
 
-fn stack(c: &mut Criterion) {
+/// The runtime every group drives its requests on, with the process's metrics registry
+/// installed first (the metrics layer records into it).
+fn runtime() -> tokio::runtime::Runtime {
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
         .build()
         .unwrap();
     let _ = telemetry::metrics();
+    rt
+}
+
+fn stack(c: &mut Criterion) {
+    let rt = runtime();
 
     // Innermost first, as `wrap` stacks them; each row adds one layer. As in `wrap`, each
     // row's layers are one `ServiceBuilder` put on the routes with one `Router::layer` (each
@@ -316,11 +323,7 @@ const COLD_BYTES: usize = 2 << 20;
 
 /// Rows 1, 7, 8 and 9 of `stack`, hot and cold ([`run_timed`]), side by side.
 fn cold(c: &mut Criterion) {
-    let rt = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap();
-    let _ = telemetry::metrics();
+    let rt = runtime();
     let bare = routes();
     let full = bare.clone().layer(mw::layers(LIMIT, TIMEOUT, None));
     let mut group = c.benchmark_group("cold");
@@ -380,11 +383,7 @@ fn cold(c: &mut Criterion) {
 type Logs = (LogFormat, &'static str);
 
 fn replaced(c: &mut Criterion) {
-    let rt = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap();
-    let _ = telemetry::metrics();
+    let rt = runtime();
     let bare = routes();
     let pairs: [(&str, Router, Router); 6] = [
         (
