@@ -26,9 +26,9 @@
 //!   line, and only the request's answer is timed. Cold, what the request needs comes back
 //!   from the shared L3 or memory: its data, and its code as far as the per-core caches are
 //!   emptied with the data (on this machine's AMD EPYC, Zen 3, the L2 probably holds what the
-//!   L1s hold; not checked here). Under
-//!   64 connections the code stays shared and hot, so the cold rows are an upper bound for
-//!   code misses, and near the truth for each connection's own data.
+//!   L1s hold; not checked here). Under 64 connections the code stays shared and hot, so the
+//!   cold rows are an upper bound for code misses, and near the truth for each connection's
+//!   own data.
 //!
 //! The writer thread's own time (formatting happens on the request's thread, writing on the
 //! log thread) is not in these figures; under load it is (bench/load.sh).
