@@ -15,8 +15,14 @@
 //! is the push-off family's, `Family::levels`) go from the top down and stop at the
 //! first root that is a gait, starting at the bound arccos(2/3) − |γ| above which no steady gait
 //! keeps both margins (both stance angles must stay below arccos(2/3)); only when no root below
-//! it is a gait do they scan above it, for the longest root's error. A slope of 0 is level
-//! ground: the level code, the same bits.
+//! it is a gait do they scan above it, for the longest root's error. Before any scan, the
+//! (w₀, V₀) route and the push-off branch's routes try one bracket whose ends are those of the
+//! range a gait can lie in (for V(θ) at w₀, [shortest step, arccos((w₀² + 2 + floor)/3) − |γ|];
+//! for the branch, [shortest step, the bound or the branch's end]): on those ranges V(θ) has no
+//! interior maximum and T₀ rises along the branch (sampled by unit tests, not proved), so
+//! opposite signs at the ends mean one root, the longest that can be a gait. Where the ends
+//! agree or the root is refused, the scan decides. A slope of 0 is level ground: the level code,
+//! the same bits.
 
 use std::f64::consts::FRAC_PI_2;
 
@@ -1005,12 +1011,17 @@ impl Slope {
         })
     }
 
-    /// (w₀, V₀): the roots of 2 sin θ cos γ / T₀(θ) = V₀ on a scan, the longest feasible one.
+    /// (w₀, V₀): the longest feasible root of 2 sin θ cos γ / T₀(θ) = V₀, from one bracket
+    /// where the ends of the feasible range decide it ([`Slope::speed_speed_bracketed`]),
+    /// otherwise from a scan.
     fn by_speed_speed(&self, w: f64, v: f64) -> Result<SteadyGait, GaitError> {
         let f = |th: f64| {
             self.time(w, th)
                 .map_or(f64::NAN, |h| self.length(th) / h - v)
         };
+        if let Some(gait) = self.speed_speed_bracketed(w, &f) {
+            return Ok(gait);
+        }
         longest_root(
             f,
             f,
@@ -1020,6 +1031,36 @@ impl Slope {
             |th| self.assemble(th, w, None),
             || no_speed_gait(w, v),
         )
+    }
+
+    /// The (w₀, V₀) gait from one bracketed root of `f` = V(θ) − V₀, when the ends of the
+    /// range where a gait at w₀ keeps its margins decide it; `None` to leave it to the scan.
+    ///
+    /// At w₀ both margins hold exactly below θ_f = arccos((w₀² + 2 + floor)/3) − |γ| (the
+    /// larger stance angle θ + |γ| below arccos((w₀² + 2 + floor)/3), Eqns 3 and 7), so no root
+    /// above θ_f is a gait. On [shortest step, θ_f], V(θ) rises, falls, or falls to one
+    /// minimum and rises: never a maximum inside (MODEL.md has no proof; the unit test
+    /// `speed_at_a_fixed_midstance_speed_has_no_maximum_inside_the_feasible_range` samples it
+    /// over slopes and speeds). So where V − V₀ has opposite signs at the two ends it has
+    /// exactly one root between them, which is the longest root that can be a gait; when that
+    /// root is refused (a negative push-off downhill), or the ends have one sign (no root, or
+    /// two about the minimum), the scan decides, as before.
+    fn speed_speed_bracketed(&self, w: f64, f: impl Fn(f64) -> f64) -> Option<SteadyGait> {
+        let gamma = self.ground.slope_angle()?;
+        let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR) / 3.0;
+        if !(cos_f < 1.0) {
+            return None;
+        }
+        let top = (cos_f.acos() - gamma.abs()).min(FRAC_PI_2 * (1.0 - f64::EPSILON));
+        if !(top > self.lo) {
+            return None;
+        }
+        let (f_lo, f_top) = (f(self.lo), f(top));
+        if !(f_lo.is_finite() && f_top.is_finite() && f_lo * f_top < 0.0) {
+            return None;
+        }
+        let theta = brent_with(f, self.lo, f_lo, top, f_top).ok()?;
+        self.assemble(theta, w, None).ok()
     }
 
     /// The bound above which no steady gait on this slope is feasible ([`feasible_bound`]).
@@ -1069,7 +1110,61 @@ impl Slope {
             // The same bits as `exact`: the same angle, tilt and w₀, the same step time.
             time_tilted(w, &tilt).map_or(f64::NAN, |t| value(t, length / t, th))
         };
+        if let Some(gait) = self.push_off_bracketed(p, &exact) {
+            return Ok(gait);
+        }
         self.push_off_gait(p, scan, exact, |th| self.branch_depth(p, th))
+    }
+
+    /// The gait on the push-off branch of `p` from one bracketed root of `exact` (a route's
+    /// value, monotone in T₀), when the branch's ends decide it; `None` to leave it to the scan.
+    ///
+    /// The branch starts at the shortest step, and its first stretch is an interval on which
+    /// w₀² falls: to 0, or to where P² = 2h ends it; any further stretch lies above the
+    /// feasible bound b = arccos(2/3) − |γ| (no steady gait there keeps its margins). Along the
+    /// first stretch T₀ rises and V₀ falls. (No proof; the unit test
+    /// `the_push_off_branch_is_one_stretch_with_a_rising_step_time_below_the_feasible_bound`
+    /// samples slopes and push-offs.) So the top of the bracket is b where the branch reaches
+    /// it, else the branch's end, found by Brent's method on w₀² (on P² − 2h past the end),
+    /// and where `exact` has opposite signs at the two ends its one root between them is the
+    /// longest that can be a gait. When that root is refused, or the signs agree, the scan
+    /// decides, as before.
+    fn push_off_bracketed(&self, p: f64, exact: impl Fn(f64) -> f64) -> Option<SteadyGait> {
+        let (lo, b) = (self.lo, self.feasible_hi());
+        if !(b > lo) {
+            return None;
+        }
+        let top = if self.branch_depth(p, b) > 0.0 {
+            b
+        } else {
+            // Continuous up to the end of the first stretch, and of opposite sign past it.
+            let depth = |th: f64| {
+                let angle = Angle::new(th);
+                Tilt::new(&self.ground, angle).map_or(f64::NAN, |tilt| {
+                    branch_speed_squared(angle, &tilt, p).unwrap_or_else(|| p * p - 2.0 * tilt.rise)
+                })
+            };
+            let (d_lo, d_b) = (depth(lo), depth(b));
+            if !(d_lo > 0.0 && d_b <= 0.0) {
+                return None;
+            }
+            let end = brent_with(depth, lo, d_lo, b, d_b).ok()?;
+            // The last few doubles below the end, for one where the branch is defined.
+            let mut top = end;
+            for _ in 0..8 {
+                if self.branch_depth(p, top) > 0.0 {
+                    break;
+                }
+                top -= 4.0 * f64::EPSILON * top;
+            }
+            top
+        };
+        let (f_lo, f_top) = (exact(lo), exact(top));
+        if !(f_lo.is_finite() && f_top.is_finite() && f_lo * f_top < 0.0) {
+            return None;
+        }
+        let theta = brent_with(exact, lo, f_lo, top, f_top).ok()?;
+        self.push_off_gait_at(p, theta).ok()
     }
 
     /// w₀² on the push-off branch of `p` at θ: positive exactly where the branch is defined
@@ -1665,7 +1760,7 @@ mod tests {
                 || no_push_off_gait(p),
             )
         };
-        let mut compared = 0;
+        let (mut compared, mut by_bracket) = (0, 0);
         for gamma in [-0.2, -0.08, -0.02, -1e-4, 1e-4, 0.03, 0.1] {
             let slope = Slope::new(gamma).unwrap();
             for p in [0.0, 0.02, 0.1, 0.2, 0.35, 0.6] {
@@ -1677,28 +1772,116 @@ mod tests {
                     for (name, value) in routes {
                         let bounded = slope.by_push_off_and(p, value);
                         let exact = every_sample_exact(&slope, p, value);
-                        // The same gait to the bit, or the same error.
-                        assert_eq!(
-                            format!("{bounded:?}"),
-                            format!("{exact:?}"),
-                            "γ {gamma} P {p}: {name} (V {v} or T {t})"
-                        );
+                        let bracketed = slope
+                            .push_off_bracketed(p, |th: f64| slope.push_off_value(p, value, th));
+                        let at = format!("γ {gamma} P {p}: {name} (V {v} or T {t})");
+                        match (&bounded, &exact) {
+                            // The same root (from the bracket: to the last few bits), and the
+                            // bracket's when it gives one.
+                            (Ok(a), Ok(b)) => {
+                                let close = |x: f64, y: f64| (x - y).abs() <= 1e-13 * y.abs();
+                                assert!(
+                                    close(a.half_angle, b.half_angle),
+                                    "{at}: {} against {}",
+                                    a.half_angle,
+                                    b.half_angle
+                                );
+                                if let Some(g) = &bracketed {
+                                    assert_eq!(g, a, "{at}");
+                                } else {
+                                    assert_eq!(a, b, "{at}");
+                                }
+                            }
+                            // The same error, which the bracket never gives.
+                            _ => {
+                                assert_eq!(format!("{bounded:?}"), format!("{exact:?}"), "{at}");
+                                assert!(bracketed.is_none(), "{at}");
+                            }
+                        }
                         compared += usize::from(bounded.is_ok());
+                        by_bracket += usize::from(bracketed.is_some());
                     }
                 }
             }
         }
-        // Enough of the grid has gaits for the comparison to mean something.
+        // Enough of the grid has gaits for the comparison to mean something, most of them
+        // from the bracket.
         assert!(compared > 60, "{compared}");
+        assert!(by_bracket > compared / 2, "{by_bracket} of {compared}");
+    }
+
+    #[test]
+    fn the_push_off_branch_is_one_stretch_with_a_rising_step_time_below_the_feasible_bound() {
+        // What `push_off_bracketed` rests on, sampled on a grid dense near the shortest step:
+        // below the feasible bound the branch is defined on one interval from the shortest
+        // step, w₀² falls along it, and T₀ rises (rises of T₀ and falls of w₀² below 1e-11 of
+        // their size, rounding, are not counted). Where the branch reaches the bound it is
+        // defined up to the bound.
+        let (mut defined_to_bound, mut ending_below) = (0, 0);
+        let slopes = (0..20).flat_map(|k| {
+            let g = 1e-5 * 10f64.powf(k as f64 * 4.9 / 19.0);
+            [g, -g]
+        });
+        for gamma in slopes.filter(|g| g.abs() < 0.84) {
+            let slope = Slope::new(gamma).unwrap();
+            let (lo, b) = (slope.lo, slope.feasible_hi());
+            if !(b > lo) {
+                continue;
+            }
+            for k in 0..25 {
+                let p = if k == 0 {
+                    0.0
+                } else {
+                    1e-4 * 10f64.powf(f64::from(k) * 4.0 / 24.0)
+                };
+                let n = 800;
+                let points: Vec<f64> = (1..60)
+                    .map(|i| 1e-9 * (1e9 / f64::from(n)).powf(f64::from(i) / 60.0))
+                    .chain((1..=n).map(|i| f64::from(i) / f64::from(n)))
+                    .map(|u| lo + (b - lo) * u)
+                    .collect();
+                let depth: Vec<f64> = points.iter().map(|&th| slope.branch_depth(p, th)).collect();
+                let stretch = depth.iter().take_while(|&&d| d > 0.0).count();
+                let at = format!("γ {gamma} P {p}");
+                assert!(
+                    depth[stretch..].iter().all(|&d| !(d > 0.0)),
+                    "{at}: the branch is defined again after it ends below the bound"
+                );
+                if stretch == depth.len() {
+                    defined_to_bound += 1;
+                } else {
+                    ending_below += 1;
+                }
+                let mut prev: Option<(f64, f64)> = None;
+                for (&th, &d) in points.iter().zip(&depth).take(stretch) {
+                    let w = d.sqrt();
+                    let Some(t) = slope.time(w, th) else {
+                        continue;
+                    };
+                    if let Some((d0, t0)) = prev {
+                        assert!(d <= d0 + 1e-11 * d0, "{at}: w₀² rises at θ {th}");
+                        assert!(t >= t0 - 1e-11 * t0, "{at}: T₀ falls at θ {th}");
+                    }
+                    prev = Some((d, t));
+                }
+            }
+        }
+        // Both ends of the first stretch occur on the grid.
+        assert!(
+            defined_to_bound > 20 && ending_below > 100,
+            "{defined_to_bound} {ending_below}"
+        );
     }
 
     #[test]
     fn the_speed_and_speed_route_finds_what_every_root_of_the_whole_scan_finds() {
-        let mut compared = 0;
+        let (mut compared, mut by_bracket) = (0, 0);
         for gamma in [-0.3, -0.1, -0.02, -1e-4, 1e-4, 0.03, 0.1, 0.3] {
             let slope = Slope::new(gamma).unwrap();
-            for w in [0.01, 0.1, 0.3, 0.37, 0.6, 0.9] {
-                for v in [0.05, 0.2, 0.35, 0.41, 0.5, 0.7, 1.2] {
+            for w in [0.01, 0.05, 0.1, 0.2, 0.3, 0.37, 0.45, 0.6, 0.75, 0.9] {
+                for v in [
+                    0.05, 0.2, 0.3, 0.35, 0.38, 0.41, 0.45, 0.5, 0.6, 0.7, 0.9, 1.2,
+                ] {
                     let f = |th: f64| {
                         slope
                             .time(w, th)
@@ -1709,17 +1892,107 @@ mod tests {
                         |th| slope.assemble(th, w, None),
                         || no_speed_gait(w, v),
                     );
-                    let top_down = slope.by_speed_speed(w, v);
-                    assert_eq!(
-                        format!("{top_down:?}"),
-                        format!("{every_root:?}"),
-                        "γ {gamma} w {w} V {v}"
-                    );
-                    compared += usize::from(top_down.is_ok());
+                    let answer = slope.by_speed_speed(w, v);
+                    let bracketed = slope.speed_speed_bracketed(w, f);
+                    match (&answer, &every_root) {
+                        // The same root (from another bracket: to the last few bits), and the
+                        // bracket's when it gives one.
+                        (Ok(a), Ok(b)) => {
+                            let close = |x: f64, y: f64| (x - y).abs() <= 1e-13 * y.abs();
+                            assert!(
+                                close(a.half_angle, b.half_angle) && close(a.speed, v),
+                                "γ {gamma} w {w} V {v}: {} against {}",
+                                a.half_angle,
+                                b.half_angle
+                            );
+                            if let Some(g) = &bracketed {
+                                assert_eq!(g, a, "γ {gamma} w {w} V {v}");
+                            }
+                        }
+                        // The same error, which the bracket never gives.
+                        _ => {
+                            assert_eq!(
+                                format!("{answer:?}"),
+                                format!("{every_root:?}"),
+                                "γ {gamma} w {w} V {v}"
+                            );
+                            assert!(bracketed.is_none(), "γ {gamma} w {w} V {v}");
+                        }
+                    }
+                    compared += usize::from(answer.is_ok());
+                    by_bracket += usize::from(bracketed.is_some());
                 }
             }
         }
-        assert!(compared > 20, "{compared}");
+        assert!(compared > 40, "{compared}");
+        // Most gaits come from the bracket, some from the scan.
+        assert!(
+            by_bracket > compared / 2 && by_bracket < compared,
+            "{by_bracket} of {compared}"
+        );
+    }
+
+    #[test]
+    fn speed_at_a_fixed_midstance_speed_has_no_maximum_inside_the_feasible_range() {
+        // What `speed_speed_bracketed` rests on: at a fixed w₀ on a slope, V(θ) on [shortest
+        // step, θ_f] rises, falls, or falls and then rises, once each. Sampled on a grid dense
+        // near the shortest step; rises and falls below 1e-11 of V (rounding where V is
+        // nearly flat) are not counted.
+        let mut shapes = std::collections::BTreeMap::<String, usize>::new();
+        let slopes = (0..24).flat_map(|k| {
+            let g = 1e-5 * 10f64.powf(k as f64 * 4.9 / 23.0);
+            [g, -g]
+        });
+        for gamma in slopes.filter(|g| g.abs() < 0.84) {
+            let slope = Slope::new(gamma).unwrap();
+            for k in 0..30 {
+                let w = if k < 6 {
+                    1e-5 * 10f64.powi(k)
+                } else {
+                    0.03 * (k - 5) as f64 + 0.2 * (k as f64 / 30.0).powi(3)
+                };
+                let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR) / 3.0;
+                if !(cos_f < 1.0) {
+                    continue;
+                }
+                let top = cos_f.acos() - gamma.abs();
+                if !(top > slope.lo) {
+                    continue;
+                }
+                let (lo, n) = (slope.lo, 600);
+                // Log-spaced from 1e-9 of the range to 1/n of it, then evenly spaced.
+                let points = (1..60)
+                    .map(|i| 1e-9 * (1e9 / n as f64).powf(f64::from(i) / 60.0))
+                    .chain((1..=n).map(|i| i as f64 / n as f64))
+                    .map(|u| lo + (top - lo) * u);
+                let speeds: Vec<f64> = points
+                    .map(|th| slope.length(th) / slope.time(w, th).unwrap())
+                    .collect();
+                let mut shape = String::new();
+                for pair in speeds.windows(2) {
+                    let d = pair[1] - pair[0];
+                    let c = if d > 1e-11 * pair[1] {
+                        '+'
+                    } else if d < -1e-11 * pair[1] {
+                        '-'
+                    } else {
+                        continue;
+                    };
+                    if !shape.ends_with(c) {
+                        shape.push(c);
+                    }
+                }
+                *shapes.entry(shape.clone()).or_default() += 1;
+                assert!(
+                    ["", "+", "-", "-+"].contains(&shape.as_str()),
+                    "γ {gamma} w {w}: V {shape} on [{lo}, {top}]"
+                );
+            }
+        }
+        // Every shape that can occur does, so the grid reaches them.
+        assert!(shapes.get("+").is_some_and(|&n| n > 100), "{shapes:?}");
+        assert!(shapes.get("-+").is_some_and(|&n| n > 20), "{shapes:?}");
+        assert!(shapes.contains_key("-"), "{shapes:?}");
     }
 
     #[test]

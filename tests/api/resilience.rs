@@ -299,6 +299,30 @@ async fn readiness_turns_503_once_shutdown_starts_while_liveness_stays_200() {
     assert_eq!(get("/healthz").await, 200);
 }
 
+/// The process's global subscriber in these tests: it enables nothing, and its interest in
+/// every callsite is "sometimes", so that no callsite is cached as never enabled.
+struct AskEachTime;
+
+impl tracing::Subscriber for AskEachTime {
+    fn register_callsite(
+        &self,
+        _: &'static tracing::Metadata<'static>,
+    ) -> tracing::subscriber::Interest {
+        tracing::subscriber::Interest::sometimes()
+    }
+    fn enabled(&self, _: &tracing::Metadata<'_>) -> bool {
+        false
+    }
+    fn new_span(&self, _: &tracing::span::Attributes<'_>) -> tracing::span::Id {
+        tracing::span::Id::from_u64(1)
+    }
+    fn record(&self, _: &tracing::span::Id, _: &tracing::span::Record<'_>) {}
+    fn record_follows_from(&self, _: &tracing::span::Id, _: &tracing::span::Id) {}
+    fn event(&self, _: &tracing::Event<'_>) {}
+    fn enter(&self, _: &tracing::span::Id) {}
+    fn exit(&self, _: &tracing::span::Id) {}
+}
+
 /// A log sink for one test: what the service logs on this thread, as JSON lines.
 #[derive(Clone, Default)]
 struct Captured(Arc<std::sync::Mutex<Vec<u8>>>);
@@ -314,6 +338,30 @@ impl std::io::Write for Captured {
 }
 
 impl Captured {
+    /// The service's `info` lines on this thread, as JSON, until the guard drops.
+    ///
+    /// tracing caches each callsite's interest for the whole process, from whichever thread
+    /// registers it first: a test thread with no subscriber would cache "never" and silence
+    /// the callsite here too (this test then saw no lines at all, once, under a full run). A
+    /// global subscriber that enables nothing and asks afresh each time
+    /// ([`AskEachTime`]) keeps every interest at "sometimes", so each event asks this
+    /// thread's subscriber.
+    fn on_this_thread() -> (Self, tracing::subscriber::DefaultGuard) {
+        static GLOBAL: std::sync::Once = std::sync::Once::new();
+        GLOBAL.call_once(|| {
+            tracing::subscriber::set_global_default(AskEachTime).expect("no global subscriber yet");
+        });
+        let logs = Self::default();
+        let writer = logs.clone();
+        let subscriber = tracing_subscriber::fmt()
+            .json()
+            .flatten_event(true)
+            .with_max_level(tracing::Level::INFO)
+            .with_writer(move || writer.clone())
+            .finish();
+        (logs, tracing::subscriber::set_default(subscriber))
+    }
+
     fn lines(&self) -> Vec<Value> {
         let bytes = self.0.lock().expect("lock").clone();
         String::from_utf8(bytes)
@@ -328,15 +376,7 @@ impl Captured {
 // every request's span and events.
 #[tokio::test(flavor = "current_thread")]
 async fn a_shed_request_is_logged_once_and_not_as_an_error() {
-    let logs = Captured::default();
-    let writer = logs.clone();
-    let subscriber = tracing_subscriber::fmt()
-        .json()
-        .flatten_event(true)
-        .with_max_level(tracing::Level::INFO)
-        .with_writer(move || writer.clone())
-        .finish();
-    let _guard = tracing::subscriber::set_default(subscriber);
+    let (logs, _guard) = Captured::on_this_thread();
 
     let router = test_router(&["--heavy-concurrency", "1"], Arc::default());
     let (base, _stop) = serve(router).await;
@@ -374,15 +414,7 @@ fn abandoned(route: &str) -> f64 {
 
 #[tokio::test(flavor = "current_thread")]
 async fn a_request_its_client_abandons_is_logged_and_counted_as_abandoned() {
-    let logs = Captured::default();
-    let writer = logs.clone();
-    let subscriber = tracing_subscriber::fmt()
-        .json()
-        .flatten_event(true)
-        .with_max_level(tracing::Level::INFO)
-        .with_writer(move || writer.clone())
-        .finish();
-    let _guard = tracing::subscriber::set_default(subscriber);
+    let (logs, _guard) = Captured::on_this_thread();
 
     let router = test_router(&[], Arc::default());
     let (base, _stop) = serve(router).await;
