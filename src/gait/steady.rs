@@ -1019,7 +1019,7 @@ impl Slope {
             self.time(w, th)
                 .map_or(f64::NAN, |h| self.length(th) / h - v)
         };
-        if let Some(gait) = self.speed_speed_bracketed(w, &f) {
+        if let Some(gait) = self.speed_speed_bracketed(w, f) {
             return Ok(gait);
         }
         longest_root(
@@ -1110,7 +1110,7 @@ impl Slope {
             // The same bits as `exact`: the same angle, tilt and w₀, the same step time.
             time_tilted(w, &tilt).map_or(f64::NAN, |t| value(t, length / t, th))
         };
-        if let Some(gait) = self.push_off_bracketed(p, &exact) {
+        if let Some(gait) = self.push_off_bracketed(p, exact) {
             return Ok(gait);
         }
         self.push_off_gait(p, scan, exact, |th| self.branch_depth(p, th))
@@ -1141,7 +1141,7 @@ impl Slope {
             let depth = |th: f64| {
                 let angle = Angle::new(th);
                 Tilt::new(&self.ground, angle).map_or(f64::NAN, |tilt| {
-                    branch_speed_squared(angle, &tilt, p).unwrap_or_else(|| p * p - 2.0 * tilt.rise)
+                    branch_speed_squared(angle, &tilt, p).unwrap_or(p * p - 2.0 * tilt.rise)
                 })
             };
             let (d_lo, d_b) = (depth(lo), depth(b));
