@@ -1033,28 +1033,32 @@ impl Slope {
         )
     }
 
-    /// The (w₀, V₀) gait from one bracketed root of `f` = V(θ) − V₀, when the ends of the
-    /// range where a gait at w₀ keeps its margins decide it; `None` to leave it to the scan.
-    ///
-    /// At w₀ both margins hold exactly below θ_f = arccos((w₀² + 2 + floor)/3) − |γ| (the
-    /// larger stance angle θ + |γ| below arccos((w₀² + 2 + floor)/3), Eqns 3 and 7), so no root
-    /// above θ_f is a gait. On [shortest step, θ_f], V(θ) rises, falls, or falls to one
-    /// minimum and rises: never a maximum inside (MODEL.md has no proof; the unit test
-    /// `speed_at_a_fixed_midstance_speed_has_no_maximum_inside_the_feasible_range` samples it
-    /// over slopes and speeds). So where V − V₀ has opposite signs at the two ends it has
-    /// exactly one root between them, which is the longest root that can be a gait; when that
-    /// root is refused (a negative push-off downhill), or the ends have one sign (no root, or
-    /// two about the minimum), the scan decides, as before.
-    fn speed_speed_bracketed(&self, w: f64, f: impl Fn(f64) -> f64) -> Option<SteadyGait> {
+    /// θ_f = arccos((w₀² + 2 + floor)/3) − |γ|: at w₀ a steady gait keeps both margins
+    /// exactly below it (its larger stance angle θ + |γ| below arccos((w₀² + 2 + floor)/3),
+    /// Eqns 3 and 7), so no longer step is a gait. `None` when no step above the shortest is
+    /// below it.
+    fn margin_top(&self, w: f64) -> Option<f64> {
         let gamma = self.ground.slope_angle()?;
         let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR) / 3.0;
         if !(cos_f < 1.0) {
             return None;
         }
         let top = (cos_f.acos() - gamma.abs()).min(FRAC_PI_2 * (1.0 - f64::EPSILON));
-        if !(top > self.lo) {
-            return None;
-        }
+        (top > self.lo).then_some(top)
+    }
+
+    /// The (w₀, V₀) gait from one bracketed root of `f` = V(θ) − V₀, when the ends of the
+    /// range where a gait at w₀ keeps its margins decide it; `None` to leave it to the scan.
+    ///
+    /// No root above θ_f ([`Slope::margin_top`]) is a gait. On [shortest step, θ_f], V(θ)
+    /// rises, falls, or falls to one minimum and rises: never a maximum inside (MODEL.md has no
+    /// proof; the unit test `speed_at_a_fixed_midstance_speed_has_no_maximum_inside_the_feasible_range`
+    /// samples it over slopes and speeds). So where V − V₀ has opposite signs at the two ends it has
+    /// exactly one root between them, which is the longest root that can be a gait; when that
+    /// root is refused (a negative push-off downhill), or the ends have one sign (no root, or
+    /// two about the minimum), the scan decides, as before.
+    fn speed_speed_bracketed(&self, w: f64, f: impl Fn(f64) -> f64) -> Option<SteadyGait> {
+        let top = self.margin_top(w)?;
         let (f_lo, f_top) = (f(self.lo), f(top));
         if !(f_lo.is_finite() && f_top.is_finite() && f_lo * f_top < 0.0) {
             return None;
