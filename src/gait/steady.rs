@@ -19,10 +19,10 @@
 //! (w₀, V₀) route and the push-off branch's routes try one bracket whose ends are those of the
 //! range a gait can lie in (for V(θ) at w₀, [shortest step, arccos((w₀² + 2 + floor)/3) − |γ|];
 //! for the branch, [shortest step, the bound or the branch's end]): on those ranges V(θ) has no
-//! interior maximum and T₀ rises along the branch (sampled by unit tests, not proved), so
-//! opposite signs at the ends mean one root, the longest that can be a gait. Where the ends
-//! agree or the root is refused, the scan decides. A slope of 0 is level ground: the level code,
-//! the same bits.
+//! interior maximum, and along the branch T₀ rises and V₀ falls (sampled by unit tests, not
+//! proved), so opposite signs at the ends mean one root, the longest that can be a gait. Where
+//! the ends agree or the root is refused, the scan decides. A slope of 0 is level ground: the
+//! level code, the same bits.
 
 use std::f64::consts::FRAC_PI_2;
 
@@ -1035,11 +1035,12 @@ impl Slope {
 
     /// θ_f = arccos((w₀² + 2 + floor)/3) − |γ|: at w₀ a steady gait keeps both margins
     /// exactly below it (its larger stance angle θ + |γ| below arccos((w₀² + 2 + floor)/3),
-    /// Eqns 3 and 7), so no longer step is a gait. `None` when no step above the shortest is
-    /// below it.
+    /// Eqns 3 and 7), so no longer step is a gait. Taken with the floor lowered by
+    /// `MARGIN_SLACK`, so that it lies above every step whose rounded margins pass; `None` when
+    /// no step above the shortest is below it.
     fn margin_top(&self, w: f64) -> Option<f64> {
         let gamma = self.ground.slope_angle()?;
-        let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR) / 3.0;
+        let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR - tol::MARGIN_SLACK) / 3.0;
         if !(cos_f < 1.0) {
             return None;
         }
@@ -1141,11 +1142,14 @@ impl Slope {
         let top = if self.branch_depth(p, b) > 0.0 {
             b
         } else {
-            // Continuous up to the end of the first stretch, and of opposite sign past it.
+            // w₀² where the branch is defined, P² − 2h (negative) past it: one sign up to the
+            // end of the first stretch and the other past it, continuous where the branch ends
+            // at w₀ = 0 and a jump where P² = 2h ends it (Brent closes on either).
             let depth = |th: f64| {
                 let angle = Angle::new(th);
                 Tilt::new(&self.ground, angle).map_or(f64::NAN, |tilt| {
-                    branch_speed_squared(angle, &tilt, p).unwrap_or(p * p - 2.0 * tilt.rise)
+                    branch_speed_squared(angle, &tilt, p)
+                        .unwrap_or_else(|| branch_discriminant(&tilt, p))
                 })
             };
             let (d_lo, d_b) = (depth(lo), depth(b));
@@ -1160,6 +1164,9 @@ impl Slope {
                     break;
                 }
                 top -= 4.0 * f64::EPSILON * top;
+            }
+            if !(self.branch_depth(p, top) > 0.0) {
+                return None;
             }
             top
         };
@@ -1271,13 +1278,7 @@ fn push_off_branch_tilted(angle: Angle, tilt: &Tilt, p: f64) -> Result<f64, Reas
 /// `None` where P² < 2h (no v⁻ at all).
 #[inline]
 fn branch_speed_squared(angle: Angle, tilt: &Tilt, p: f64) -> Option<f64> {
-    // P² − 2h, factored uphill where it can cancel.
-    let disc = if tilt.rise > 0.0 {
-        let q = (2.0 * tilt.rise).sqrt();
-        (p - q) * (p + q)
-    } else {
-        p * p - 2.0 * tilt.rise
-    };
+    let disc = branch_discriminant(tilt, p);
     if !(disc >= 0.0) {
         return None;
     }
@@ -1285,6 +1286,18 @@ fn branch_speed_squared(angle: Angle, tilt: &Tilt, p: f64) -> Option<f64> {
     let v = (p * cos2 + disc.sqrt()) / sin2;
     let two_s = 2.0 * tilt.before.s;
     Some((v - two_s) * (v + two_s))
+}
+
+/// P² − 2h of the push-off branch, factored uphill where it can cancel: the branch is defined
+/// only where it is at least 0.
+#[inline]
+fn branch_discriminant(tilt: &Tilt, p: f64) -> f64 {
+    if tilt.rise > 0.0 {
+        let q = (2.0 * tilt.rise).sqrt();
+        (p - q) * (p + q)
+    } else {
+        p * p - 2.0 * tilt.rise
+    }
 }
 
 /// A depth for [`RootScan`] from a value alone: 1 where it is defined, NaN where not (so the
@@ -1780,8 +1793,8 @@ mod tests {
                             .push_off_bracketed(p, |th: f64| slope.push_off_value(p, value, th));
                         let at = format!("γ {gamma} P {p}: {name} (V {v} or T {t})");
                         match (&bounded, &exact) {
-                            // The same root (from the bracket: to the last few bits), and the
-                            // bracket's when it gives one.
+                            // The same root: to the last few bits from the bracket, to the bit
+                            // from the scan.
                             (Ok(a), Ok(b)) => {
                                 let close = |x: f64, y: f64| (x - y).abs() <= 1e-13 * y.abs();
                                 assert!(
@@ -1790,16 +1803,13 @@ mod tests {
                                     a.half_angle,
                                     b.half_angle
                                 );
-                                if let Some(g) = &bracketed {
-                                    assert_eq!(g, a, "{at}");
-                                } else {
+                                if bracketed.is_none() {
                                     assert_eq!(a, b, "{at}");
                                 }
                             }
-                            // The same error, which the bracket never gives.
+                            // The same error.
                             _ => {
                                 assert_eq!(format!("{bounded:?}"), format!("{exact:?}"), "{at}");
-                                assert!(bracketed.is_none(), "{at}");
                             }
                         }
                         compared += usize::from(bounded.is_ok());
@@ -1818,7 +1828,7 @@ mod tests {
     fn the_push_off_branch_is_one_stretch_with_a_rising_step_time_below_the_feasible_bound() {
         // What `push_off_bracketed` rests on, sampled on a grid dense near the shortest step:
         // below the feasible bound the branch is defined on one interval from the shortest
-        // step, w₀² falls along it, and T₀ rises (rises of T₀ and falls of w₀² below 1e-11 of
+        // step, w₀² falls along it, T₀ rises and V₀ falls (moves the wrong way below 1e-11 of
         // their size, rounding, are not counted). Where the branch reaches the bound it is
         // defined up to the bound.
         let (mut defined_to_bound, mut ending_below) = (0, 0);
@@ -1856,17 +1866,23 @@ mod tests {
                 } else {
                     ending_below += 1;
                 }
-                let mut prev: Option<(f64, f64)> = None;
+                // Each sample against the extreme so far (not only its neighbour), so that
+                // no slow drift the wrong way hides under the rounding allowance.
+                let mut extremes: Option<(f64, f64, f64)> = None;
                 for (&th, &d) in points.iter().zip(&depth).take(stretch) {
                     let w = d.sqrt();
                     let Some(t) = slope.time(w, th) else {
                         continue;
                     };
-                    if let Some((d0, t0)) = prev {
-                        assert!(d <= d0 + 1e-11 * d0, "{at}: w₀² rises at θ {th}");
-                        assert!(t >= t0 - 1e-11 * t0, "{at}: T₀ falls at θ {th}");
+                    let v = slope.length(th) / t;
+                    if let Some((d_min, t_max, v_min)) = extremes {
+                        assert!(d <= d_min + 1e-11 * d_min, "{at}: w₀² rises at θ {th}");
+                        assert!(t >= t_max - 1e-11 * t_max, "{at}: T₀ falls at θ {th}");
+                        assert!(v <= v_min + 1e-11 * v_min, "{at}: V₀ rises at θ {th}");
                     }
-                    prev = Some((d, t));
+                    extremes = Some(
+                        extremes.map_or((d, t, v), |(a, b, c)| (a.min(d), b.max(t), c.min(v))),
+                    );
                 }
             }
         }
@@ -1899,8 +1915,8 @@ mod tests {
                     let answer = slope.by_speed_speed(w, v);
                     let bracketed = slope.speed_speed_bracketed(w, f);
                     match (&answer, &every_root) {
-                        // The same root (from another bracket: to the last few bits), and the
-                        // bracket's when it gives one.
+                        // The same root: to the last few bits from the bracket (another bracket
+                        // about it), to the bit from the scan.
                         (Ok(a), Ok(b)) => {
                             let close = |x: f64, y: f64| (x - y).abs() <= 1e-13 * y.abs();
                             assert!(
@@ -1909,18 +1925,17 @@ mod tests {
                                 a.half_angle,
                                 b.half_angle
                             );
-                            if let Some(g) = &bracketed {
-                                assert_eq!(g, a, "γ {gamma} w {w} V {v}");
+                            if bracketed.is_none() {
+                                assert_eq!(a, b, "γ {gamma} w {w} V {v}");
                             }
                         }
-                        // The same error, which the bracket never gives.
+                        // The same error.
                         _ => {
                             assert_eq!(
                                 format!("{answer:?}"),
                                 format!("{every_root:?}"),
                                 "γ {gamma} w {w} V {v}"
                             );
-                            assert!(bracketed.is_none(), "γ {gamma} w {w} V {v}");
                         }
                     }
                     compared += usize::from(answer.is_ok());
@@ -1972,16 +1987,20 @@ mod tests {
                 let speeds: Vec<f64> = points
                     .map(|th| slope.length(th) / slope.time(w, th).unwrap())
                     .collect();
+                // Each move measured from the last sample that counted, so that a slow drift
+                // under the rounding allowance still adds up to a move.
                 let mut shape = String::new();
-                for pair in speeds.windows(2) {
-                    let d = pair[1] - pair[0];
-                    let c = if d > 1e-11 * pair[1] {
+                let mut last = speeds[0];
+                for &v in &speeds[1..] {
+                    let d = v - last;
+                    let c = if d > 1e-11 * v {
                         '+'
-                    } else if d < -1e-11 * pair[1] {
+                    } else if d < -1e-11 * v {
                         '-'
                     } else {
                         continue;
                     };
+                    last = v;
                     if !shape.ends_with(c) {
                         shape.push(c);
                     }

@@ -313,6 +313,11 @@ impl tracing::Subscriber for AskEachTime {
     fn enabled(&self, _: &tracing::Metadata<'_>) -> bool {
         false
     }
+    // No higher than the capturing subscribers' level, so that no `debug` or `trace` callsite
+    // in the libraries asks at all.
+    fn max_level_hint(&self) -> Option<tracing::level_filters::LevelFilter> {
+        Some(tracing::level_filters::LevelFilter::INFO)
+    }
     fn new_span(&self, _: &tracing::span::Attributes<'_>) -> tracing::span::Id {
         tracing::span::Id::from_u64(1)
     }
@@ -349,7 +354,8 @@ impl Captured {
     fn on_this_thread() -> (Self, tracing::subscriber::DefaultGuard) {
         static GLOBAL: std::sync::Once = std::sync::Once::new();
         GLOBAL.call_once(|| {
-            tracing::subscriber::set_global_default(AskEachTime).expect("no global subscriber yet");
+            // Another global subscriber first would do as well for the tests that capture.
+            let _ = tracing::subscriber::set_global_default(AskEachTime);
         });
         let logs = Self::default();
         let writer = logs.clone();
