@@ -1795,18 +1795,7 @@ mod tests {
                         match (&bounded, &exact) {
                             // The same root: to the last few bits from the bracket, to the bit
                             // from the scan.
-                            (Ok(a), Ok(b)) => {
-                                let close = |x: f64, y: f64| (x - y).abs() <= 1e-13 * y.abs();
-                                assert!(
-                                    close(a.half_angle, b.half_angle),
-                                    "{at}: {} against {}",
-                                    a.half_angle,
-                                    b.half_angle
-                                );
-                                if bracketed.is_none() {
-                                    assert_eq!(a, b, "{at}");
-                                }
-                            }
+                            (Ok(a), Ok(b)) => assert_same_root(a, b, bracketed.is_some(), &at),
                             // The same error.
                             _ => {
                                 assert_eq!(format!("{bounded:?}"), format!("{exact:?}"), "{at}");
@@ -1893,6 +1882,17 @@ mod tests {
         );
     }
 
+    /// A route's gait against the old scan's: θ to 1e-13 when it came from the bracket (another
+    /// bracket about the same root), the same gait to the bit when it came from the scan.
+    fn assert_same_root(route: &SteadyGait, scan: &SteadyGait, from_bracket: bool, at: &str) {
+        if from_bracket {
+            let (a, b) = (route.half_angle, scan.half_angle);
+            assert!((a - b).abs() <= 1e-13 * b.abs(), "{at}: {a} against {b}");
+        } else {
+            assert_eq!(route, scan, "{at}");
+        }
+    }
+
     #[test]
     fn the_speed_and_speed_route_finds_what_every_root_of_the_whole_scan_finds() {
         let (mut compared, mut by_bracket) = (0, 0);
@@ -1918,16 +1918,9 @@ mod tests {
                         // The same root: to the last few bits from the bracket (another bracket
                         // about it), to the bit from the scan.
                         (Ok(a), Ok(b)) => {
-                            let close = |x: f64, y: f64| (x - y).abs() <= 1e-13 * y.abs();
-                            assert!(
-                                close(a.half_angle, b.half_angle) && close(a.speed, v),
-                                "γ {gamma} w {w} V {v}: {} against {}",
-                                a.half_angle,
-                                b.half_angle
-                            );
-                            if bracketed.is_none() {
-                                assert_eq!(a, b, "γ {gamma} w {w} V {v}");
-                            }
+                            let at = format!("γ {gamma} w {w} V {v}");
+                            assert_same_root(a, b, bracketed.is_some(), &at);
+                            assert!((a.speed - v).abs() <= 1e-13 * v, "{at}: V {}", a.speed);
                         }
                         // The same error.
                         _ => {
