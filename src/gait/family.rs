@@ -363,6 +363,9 @@ impl Family {
             return (None, None);
         }
         let g = |t: f64| self.turn_sign(t);
+        if let Some(h) = self.ground.step_height() {
+            return (None, self.step_minimum(lo, hi, h));
+        }
         let (g_lo, g_hi) = (g(lo), g(hi));
         // A step height, or a slope falling from the shortest step: at most one turn, a
         // minimum (the shapes of the module doc), bracketed by the ends.
@@ -404,6 +407,25 @@ impl Family {
             maximum = None;
         }
         (maximum, minimum)
+    }
+
+    /// The minimum of P on (lo, hi) for a step height `h`, when P has one: P is increasing, or
+    /// falls from the shortest step to one minimum and rises (the module doc), so a minimum
+    /// exists exactly when the slope's sign goes from − at `lo` to + before `hi`.
+    ///
+    /// With Δ = wᵢ₊₁² − wᵢ² + 2h > 0, for small θ P ≈ Δ / (2θ (wᵢ + wᵢ₊₁)) + wᵢ θ, least at
+    /// θ* = √(Δ / (2 wᵢ (wᵢ + wᵢ₊₁))) (with Δ ≤ 0 there is no estimate, and the whole range
+    /// is the bracket). The minimum
+    /// lies between about 0.55 θ* and θ* at moderate speeds (further below for slow ones,
+    /// where A and B are not near wᵢ and wᵢ₊₁), so the slope's sign at 0.6 θ* and at θ* first
+    /// narrows the bracket, and where a probe misses, the part of the range it leaves is the
+    /// bracket. The slope's sign grows steeply with θ, so Brent's first secant steps from the
+    /// whole range land next to the shortest step; from the narrowed bracket it takes about
+    /// one evaluation in ten fewer on a grid of speeds and heights, half where θ* is close.
+    fn step_minimum(&self, lo: f64, hi: f64, h: f64) -> Option<f64> {
+        let (wi, wt) = (self.wi, self.wt);
+        let guess = (((wt - wi) * (wt + wi) + 2.0 * h) / (2.0 * wi * (wi + wt))).sqrt();
+        minimum_from_probes(|t| self.turn_sign(t), lo, hi, [0.6 * guess, guess])
     }
 
     /// A function with the sign of dP/dθ: `N′S − NS′` for P = N/S.
@@ -653,6 +675,39 @@ impl Family {
     }
 }
 
+/// The root of `g` (the sign of P's slope) on (lo, hi) where it goes from − at `lo` to +, the
+/// bracket first narrowed by `g` at the `probes` (increasing; those outside (lo, hi) skipped);
+/// `None` when `g` is not negative at `lo` or not positive at `hi` (and no probe is).
+fn minimum_from_probes(g: impl Fn(f64) -> f64, lo: f64, hi: f64, probes: [f64; 2]) -> Option<f64> {
+    let g_lo = g(lo);
+    if !(g_lo < 0.0) {
+        return None;
+    }
+    let (mut a, mut g_a) = (lo, g_lo);
+    for probe in probes {
+        if !(probe > a && probe < hi) {
+            continue;
+        }
+        let g_p = g(probe);
+        if g_p > 0.0 {
+            return brent_with(g, a, g_a, probe, g_p).ok();
+        }
+        if g_p == 0.0 {
+            return Some(probe);
+        }
+        if g_p.is_nan() {
+            // Undefined at the probe: the rest of the range, as without one.
+            break;
+        }
+        (a, g_a) = (probe, g_p);
+    }
+    let g_hi = g(hi);
+    if !(g_hi > 0.0) {
+        return None;
+    }
+    brent_with(g, a, g_a, hi, g_hi).ok()
+}
+
 /// The shortest half-angle at least [`tol::MIN_HALF_ANGLE`] that `ground` does not make too
 /// steep ([`Ground::min_half_angle`] nudged up until the step's own test passes).
 pub(crate) fn shortest_step(ground: &Ground) -> f64 {
@@ -803,5 +858,58 @@ mod terrain_tests {
                 assert_eq!(r.rise, tilt.rise);
             }
         }
+    }
+
+    #[test]
+    fn the_probed_minimum_on_a_step_is_the_whole_range_root_and_a_minimum() {
+        // `step_minimum` narrows the bracket at two probes about its estimate: the minimum must
+        // be the one Brent finds on the whole range (to 1e-12: another bracket about a root
+        // where the slope is flat to rounding), found exactly when that one is, and no sample
+        // of P on the range may lie below it.
+        let (mut with_minimum, mut without) = (0, 0);
+        let speeds = [
+            1e-6, 0.01, 0.05, 0.1, 0.2, 0.3, 0.37, 0.407, 0.5, 0.6, 0.7, 0.8, 0.95,
+        ];
+        for wi in speeds {
+            for wt in speeds {
+                for h in [
+                    -1.9, -0.2, -0.05, -0.02, -0.005, -1e-6, 1e-9, 1e-6, 0.005, 0.02, 0.075, 0.2,
+                    0.6, 1.9,
+                ] {
+                    let family = Family::on_deferred(wi, wt, &Ground::step(h).unwrap());
+                    let (lo, hi) = (family.lo, MAX_FEASIBLE_HALF_ANGLE);
+                    if !(lo < hi) {
+                        continue;
+                    }
+                    let at = format!("{wi} → {wt} onto {h}");
+                    let probed = family.step_minimum(lo, hi, h);
+                    let whole = minimum_from_probes(|t| family.turn_sign(t), lo, hi, [f64::NAN; 2]);
+                    let (Some(c), Some(w)) = (probed, whole) else {
+                        assert_eq!(
+                            probed.is_some(),
+                            whole.is_some(),
+                            "{at}: {probed:?} {whole:?}"
+                        );
+                        without += 1;
+                        continue;
+                    };
+                    with_minimum += 1;
+                    assert!((c - w).abs() <= 1e-12 * w, "{at}: {c} against {w}");
+                    let p_min = family.p(c);
+                    for k in 0..=2000 {
+                        let t = lo + (hi - lo) * f64::from(k) / 2000.0;
+                        let p = family.p(t);
+                        assert!(
+                            !(p < p_min - 1e-12 * p_min.abs()),
+                            "{at}: P({t}) = {p} below P({c}) = {p_min}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(
+            with_minimum > 300 && without > 300,
+            "{with_minimum} {without}"
+        );
     }
 }
