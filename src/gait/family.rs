@@ -18,7 +18,7 @@
 //! shortest step the ground allows ([`Ground::min_half_angle`]), where P is finite. For a
 //! step height P is increasing, or falls to one minimum and rises (as on level ground, the
 //! minimum found by one bracketed root of the slope, its bracket first narrowed about the
-//! small-angle estimate: [`Family::step_minimum`]); on an uphill slope it can also rise to a
+//! small-angle estimate: `Family::step_minimum`); on an uphill slope it can also rise to a
 //! maximum first, so there the slope is scanned ([`tol::TERRAIN_SCAN_POINTS`]) and every sign
 //! change refined. The property tests scan both shapes densely. The force bound is closed
 //! form again: cos φ − h = cos ψ links the two stance angles, so the θ where one of them
