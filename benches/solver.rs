@@ -9,22 +9,23 @@ use compass_gait::gait::plan::{plan, plan_on};
 use compass_gait::gait::table::{control_table, speed_grid};
 use compass_gait::gait::{
     GaitSpec, Ground, Limits, Objective, Quantity, Strategy, Units, capture, capture_on, control,
-    control_on, half_step_time, reachability, reachability_on, required_push_off,
-    required_push_off_on, take_step, take_step_on,
+    half_step_time, reachability, reachability_on, required_push_off, required_push_off_on,
+    take_step, take_step_on,
 };
 
-/// The step height of the terrain benches: a 2 cm curb for a 1 m leg.
-const STEP_UP: f64 = 0.02;
-
-fn step_up() -> Ground {
-    Ground::step(STEP_UP).unwrap()
-}
 use criterion::{Criterion, criterion_group, criterion_main};
 
-/// The paper's human gait (1.3 m/s, ℓ = 1 m, g = 10 m/s²).
-fn human() -> compass_gait::gait::SteadyGait {
-    compass_gait::gait::figures::paper_nominal().unwrap()
-}
+#[path = "shared/inputs.rs"]
+mod inputs;
+use inputs::{CONTROLS, Kind, SLOPE_ROUTES, control_to, human, on_slope, routes, step_up};
+
+/// The steady routes with a step time, benched on level ground only.
+const TIME_ROUTES: [(Kind, Kind); 4] = [
+    (Quantity::HalfAngle, Quantity::StepTime),
+    (Quantity::MidstanceSpeed, Quantity::StepTime),
+    (Quantity::PushOff, Quantity::StepTime),
+    (Quantity::Speed, Quantity::StepTime),
+];
 
 fn kernels(c: &mut Criterion) {
     let g = human();
@@ -79,58 +80,10 @@ fn kernels(c: &mut Criterion) {
 fn steady(c: &mut Criterion) {
     let g = human();
     let mut group = c.benchmark_group("steady_gait");
-    let pairs = [
-        (
-            "step_length+speed",
-            Quantity::StepLength(g.step_length),
-            Quantity::Speed(g.speed),
-        ),
-        (
-            "half_angle+midstance_speed",
-            Quantity::HalfAngle(g.half_angle),
-            Quantity::MidstanceSpeed(g.midstance_speed),
-        ),
-        (
-            "half_angle+push_off",
-            Quantity::HalfAngle(g.half_angle),
-            Quantity::PushOff(g.push_off),
-        ),
-        (
-            "half_angle+step_time",
-            Quantity::HalfAngle(g.half_angle),
-            Quantity::StepTime(g.step_time),
-        ),
-        (
-            "midstance_speed+push_off",
-            Quantity::MidstanceSpeed(g.midstance_speed),
-            Quantity::PushOff(g.push_off),
-        ),
-        (
-            "midstance_speed+speed",
-            Quantity::MidstanceSpeed(g.midstance_speed),
-            Quantity::Speed(g.speed),
-        ),
-        (
-            "midstance_speed+step_time",
-            Quantity::MidstanceSpeed(g.midstance_speed),
-            Quantity::StepTime(g.step_time),
-        ),
-        (
-            "push_off+speed",
-            Quantity::PushOff(g.push_off),
-            Quantity::Speed(g.speed),
-        ),
-        (
-            "push_off+step_time",
-            Quantity::PushOff(g.push_off),
-            Quantity::StepTime(g.step_time),
-        ),
-        (
-            "speed+step_time",
-            Quantity::Speed(g.speed),
-            Quantity::StepTime(g.step_time),
-        ),
-    ];
+    // The six routes benched on a slope too, then the four with a step time.
+    let pairs = routes(&g, &SLOPE_ROUTES)
+        .into_iter()
+        .chain(routes(&g, &TIME_ROUTES));
     for (name, a, b) in pairs {
         group.bench_function(name, |bench| {
             bench.iter(|| GaitSpec::new(black_box(a), black_box(b)).and_then(|s| s.solve()))
@@ -142,51 +95,13 @@ fn steady(c: &mut Criterion) {
     });
     group.finish();
     // The same gait's quantities on a slope of 0.05 rad (each route on its own gait).
-    let on_slope = |a: Quantity, b: Quantity| GaitSpec::with_slope(a, b, 0.05).unwrap();
-    let s = on_slope(
-        Quantity::StepLength(g.step_length),
-        Quantity::Speed(g.speed),
-    )
-    .solve()
-    .unwrap();
+    let s = on_slope(&g);
     let mut group = c.benchmark_group("steady_gait_on_slope");
-    for (name, a, b) in [
-        (
-            "half_angle+midstance_speed",
-            Quantity::HalfAngle(s.half_angle),
-            Quantity::MidstanceSpeed(s.midstance_speed),
-        ),
-        (
-            "half_angle+push_off",
-            Quantity::HalfAngle(s.half_angle),
-            Quantity::PushOff(s.push_off),
-        ),
-        (
-            "step_length+speed",
-            Quantity::StepLength(s.step_length),
-            Quantity::Speed(s.speed),
-        ),
-        (
-            "midstance_speed+push_off",
-            Quantity::MidstanceSpeed(s.midstance_speed),
-            Quantity::PushOff(s.push_off),
-        ),
-        (
-            "midstance_speed+speed",
-            Quantity::MidstanceSpeed(s.midstance_speed),
-            Quantity::Speed(s.speed),
-        ),
-        (
-            "push_off+speed",
-            Quantity::PushOff(s.push_off),
-            Quantity::Speed(s.speed),
-        ),
-    ] {
-        assert!(on_slope(a, b).solve().is_ok(), "{name}");
+    for (name, a, b) in routes(&s, &SLOPE_ROUTES) {
+        let solve = |a, b| GaitSpec::with_slope(a, b, inputs::SLOPE).and_then(|s| s.solve());
+        assert!(solve(a, b).is_ok(), "{name}");
         group.bench_function(name, |bench| {
-            bench.iter(|| {
-                GaitSpec::with_slope(black_box(a), black_box(b), 0.05).and_then(|s| s.solve())
-            })
+            bench.iter(|| solve(black_box(a), black_box(b)))
         });
     }
     group.finish();
@@ -196,99 +111,19 @@ fn controllers(c: &mut Criterion) {
     let g = human();
     let w0 = g.midstance_speed;
     let mut group = c.benchmark_group("control");
-    // Below the target (push-off's side) and above it (step-length's side).
-    for (name, strategy, wi) in [
-        ("push_off", Strategy::PushOff, 0.9 * w0),
-        ("step_length", Strategy::StepLength, 1.1 * w0),
-        ("switching_below", Strategy::Switching, 0.9 * w0),
-        ("switching_above", Strategy::Switching, 1.1 * w0),
-    ] {
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                control(
-                    &g,
-                    black_box(wi),
-                    w0,
-                    strategy,
-                    Objective::default(),
-                    &Limits::NONE,
-                )
-            })
-        });
-    }
-    for (name, objective) in [
-        ("optimal_nearest_nominal", Objective::NearestNominal),
-        ("optimal_least_work", Objective::LeastWork),
-    ] {
-        group.bench_function(name, |b| {
-            b.iter(|| {
-                control(
-                    &g,
-                    black_box(1.1 * w0),
-                    w0,
-                    Strategy::Optimal,
-                    objective,
-                    &Limits::NONE,
-                )
-            })
-        });
-    }
-    let up = step_up();
-    for (name, strategy, objective, wi) in [
-        (
-            "push_off",
-            Strategy::PushOff,
-            Objective::default(),
-            0.9 * w0,
-        ),
-        (
-            "step_length",
-            Strategy::StepLength,
-            Objective::default(),
-            1.1 * w0,
-        ),
-        (
-            "switching_below",
-            Strategy::Switching,
-            Objective::default(),
-            0.9 * w0,
-        ),
-        (
-            "switching_above",
-            Strategy::Switching,
-            Objective::default(),
-            1.1 * w0,
-        ),
-        (
-            "optimal_nearest_nominal",
-            Strategy::Optimal,
-            Objective::NearestNominal,
-            1.1 * w0,
-        ),
-        (
-            "optimal_least_work",
-            Strategy::Optimal,
-            Objective::LeastWork,
-            1.1 * w0,
-        ),
-    ] {
-        assert!(
-            control_on(&g, wi, w0, &up, strategy, objective, &Limits::NONE).is_ok(),
-            "{name}"
-        );
-        group.bench_function(format!("{name}/step_up"), |b| {
-            b.iter(|| {
-                control_on(
-                    &g,
-                    black_box(wi),
-                    w0,
-                    &up,
-                    strategy,
-                    objective,
-                    &Limits::NONE,
-                )
-            })
-        });
+    // Below the target (push-off's side) and above it (step-length's side), on level ground
+    // and onto the step.
+    for (ground, suffix) in [(Ground::LEVEL, ""), (step_up(), "/step_up")] {
+        for (name, strategy, objective, start) in CONTROLS {
+            let wi = start * w0;
+            assert!(
+                control_to(&g, wi, &ground, strategy, objective).is_ok(),
+                "{name}{suffix}"
+            );
+            group.bench_function(format!("{name}{suffix}"), |b| {
+                b.iter(|| control_to(&g, black_box(wi), &ground, strategy, objective))
+            });
+        }
     }
     let limits = Limits::new(Some(0.3), Some(0.1), Some(0.6), Some(0.05)).unwrap();
     group.bench_function("optimal_nearest_nominal_limited", |b| {

@@ -10,17 +10,21 @@ use std::hint::black_box;
 
 use compass_gait::gait::plan::{plan, plan_on};
 use compass_gait::gait::{
-    GaitSpec, Ground, Limits, Objective, Quantity, Strategy, capture, capture_on, control,
-    control_on, reachability, reachability_on, required_push_off_on, take_step, take_step_on,
+    GaitSpec, Ground, Limits, Objective, capture, capture_on, reachability, reachability_on,
+    required_push_off_on, take_step, take_step_on,
 };
+
+#[path = "../benches/shared/inputs.rs"]
+mod inputs;
+use inputs::{CONTROLS, SLOPE_ROUTES, control_to, human, on_slope, routes, step_up};
 
 /// Each bench: its name (as in `benches/solver.rs`) and one call, whose result is consumed.
 type Bench = (String, Box<dyn Fn()>);
 
 fn benches() -> Vec<Bench> {
-    let g = compass_gait::gait::figures::paper_nominal().unwrap();
+    let g = human();
     let (w0, th0, p0) = (g.midstance_speed, g.half_angle, g.push_off);
-    let up = Ground::step(0.02).unwrap();
+    let up = step_up();
     let level = Ground::LEVEL;
     let mut out: Vec<Bench> = Vec::new();
     let mut add = |name: &str, f: Box<dyn Fn()>| out.push((name.to_owned(), f));
@@ -66,69 +70,16 @@ fn benches() -> Vec<Bench> {
             }),
         );
     }
-    for (name, strategy, objective, wi) in [
-        ("push_off", Strategy::PushOff, Objective::default(), 0.9),
-        (
-            "step_length",
-            Strategy::StepLength,
-            Objective::default(),
-            1.1,
-        ),
-        (
-            "switching_below",
-            Strategy::Switching,
-            Objective::default(),
-            0.9,
-        ),
-        (
-            "switching_above",
-            Strategy::Switching,
-            Objective::default(),
-            1.1,
-        ),
-        (
-            "optimal_nearest_nominal",
-            Strategy::Optimal,
-            Objective::NearestNominal,
-            1.1,
-        ),
-        (
-            "optimal_least_work",
-            Strategy::Optimal,
-            Objective::LeastWork,
-            1.1,
-        ),
-    ] {
-        let wi = wi * w0;
-        add(
-            &format!("control/{name}"),
-            Box::new(move || {
-                black_box(control(
-                    &g,
-                    black_box(wi),
-                    w0,
-                    strategy,
-                    objective,
-                    &Limits::NONE,
-                ))
-                .ok();
-            }),
-        );
-        add(
-            &format!("control/{name}/step_up"),
-            Box::new(move || {
-                black_box(control_on(
-                    &g,
-                    black_box(wi),
-                    w0,
-                    &up,
-                    strategy,
-                    objective,
-                    &Limits::NONE,
-                ))
-                .ok();
-            }),
-        );
+    for (ground, suffix) in [(level, ""), (up, "/step_up")] {
+        for (name, strategy, objective, start) in CONTROLS {
+            let wi = start * w0;
+            add(
+                &format!("control/{name}{suffix}"),
+                Box::new(move || {
+                    black_box(control_to(&g, black_box(wi), &ground, strategy, objective)).ok();
+                }),
+            );
+        }
     }
     let hill = Ground::slope(0.05).unwrap();
     for (name, ground) in [("reachability/step_up", up), ("reachability/slope", hill)] {
@@ -163,80 +114,30 @@ fn benches() -> Vec<Bench> {
             black_box(capture_on(black_box(0.5), &up, &Limits::NONE)).ok();
         }),
     );
-    add(
-        "plan/recovery_from_0.9",
-        Box::new(move || {
-            black_box(plan(
-                &g,
-                black_box(0.9),
-                w0,
-                10,
-                Objective::NearestNominal,
-                &Limits::NONE,
-            ))
-            .ok();
-        }),
-    );
-    add(
-        "plan/recovery_from_0.9/three_steps_up",
-        Box::new(move || {
-            black_box(plan_on(
-                &g,
-                black_box(0.9),
-                w0,
-                10,
-                Objective::NearestNominal,
-                &Limits::NONE,
-                &[up; 3],
-            ))
-            .ok();
-        }),
-    );
-    // The steady routes: each on level ground at the paper's gait, and on a 0.05 rad slope at
-    // the gait of the same step length and speed there (as the criterion benches).
-    let s = GaitSpec::with_slope(
-        Quantity::StepLength(g.step_length),
-        Quantity::Speed(g.speed),
-        0.05,
-    )
-    .unwrap()
-    .solve()
-    .unwrap();
-    let routes = |g: &compass_gait::gait::SteadyGait| {
-        [
-            (
-                "half_angle+midstance_speed",
-                Quantity::HalfAngle(g.half_angle),
-                Quantity::MidstanceSpeed(g.midstance_speed),
-            ),
-            (
-                "half_angle+push_off",
-                Quantity::HalfAngle(g.half_angle),
-                Quantity::PushOff(g.push_off),
-            ),
-            (
-                "step_length+speed",
-                Quantity::StepLength(g.step_length),
-                Quantity::Speed(g.speed),
-            ),
-            (
-                "midstance_speed+push_off",
-                Quantity::MidstanceSpeed(g.midstance_speed),
-                Quantity::PushOff(g.push_off),
-            ),
-            (
-                "midstance_speed+speed",
-                Quantity::MidstanceSpeed(g.midstance_speed),
-                Quantity::Speed(g.speed),
-            ),
-            (
-                "push_off+speed",
-                Quantity::PushOff(g.push_off),
-                Quantity::Speed(g.speed),
-            ),
-        ]
-    };
-    for ((name, a, b), (_, sa, sb)) in routes(&g).into_iter().zip(routes(&s)) {
+    for (name, terrain) in [
+        ("plan/recovery_from_0.9", None),
+        ("plan/recovery_from_0.9/three_steps_up", Some([up; 3])),
+    ] {
+        add(
+            name,
+            Box::new(move || {
+                let (start, n, objective) = (black_box(0.9), 10, Objective::NearestNominal);
+                match &terrain {
+                    None => black_box(plan(&g, start, w0, n, objective, &Limits::NONE)).ok(),
+                    Some(steps) => {
+                        black_box(plan_on(&g, start, w0, n, objective, &Limits::NONE, steps)).ok()
+                    }
+                };
+            }),
+        );
+    }
+    // The steady routes: each on level ground at the paper's gait, and on the slope at the
+    // gait of the same step length and speed there (as the criterion benches).
+    let s = on_slope(&g);
+    for ((name, a, b), (_, sa, sb)) in routes(&g, &SLOPE_ROUTES)
+        .into_iter()
+        .zip(routes(&s, &SLOPE_ROUTES))
+    {
         add(
             &format!("steady_gait/{name}"),
             Box::new(move || {
@@ -247,7 +148,7 @@ fn benches() -> Vec<Bench> {
             &format!("steady_gait_on_slope/{name}"),
             Box::new(move || {
                 black_box(
-                    GaitSpec::with_slope(black_box(sa), black_box(sb), 0.05)
+                    GaitSpec::with_slope(black_box(sa), black_box(sb), inputs::SLOPE)
                         .and_then(|s| s.solve()),
                 )
                 .ok();
