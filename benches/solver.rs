@@ -9,15 +9,15 @@ use compass_gait::gait::plan::{plan, plan_on};
 use compass_gait::gait::table::{control_table, speed_grid};
 use compass_gait::gait::{
     GaitSpec, Ground, Limits, Objective, Quantity, Strategy, Units, capture, capture_on, control,
-    half_step_time, reachability, reachability_on, required_push_off, required_push_off_on,
-    take_step, take_step_on,
+    control_on, half_step_time, reachability, reachability_on, required_push_off,
+    required_push_off_on, take_step, take_step_on,
 };
 
 use criterion::{Criterion, criterion_group, criterion_main};
 
 #[path = "shared/inputs.rs"]
 mod inputs;
-use inputs::{CONTROLS, Kind, SLOPE_ROUTES, control_to, human, on_slope, routes, step_up};
+use inputs::{CONTROLS, Kind, SLOPE_ROUTES, human, on_slope, routes, step_up};
 
 /// The steady routes with a step time, benched on level ground only.
 const TIME_ROUTES: [(Kind, Kind); 4] = [
@@ -112,18 +112,18 @@ fn controllers(c: &mut Criterion) {
     let w0 = g.midstance_speed;
     let mut group = c.benchmark_group("control");
     // Below the target (push-off's side) and above it (step-length's side), on level ground
-    // and onto the step.
-    for (ground, suffix) in [(Ground::LEVEL, ""), (step_up(), "/step_up")] {
-        for (name, strategy, objective, start) in CONTROLS {
-            let wi = start * w0;
-            assert!(
-                control_to(&g, wi, &ground, strategy, objective).is_ok(),
-                "{name}{suffix}"
-            );
-            group.bench_function(format!("{name}{suffix}"), |b| {
-                b.iter(|| control_to(&g, black_box(wi), &ground, strategy, objective))
-            });
-        }
+    // and onto the step (the same inputs).
+    let up = step_up();
+    for (name, strategy, objective, start) in CONTROLS {
+        let wi = start * w0;
+        group.bench_function(name, |b| {
+            b.iter(|| control(&g, black_box(wi), w0, strategy, objective, &Limits::NONE))
+        });
+        let on_step = |wi| control_on(&g, wi, w0, &up, strategy, objective, &Limits::NONE);
+        assert!(on_step(wi).is_ok(), "{name}/step_up");
+        group.bench_function(format!("{name}/step_up"), |b| {
+            b.iter(|| on_step(black_box(wi)))
+        });
     }
     let limits = Limits::new(Some(0.3), Some(0.1), Some(0.6), Some(0.05)).unwrap();
     group.bench_function("optimal_nearest_nominal_limited", |b| {
@@ -246,7 +246,7 @@ fn one_step(c: &mut Criterion) {
     c.bench_function("capture/step_up", |b| {
         b.iter(|| capture_on(black_box(0.5), &up, &Limits::NONE))
     });
-    let hill = Ground::slope(0.05).unwrap();
+    let hill = Ground::slope(inputs::SLOPE).unwrap();
     c.bench_function("reachability/slope", |b| {
         b.iter(|| reachability_on(black_box(0.3), black_box(0.5), &hill, &Limits::NONE))
     });

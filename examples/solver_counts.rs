@@ -10,16 +10,17 @@ use std::hint::black_box;
 
 use compass_gait::gait::plan::{plan, plan_on};
 use compass_gait::gait::{
-    GaitSpec, Ground, Limits, Objective, capture, capture_on, reachability, reachability_on,
-    required_push_off_on, take_step, take_step_on,
+    GaitSpec, Ground, Limits, Objective, capture, capture_on, control, control_on, reachability,
+    reachability_on, required_push_off_on, take_step, take_step_on,
 };
 
 #[path = "../benches/shared/inputs.rs"]
 mod inputs;
-use inputs::{CONTROLS, SLOPE_ROUTES, control_to, human, on_slope, routes, step_up};
+use inputs::{CONTROLS, SLOPE_ROUTES, human, on_slope, routes, step_up};
 
-/// Each bench: its name (as in `benches/solver.rs`) and one call, whose result is consumed.
-type Bench = (String, Box<dyn Fn()>);
+/// Each bench: its name (as in `benches/solver.rs`) and one call, which says whether the
+/// solver answered `Ok` (every bench's inputs have an answer; `main` checks it once).
+type Bench = (String, Box<dyn Fn() -> bool>);
 
 fn benches() -> Vec<Bench> {
     let g = human();
@@ -27,7 +28,7 @@ fn benches() -> Vec<Bench> {
     let up = step_up();
     let level = Ground::LEVEL;
     let mut out: Vec<Bench> = Vec::new();
-    let mut add = |name: &str, f: Box<dyn Fn()>| out.push((name.to_owned(), f));
+    let mut add = |name: &str, f: Box<dyn Fn() -> bool>| out.push((name.to_owned(), f));
     add(
         "take_step",
         Box::new(move || {
@@ -37,7 +38,7 @@ fn benches() -> Vec<Bench> {
                 black_box(p0),
                 &Limits::NONE,
             ))
-            .ok();
+            .is_ok()
         }),
     );
     add(
@@ -50,7 +51,7 @@ fn benches() -> Vec<Bench> {
                 &up,
                 &Limits::NONE,
             ))
-            .ok();
+            .is_ok()
         }),
     );
     for (name, ground) in [
@@ -66,22 +67,24 @@ fn benches() -> Vec<Bench> {
                     black_box(th0),
                     &ground,
                 ))
-                .ok();
+                .is_ok()
             }),
         );
     }
-    for (ground, suffix) in [(level, ""), (up, "/step_up")] {
-        for (name, strategy, objective, start) in CONTROLS {
-            let wi = start * w0;
-            add(
-                &format!("control/{name}{suffix}"),
-                Box::new(move || {
-                    black_box(control_to(&g, black_box(wi), &ground, strategy, objective)).ok();
-                }),
-            );
-        }
+    for (name, strategy, objective, start) in CONTROLS {
+        let wi = start * w0;
+        let at = move |wi| control(&g, wi, w0, strategy, objective, &Limits::NONE);
+        let on_step = move |wi| control_on(&g, wi, w0, &up, strategy, objective, &Limits::NONE);
+        add(
+            &format!("control/{name}"),
+            Box::new(move || black_box(at(black_box(wi))).is_ok()),
+        );
+        add(
+            &format!("control/{name}/step_up"),
+            Box::new(move || black_box(on_step(black_box(wi))).is_ok()),
+        );
     }
-    let hill = Ground::slope(0.05).unwrap();
+    let hill = Ground::slope(inputs::SLOPE).unwrap();
     for (name, ground) in [("reachability/step_up", up), ("reachability/slope", hill)] {
         add(
             name,
@@ -92,27 +95,21 @@ fn benches() -> Vec<Bench> {
                     &ground,
                     &Limits::NONE,
                 ))
-                .ok();
+                .is_ok()
             }),
         );
     }
     add(
         "reachability",
-        Box::new(|| {
-            black_box(reachability(black_box(0.3), black_box(0.5), &Limits::NONE)).ok();
-        }),
+        Box::new(|| black_box(reachability(black_box(0.3), black_box(0.5), &Limits::NONE)).is_ok()),
     );
     add(
         "capture",
-        Box::new(|| {
-            black_box(capture(black_box(0.5), &Limits::NONE)).ok();
-        }),
+        Box::new(|| black_box(capture(black_box(0.5), &Limits::NONE)).is_ok()),
     );
     add(
         "capture/step_up",
-        Box::new(move || {
-            black_box(capture_on(black_box(0.5), &up, &Limits::NONE)).ok();
-        }),
+        Box::new(move || black_box(capture_on(black_box(0.5), &up, &Limits::NONE)).is_ok()),
     );
     for (name, terrain) in [
         ("plan/recovery_from_0.9", None),
@@ -123,11 +120,12 @@ fn benches() -> Vec<Bench> {
             Box::new(move || {
                 let (start, n, objective) = (black_box(0.9), 10, Objective::NearestNominal);
                 match &terrain {
-                    None => black_box(plan(&g, start, w0, n, objective, &Limits::NONE)).ok(),
+                    None => black_box(plan(&g, start, w0, n, objective, &Limits::NONE)).is_ok(),
                     Some(steps) => {
-                        black_box(plan_on(&g, start, w0, n, objective, &Limits::NONE, steps)).ok()
+                        black_box(plan_on(&g, start, w0, n, objective, &Limits::NONE, steps))
+                            .is_ok()
                     }
-                };
+                }
             }),
         );
     }
@@ -141,7 +139,7 @@ fn benches() -> Vec<Bench> {
         add(
             &format!("steady_gait/{name}"),
             Box::new(move || {
-                black_box(GaitSpec::new(black_box(a), black_box(b)).and_then(|s| s.solve())).ok();
+                black_box(GaitSpec::new(black_box(a), black_box(b)).and_then(|s| s.solve())).is_ok()
             }),
         );
         add(
@@ -151,7 +149,7 @@ fn benches() -> Vec<Bench> {
                     GaitSpec::with_slope(black_box(sa), black_box(sb), inputs::SLOPE)
                         .and_then(|s| s.solve()),
                 )
-                .ok();
+                .is_ok()
             }),
         );
     }
@@ -228,6 +226,10 @@ fn main() {
         }
         std::process::exit(2);
     };
+    if !f() {
+        eprintln!("{name}: the solver refused the bench's inputs");
+        std::process::exit(1);
+    }
     for _ in 0..n {
         f();
     }

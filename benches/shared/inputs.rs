@@ -1,10 +1,7 @@
 //! The inputs of the solver benches, shared by `benches/solver.rs` (criterion) and
 //! `examples/solver_counts.rs` (callgrind counts), so that both measure the same calls.
 
-use compass_gait::gait::{
-    Control, GaitError, Ground, Limits, Objective, Quantity, SteadyGait, Strategy, control,
-    control_on,
-};
+use compass_gait::gait::{Ground, Objective, Quantity, SteadyGait, Strategy};
 
 /// The step height of the terrain benches: a 2 cm curb for a 1 m leg.
 pub const STEP_UP: f64 = 0.02;
@@ -87,23 +84,6 @@ pub fn routes(g: &SteadyGait, kinds: &[(Kind, Kind)]) -> Vec<(String, Quantity, 
             (name, a(qa.of(g)), b(qb.of(g)))
         })
         .collect()
-}
-
-/// One controller bench's call: from `wi` to the gait's own speed onto `ground` (level ground
-/// through `control`, the rest through `control_on`).
-pub fn control_to(
-    g: &SteadyGait,
-    wi: f64,
-    ground: &Ground,
-    strategy: Strategy,
-    objective: Objective,
-) -> Result<Control, GaitError> {
-    let w0 = g.midstance_speed;
-    if ground.is_level() {
-        control(g, wi, w0, strategy, objective, &Limits::NONE)
-    } else {
-        control_on(g, wi, w0, ground, strategy, objective, &Limits::NONE)
-    }
 }
 
 /// The gait on the slope with the same step length and speed as `g` (each slope route is

@@ -363,15 +363,17 @@ impl Family {
         if !(lo < hi) {
             return (None, None);
         }
-        let g = |t: f64| self.turn_sign(t);
-        if let Some(h) = self.ground.step_height() {
-            return (None, self.step_minimum(lo, hi, h));
+        if self.ground.is_step()
+            && let Some(h) = self.ground.step_height()
+        {
+            return (None, self.step_minimum(|t| self.turn_sign(t), lo, hi, h));
         }
+        let g = |t: f64| self.turn_sign(t);
         let (g_lo, g_hi) = (g(lo), g(hi));
-        // A step height, or a slope falling from the shortest step: at most one turn, a
-        // minimum (the shapes of the module doc), bracketed by the ends.
-        if self.ground.is_step() || g_lo < 0.0 {
-            if g_lo < 0.0 && g_hi > 0.0 {
+        // A slope falling from the shortest step: at most one turn, a minimum (the shapes of
+        // the module doc), bracketed by the ends.
+        if g_lo < 0.0 {
+            if g_hi > 0.0 {
                 return (None, brent_with(g, lo, g_lo, hi, g_hi).ok());
             }
             return (None, None);
@@ -416,17 +418,22 @@ impl Family {
     ///
     /// With Δ = wᵢ₊₁² − wᵢ² + 2h > 0, for small θ P ≈ Δ / (2θ (wᵢ + wᵢ₊₁)) + wᵢ θ, least at
     /// θ* = √(Δ / (2 wᵢ (wᵢ + wᵢ₊₁))) (with Δ ≤ 0 there is no estimate, and the whole range
-    /// is the bracket). The minimum
-    /// lies between about 0.55 θ* and θ* at moderate speeds (further below for slow ones,
-    /// where A and B are not near wᵢ and wᵢ₊₁), so the slope's sign at 0.6 θ* and at θ* first
-    /// narrows the bracket, and where a probe misses, the part of the range it leaves is the
-    /// bracket. The slope's sign grows steeply with θ, so Brent's first secant steps from the
-    /// whole range land next to the shortest step; from the narrowed bracket it takes about
-    /// one evaluation in ten fewer on a grid of speeds and heights, half where θ* is close.
-    fn step_minimum(&self, lo: f64, hi: f64, h: f64) -> Option<f64> {
+    /// is the bracket). The minimum lies near θ*, at moderate speeds mostly between half of it
+    /// and θ* (a third of it for slow walkers onto high steps, where A and B are not near wᵢ
+    /// and wᵢ₊₁; above θ* for fast ones onto very high steps), so the slope's sign at 0.6 θ* and at θ* first narrows the
+    /// bracket, and where a probe misses, the part of the range it leaves is the bracket. The
+    /// slope's sign grows by orders of magnitude along θ, so Brent's first secant steps from
+    /// the whole range land next to the shortest step; the narrowed bracket saves a few
+    /// evaluations where θ* is close, and costs up to two where P has no minimum and keeps
+    /// falling (the unit test counts both on a grid). The root can differ from the
+    /// whole-range one in its last bits: another bracket about a slope that is flat to
+    /// rounding there.
+    ///
+    /// `g` is the slope's sign ([`Self::turn_sign`]; a test counts its evaluations).
+    fn step_minimum(&self, g: impl Fn(f64) -> f64, lo: f64, hi: f64, h: f64) -> Option<f64> {
         let (wi, wt) = (self.wi, self.wt);
         let guess = (((wt - wi) * (wt + wi) + 2.0 * h) / (2.0 * wi * (wi + wt))).sqrt();
-        minimum_from_probes(|t| self.turn_sign(t), lo, hi, [0.6 * guess, guess])
+        minimum_from_probes(g, lo, hi, [0.6 * guess, guess])
     }
 
     /// A function with the sign of dP/dθ: `N′S − NS′` for P = N/S.
@@ -863,11 +870,16 @@ mod terrain_tests {
 
     #[test]
     fn the_probed_minimum_on_a_step_is_the_whole_range_root_and_a_minimum() {
-        // `step_minimum` narrows the bracket at two probes about its estimate: the minimum must
-        // be the one Brent finds on the whole range (to 1e-12: another bracket about a root
-        // where the slope is flat to rounding), found exactly when that one is, and no sample
-        // of P on the range may lie below it.
-        let (mut with_minimum, mut without) = (0, 0);
+        // `step_minimum` narrows the bracket at two probes about its estimate. Against the
+        // search it replaced (one Brent root of the slope's sign on the whole range, when the
+        // sign changes between the ends): a minimum exactly when that one finds one, P there
+        // the same to a few ulps and θ to 1e-12 (the slope's sign is rounding noise in a gap
+        // about the root, and another bracket lands elsewhere in it), and no sample of P on
+        // the range below it. The evaluations of the sign are counted for both.
+        use std::cell::Cell;
+        let (mut with_minimum, mut without, mut narrowed) = (0, 0, 0);
+        let (mut probed_evaluations, mut whole_evaluations) = (0, 0);
+        let mut no_minimum_evaluations = (0, 0);
         let speeds = [
             1e-6, 0.01, 0.05, 0.1, 0.2, 0.3, 0.37, 0.407, 0.5, 0.6, 0.7, 0.8, 0.95,
         ];
@@ -883,8 +895,24 @@ mod terrain_tests {
                         continue;
                     }
                     let at = format!("{wi} → {wt} onto {h}");
-                    let probed = family.step_minimum(lo, hi, h);
-                    let whole = minimum_from_probes(|t| family.turn_sign(t), lo, hi, [f64::NAN; 2]);
+                    let (n_probed, n_whole) = (Cell::new(0), Cell::new(0));
+                    let probed = family.step_minimum(
+                        |t| {
+                            n_probed.set(n_probed.get() + 1);
+                            family.turn_sign(t)
+                        },
+                        lo,
+                        hi,
+                        h,
+                    );
+                    let g = |t: f64| {
+                        n_whole.set(n_whole.get() + 1);
+                        family.turn_sign(t)
+                    };
+                    let (g_lo, g_hi) = (g(lo), g(hi));
+                    let whole = (g_lo < 0.0 && g_hi > 0.0)
+                        .then(|| brent_with(g, lo, g_lo, hi, g_hi).ok())
+                        .flatten();
                     let (Some(c), Some(w)) = (probed, whole) else {
                         assert_eq!(
                             probed.is_some(),
@@ -892,25 +920,51 @@ mod terrain_tests {
                             "{at}: {probed:?} {whole:?}"
                         );
                         without += 1;
+                        no_minimum_evaluations.0 += n_probed.get();
+                        no_minimum_evaluations.1 += n_whole.get();
                         continue;
                     };
                     with_minimum += 1;
+                    probed_evaluations += n_probed.get();
+                    whole_evaluations += n_whole.get();
+                    let guess = ((wt - wi) * (wt + wi) + 2.0 * h) / (2.0 * wi * (wi + wt));
+                    if guess.sqrt() * 0.6 > lo && guess.sqrt() * 0.6 < hi {
+                        narrowed += 1;
+                    }
+                    assert!(c > lo && c < hi, "{at}: {c} outside ({lo}, {hi})");
                     assert!((c - w).abs() <= 1e-12 * w, "{at}: {c} against {w}");
                     let p_min = family.p(c);
+                    let p_whole = family.p(w);
+                    assert!(
+                        (p_min - p_whole).abs() <= 4.0 * f64::EPSILON * p_whole.abs(),
+                        "{at}: P {p_min} against {p_whole}"
+                    );
                     for k in 0..=2000 {
                         let t = lo + (hi - lo) * f64::from(k) / 2000.0;
                         let p = family.p(t);
                         assert!(
-                            !(p < p_min - 1e-12 * p_min.abs()),
+                            p >= p_min - 1e-12 * p_min.abs(),
                             "{at}: P({t}) = {p} below P({c}) = {p_min}"
                         );
                     }
                 }
             }
         }
+        // Both outcomes occur, the probes narrow many brackets (478 of 1004 here), and the
+        // searches cost fewer evaluations in all (13,440 against 15,035 with a minimum, 1,024
+        // against 2,048 without).
         assert!(
             with_minimum > 300 && without > 300,
             "{with_minimum} {without}"
+        );
+        assert!(narrowed * 3 > with_minimum, "{narrowed} of {with_minimum}");
+        assert!(
+            probed_evaluations < whole_evaluations,
+            "{probed_evaluations} against {whole_evaluations}"
+        );
+        assert!(
+            no_minimum_evaluations.0 <= no_minimum_evaluations.1,
+            "{no_minimum_evaluations:?}"
         );
     }
 }
