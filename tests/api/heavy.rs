@@ -336,9 +336,9 @@ async fn work_past_the_time_limit_stops_with_its_503_and_gives_its_slot_back() {
         a.ok();
     }
     // The grid on a server whose limit no machine computes and encodes a million cells within
-    // (an idle one does it within 400 ms).
-    let quick =
-        Server::with_args(&["--heavy-concurrency", "1", "--request-timeout-ms", "25"]).await;
+    // (an idle machine takes up to 400 ms in a debug build; a release build here sometimes
+    // did it within the 25 ms this test had, or finished just after its 503 uncancelled).
+    let quick = Server::with_args(&["--heavy-concurrency", "1", "--request-timeout-ms", "2"]).await;
     let a = quick.get("/figures/basin?grid=true&resolution=1000").await;
     assert_eq!(a.problem(503)["type"], "/problems/timeout");
     let answered = Instant::now();
@@ -352,7 +352,7 @@ async fn work_past_the_time_limit_stops_with_its_503_and_gives_its_slot_back() {
     );
     // The simulation and the grid were both stopped and counted (when the work noticed its
     // cancellation, which may be just after its slot is free): no machine computes the
-    // million cells within 25 ms, so the grid is cancelled while it computes.
+    // million cells within 2 ms, so the grid is cancelled while it computes.
     let count = || cancelled("abandoned") + cancelled("time_limit");
     let deadline = Instant::now() + Duration::from_secs(2);
     while count() < before + 2.0 && Instant::now() < deadline {
