@@ -420,20 +420,26 @@ impl Family {
     /// θ* = √(Δ / (2 wᵢ (wᵢ + wᵢ₊₁))) (with Δ ≤ 0 there is no estimate, and the whole range
     /// is the bracket). The minimum lies near θ*, at moderate speeds mostly between half of it
     /// and θ* (a third of it for slow walkers onto high steps, where A and B are not near wᵢ
-    /// and wᵢ₊₁; above θ* for fast ones onto very high steps), so the slope's sign at 0.6 θ* and at θ* first narrows the
-    /// bracket, and where a probe misses, the part of the range it leaves is the bracket. The
-    /// slope's sign grows by orders of magnitude along θ, so Brent's first secant steps from
-    /// the whole range land next to the shortest step; the narrowed bracket saves a few
-    /// evaluations where θ* is close, and costs up to two where P has no minimum and keeps
-    /// falling (the unit test counts both on a grid). The root can differ from the
-    /// whole-range one in its last bits: another bracket about a slope that is flat to
-    /// rounding there.
+    /// and wᵢ₊₁; above θ* for fast ones onto very high steps), so the slope's sign at 0.6 θ*
+    /// and at θ* first narrows the bracket, and where a probe misses, the part of the range it
+    /// leaves is the bracket. The slope's sign grows by orders of magnitude along θ, so
+    /// Brent's first secant steps from the whole range land next to the shortest step; the
+    /// narrowed bracket saves a few evaluations where θ* is close, and costs up to two where P
+    /// has no minimum and keeps falling (the unit test counts both on a grid). The root can
+    /// differ from the whole-range one in its last bits: another bracket about a slope that is
+    /// flat to rounding there.
     ///
     /// `g` is the slope's sign ([`Self::turn_sign`]; a test counts its evaluations).
     fn step_minimum(&self, g: impl Fn(f64) -> f64, lo: f64, hi: f64, h: f64) -> Option<f64> {
-        let (wi, wt) = (self.wi, self.wt);
-        let guess = (((wt - wi) * (wt + wi) + 2.0 * h) / (2.0 * wi * (wi + wt))).sqrt();
+        let guess = self.step_minimum_estimate(h);
         minimum_from_probes(g, lo, hi, [0.6 * guess, guess])
+    }
+
+    /// θ* = √(Δ / (2 wᵢ (wᵢ + wᵢ₊₁))), Δ = wᵢ₊₁² − wᵢ² + 2h: where the small-angle form of P
+    /// onto a step of height `h` is least ([`Self::step_minimum`]); NaN when Δ < 0.
+    fn step_minimum_estimate(&self, h: f64) -> f64 {
+        let (wi, wt) = (self.wi, self.wt);
+        (((wt - wi) * (wt + wi) + 2.0 * h) / (2.0 * wi * (wi + wt))).sqrt()
     }
 
     /// A function with the sign of dP/dθ: `N′S − NS′` for P = N/S.
@@ -927,8 +933,8 @@ mod terrain_tests {
                     with_minimum += 1;
                     probed_evaluations += n_probed.get();
                     whole_evaluations += n_whole.get();
-                    let guess = ((wt - wi) * (wt + wi) + 2.0 * h) / (2.0 * wi * (wi + wt));
-                    if guess.sqrt() * 0.6 > lo && guess.sqrt() * 0.6 < hi {
+                    let first_probe = 0.6 * family.step_minimum_estimate(h);
+                    if first_probe > lo && first_probe < hi {
                         narrowed += 1;
                     }
                     assert!(c > lo && c < hi, "{at}: {c} outside ({lo}, {hi})");

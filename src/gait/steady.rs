@@ -1963,14 +1963,10 @@ mod tests {
                 } else {
                     0.03 * (k - 5) as f64 + 0.2 * (k as f64 / 30.0).powi(3)
                 };
-                let cos_f = (w * w + 2.0 + tol::FORCE_FLOOR) / 3.0;
-                if !(cos_f < 1.0) {
+                // The range the bracket takes.
+                let Some(top) = slope.margin_top(w) else {
                     continue;
-                }
-                let top = cos_f.acos() - gamma.abs();
-                if !(top > slope.lo) {
-                    continue;
-                }
+                };
                 let (lo, n) = (slope.lo, 600);
                 // Log-spaced from 1e-9 of the range to 1/n of it, then evenly spaced.
                 let points = (1..60)
