@@ -19,10 +19,13 @@
 //! step height P is increasing, or falls to one minimum and rises (as on level ground, the
 //! minimum found by one bracketed root of the slope, its bracket first narrowed about the
 //! small-angle estimate: `Family::step_minimum`); on an uphill slope it can also rise to a
-//! maximum first, so there the slope is scanned ([`tol::TERRAIN_SCAN_POINTS`]) and every sign
-//! change refined. The property tests scan both shapes densely. The force bound is closed
+//! maximum first, so there, unless a lower bound of dP/dθ over a few intervals proves P
+//! increasing (`Family::rises_on_slope`, for wᵢ₊₁ ≤ wᵢ: the steady family among them), the
+//! slope is scanned ([`tol::TERRAIN_SCAN_POINTS`]) and every sign change refined. The property tests scan both shapes densely. The force bound is closed
 //! form again: cos φ − h = cos ψ links the two stance angles, so the θ where one of them
 //! reaches its Eqn 3 or Eqn 7 bound is `asin(sin(φ/2)) + asin(√(sin²(φ/2) ± h/2))`.
+
+use std::f64::consts::FRAC_PI_2;
 
 use super::numeric::brent_with;
 use super::step::Angle;
@@ -368,6 +371,15 @@ impl Family {
         {
             return (None, self.step_minimum(|t| self.turn_sign(t), lo, hi, h));
         }
+        if self.rises_on_slope(lo, hi) {
+            return (None, None);
+        }
+        self.scan_turns(lo, hi)
+    }
+
+    /// The turns of P on (lo, hi) on a slope, from the slope's sign: a bracket when it falls
+    /// from the shortest step, else a scan ([`Self::find_turns`]).
+    fn scan_turns(&self, lo: f64, hi: f64) -> (Option<f64>, Option<f64>) {
         let g = |t: f64| self.turn_sign(t);
         let (g_lo, g_hi) = (g(lo), g(hi));
         // A slope falling from the shortest step: at most one turn, a minimum (the shapes of
@@ -410,6 +422,101 @@ impl Family {
             maximum = None;
         }
         (maximum, minimum)
+    }
+
+    /// Whether P is proved increasing on [lo, hi] on a slope γ, for wᵢ₊₁ ≤ wᵢ (the steady
+    /// family, wᵢ₊₁ = wᵢ, among them), so that it has no turn there and the scan is not needed.
+    ///
+    /// On a slope δ = γ and h = 2 sin θ sin γ, so with Δ₀ = wᵢ₊₁² − wᵢ² and s = 2 sin γ,
+    /// `P = Δ₀ / ((A + B) sin 2θ) + s / ((A + B) cos θ) + A tan θ`. For θ in [a, b] with
+    /// |γ| ≤ a and b + |γ| < π/2, A and B increase (A′ = sin(θ − γ)/A, B′ = sin(θ + γ)/B are
+    /// at least 0, and at most sin(b ∓ γ)/A(a), B(a)), and each term's derivative has a lower
+    /// bound from the ends alone:
+    /// - (A tan θ)′ = A′ tan θ + A / cos²θ ≥ A(a) / cos²a;
+    /// - (s / g)′ = −s g′ / g² with g = (A + B) cos θ and g′ = (A′ + B′) cos θ − (A + B) sin θ:
+    ///   uphill g′ is at most G = (sin(b − γ)/A(a) + sin(b + γ)/B(a)) cos a − (A(a) + B(a)) sin a
+    ///   and g at least (A(a) + B(a)) cos b, so the term's derivative is at least
+    ///   −s max(G, 0) / ((A(a) + B(a)) cos b)²; downhill at least −|s| sin b / ((A(a) + B(a)) cos²b);
+    /// - (Δ₀ / q)′ = |Δ₀| q′ / q² with q = (A + B) sin 2θ and q′ ≥ 2 (A + B) cos 2θ: at least 0
+    ///   where cos 2b ≥ 0, else at least 2 |Δ₀| cos 2b / ((A(a) + B(a)) min(sin²2a, sin²2b)).
+    ///
+    /// Where their sum is positive (by more than rounding could move it), P rises on [a, b].
+    /// The range is taken in thirds; an interval where the sum is not positive is halved, up to
+    /// [`PROOF_INTERVALS`] bounds in all, and
+    /// then the proof gives up (false: the scan decides, as before). Where it succeeds the
+    /// slope's sign is positive everywhere, so the scan would have found no change of sign and
+    /// no turn: the answer is the scan's, for a few bounds instead of 49 signs.
+    fn rises_on_slope(&self, lo: f64, hi: f64) -> bool {
+        let Some(gamma) = self.ground.slope_angle() else {
+            return false;
+        };
+        let (wi, wt) = (self.wi, self.wt);
+        let dw = (wt - wi) * (wt + wi);
+        let g = gamma.abs();
+        if !(dw <= 0.0 && gamma != 0.0 && lo >= g && lo < hi && hi + g < FRAC_PI_2) {
+            return false;
+        }
+        let (sin_g, cos_g) = gamma.sin_cos();
+        let (sin_hg, cos_hg) = (0.5 * gamma).sin_cos();
+        let s = 2.0 * sin_g;
+        // Two `sin_cos` a bound, the other angles from them and the slope's (each to a few
+        // ulps, which the margin covers).
+        let rises = |a: f64, b: f64| {
+            let (sin_ha, cos_ha) = (0.5 * a).sin_cos();
+            let below = sin_ha * cos_hg - cos_ha * sin_hg;
+            let above = sin_ha * cos_hg + cos_ha * sin_hg;
+            let big_a = (wi * wi + 4.0 * below * below).sqrt();
+            let big_b = (wt * wt + 4.0 * above * above).sqrt();
+            let ab = big_a + big_b;
+            let (sin_a, cos_a) = (2.0 * sin_ha * cos_ha, 1.0 - 2.0 * sin_ha * sin_ha);
+            let (sin_b, cos_b) = b.sin_cos();
+            let tan_term = big_a / (cos_a * cos_a);
+            let slope_term = if s > 0.0 {
+                let (sin_bm, sin_bp) =
+                    (sin_b * cos_g - cos_b * sin_g, sin_b * cos_g + cos_b * sin_g);
+                let rising = (sin_bm / big_a + sin_bp / big_b) * cos_a - ab * sin_a;
+                -s * rising.max(0.0) / (ab * ab * cos_b * cos_b)
+            } else {
+                s * sin_b / (ab * cos_b * cos_b)
+            };
+            let cos2b = (cos_b - sin_b) * (cos_b + sin_b);
+            let speed_term = if dw < 0.0 && cos2b < 0.0 {
+                let least = (2.0 * sin_a * cos_a)
+                    .powi(2)
+                    .min((2.0 * sin_b * cos_b).powi(2));
+                -2.0 * dw * cos2b / (ab * least)
+            } else {
+                0.0
+            };
+            let sum = tan_term + slope_term + speed_term;
+            sum > PROOF_MARGIN * (tan_term - slope_term - speed_term)
+        };
+        // Three equal thirds to start with: the whole range's bound holds only on gentle
+        // slopes, and thirds hold on the bench's gait (3 bounds where halving took 5).
+        let mut pending = [(0.0, 0.0); PROOF_INTERVALS];
+        let third = (hi - lo) / 3.0;
+        pending[..3].copy_from_slice(&[
+            (lo + 2.0 * third, hi),
+            (lo + third, lo + 2.0 * third),
+            (lo, lo + third),
+        ]);
+        let (mut queued, mut bounds) = (3, 0);
+        while queued > 0 {
+            queued -= 1;
+            let (a, b) = pending[queued];
+            bounds += 1;
+            if rises(a, b) {
+                continue;
+            }
+            if bounds + queued + 2 > PROOF_INTERVALS {
+                return false;
+            }
+            let mid = 0.5 * (a + b);
+            pending[queued] = (mid, b);
+            pending[queued + 1] = (a, mid);
+            queued += 2;
+        }
+        true
     }
 
     /// The minimum of P on (lo, hi) for a step height `h`, when P has one: P is increasing, or
@@ -735,6 +842,14 @@ pub(crate) fn shortest_step(ground: &Ground) -> f64 {
     t
 }
 
+/// The most interval bounds [`Family::rises_on_slope`] takes before it leaves the turns to the
+/// scan (each costs about what a few of the scan's 49 signs do).
+const PROOF_INTERVALS: usize = 12;
+
+/// How far above rounding [`Family::rises_on_slope`] wants its lower bound of dP/dθ: relative
+/// to the size of its terms, each computed to a few ulps.
+const PROOF_MARGIN: f64 = 1e-9;
+
 /// The largest θ at which a step whose faster mid-stance speed is `w` keeps both margins at
 /// least `required` (see [`Family::force_bound`]).
 pub(crate) fn force_bound(w: f64, required: f64) -> Option<f64> {
@@ -852,6 +967,63 @@ mod terrain_tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_slope_family_proved_rising_rises_everywhere_and_its_scan_finds_no_turn() {
+        let speeds = [1e-3, 0.02, 0.05, 0.1, 0.2, 0.3, 0.37, 0.45, 0.6, 0.8, 0.95];
+        let slopes = [1e-6, 1e-3, 0.01, 0.03, 0.05, 0.1, 0.2, 0.35, 0.6];
+        let hi = MAX_FEASIBLE_HALF_ANGLE;
+        let (mut tried, mut proved, mut turning, mut steady) = (0, 0, 0, [0, 0]);
+        for gamma in slopes.iter().flat_map(|&g| [g, -g]) {
+            let ground = Ground::slope(gamma).unwrap();
+            for &wi in &speeds {
+                for &wt in speeds.iter().filter(|&&wt| wt <= wi) {
+                    let f = Family::on(wi, wt, &ground);
+                    let lo = f.lo();
+                    let turns = f.scan_turns(lo, hi);
+                    tried += 1;
+                    if wi == wt {
+                        steady[1] += 1;
+                    }
+                    if turns != (None, None) {
+                        turning += 1;
+                    }
+                    if !f.rises_on_slope(lo, hi) {
+                        continue;
+                    }
+                    proved += 1;
+                    if wi == wt {
+                        steady[0] += 1;
+                    }
+                    let at = format!("{wi} → {wt} on a slope of {gamma}");
+                    assert_eq!(turns, (None, None), "{at}: proved rising, but turns");
+                    assert_eq!((f.maximum, f.minimum), (None, None), "{at}");
+                    let mut before = f.p(lo);
+                    for k in 1..=4000 {
+                        let t = lo + (hi - lo) * (f64::from(k) / 4000.0).powi(3);
+                        let (p, sign) = (f.p(t), f.slope_sign_tilted(t));
+                        assert!(sign > 0.0, "{at}: dP/dθ has the sign of {sign} at θ = {t}");
+                        assert!(
+                            p >= before - 4.0 * f64::EPSILON * p.abs(),
+                            "{at}: P falls at {t}"
+                        );
+                        before = p;
+                    }
+                }
+            }
+        }
+        // Counted on this grid when the proof was written: 1188 families, 72 with a turn (none
+        // proved, as none can be), 1014 of the other 1116 proved (155 of the 198 steady ones).
+        // The bench's steady gait is proved.
+        assert_eq!(tried, 1188);
+        assert!(
+            proved >= 900,
+            "proved {proved} of {tried}; {steady:?} steady; {turning} turn"
+        );
+        assert!(turning > 0, "the grid holds families with turns");
+        let bench = Family::on(0.37, 0.37, &Ground::slope(0.05).unwrap());
+        assert!(bench.rises_on_slope(bench.lo(), hi));
     }
 
     #[test]
