@@ -10,9 +10,10 @@
 #   A=bare B=warn bench/profile_diff.sh # what the service at --log warn adds to bare axum
 #   A=bare+work B=warn bench/profile_diff.sh   # what the stack adds to the same work
 #   A=warn B=info DURATION=8 TOP=60 bench/profile_diff.sh
+#   CONNECTIONS=1 A=warn B=info bench/profile_diff.sh   # one connection: a latency's costs
 set -euo pipefail
 cd "$(dirname "$0")/.."
-A=${A:-warn} B=${B:-info} DURATION=${DURATION:-5} TOP=${TOP:-40}
+A=${A:-warn} B=${B:-info} DURATION=${DURATION:-5} TOP=${TOP:-40} CONNECTIONS=${CONNECTIONS:-64}
 if [ -z "${BIN:-}" ] || [ -z "${BASE_BIN:-}" ]; then
     cargo build --release --locked --quiet --bin compass-gait --example bare-axum
 fi
@@ -33,7 +34,7 @@ for level in "$A" "$B"; do
     for _ in $(seq 100); do curl -sf "http://127.0.0.1:$port/healthz" >/dev/null && break; sleep 0.1; done
     perf record -q -F 4000 -o "$dir/$level.data" -p "$server" -- sleep "$DURATION" 2>/dev/null &
     recorder=$!
-    BODY='{"step_length": 0.73, "speed": 0.41}' taskset -c 1 wrk -t1 -c64 -d"${DURATION}s" \
+    BODY='{"step_length": 0.73, "speed": 0.41}' taskset -c 1 wrk -t1 -c"$CONNECTIONS" -d"${DURATION}s" \
         -s bench/post.lua "http://127.0.0.1:$port$path" | awk '/requests in/ {print $1}' >"$dir/$level.requests"
     wait "$recorder" || true
     kill "$server"
@@ -42,11 +43,11 @@ for level in "$A" "$B"; do
         | grep -v '^#' | grep '%' >"$dir/$level.txt"
     perf script -i "$dir/$level.data" -F ip 2>/dev/null | wc -l >"$dir/$level.samples"
 done
-python3 - "$dir" "$A" "$B" "$TOP" "$DURATION" <<'PY'
+python3 - "$dir" "$A" "$B" "$TOP" "$DURATION" "$CONNECTIONS" <<'PY'
 import re
 import sys
 
-d, a, b, top, duration = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5])
+d, a, b, top, duration, conns = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5]), sys.argv[6]
 
 def load(level):
     requests = int(open(f"{d}/{level}.requests").read())
@@ -65,7 +66,7 @@ load.rate = {}
 (ua, ca), (ub, cb) = load(a), load(b)
 names = {"bare": "bare axum (POST /echo)", "bare+work": "bare axum serving the /gait handler"}
 name = lambda level: names.get(level, f"--log {level}")
-print(f"POST /gait under wrk -t1 -c64: {load.rate[a]:,.0f} req/s at {name(a)} ({ua:.1f} µs of CPU a request), "
+print(f"POST /gait under wrk -t1 -c{conns}: {load.rate[a]:,.0f} req/s at {name(a)} ({ua:.1f} µs of CPU a request), "
       f"{load.rate[b]:,.0f} at {name(b)} ({ub:.1f} µs)\n")
 print(f"| µs a request at {a} | at {b} | difference | symbol |")
 print("| ---: | ---: | ---: | --- |")
