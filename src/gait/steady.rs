@@ -760,10 +760,12 @@ fn from_speed_and_time(v: f64, t: f64) -> Result<SteadyGait, GaitError> {
 /// A uniform slope γ ≠ 0 and the steady gaits on it (see the module's "On a slope").
 struct Slope {
     ground: Ground,
-    /// cos γ.
+    /// cos γ, as the step's [`Tilt`] has it (cos δ), so that a step length solved for and the
+    /// one [`Slope::assemble`] reports are the same.
     cos_gamma: f64,
-    /// The shortest step the slope allows (θ just above |γ|).
-    lo: f64,
+    /// The shortest step the slope allows (θ just above |γ|), found when a route first needs
+    /// it ([`Slope::lo`]): the closed-form routes never do.
+    lo: std::cell::OnceCell<f64>,
 }
 
 /// Sample points of the scans for roots on a slope (log-spaced from the shortest step).
@@ -779,9 +781,14 @@ impl Slope {
         let ground = Ground::slope(gamma)?;
         Ok(Slope {
             ground,
-            cos_gamma: gamma.cos(),
-            lo: shortest_step(&ground),
+            cos_gamma: Tilt::cos_slope(&ground),
+            lo: std::cell::OnceCell::new(),
         })
+    }
+
+    /// The shortest step the slope allows ([`shortest_step`]).
+    fn lo(&self) -> f64 {
+        *self.lo.get_or_init(|| shortest_step(&self.ground))
     }
 
     /// The horizontal step length 2 sin θ cos γ.
@@ -801,15 +808,6 @@ impl Slope {
         Ok(x.asin())
     }
 
-    /// v⁻ and v⁺ of the steady step (θ, w), with the angle and tilt.
-    fn speeds(&self, w: f64, theta: f64) -> Option<(Angle, Tilt, f64, f64)> {
-        let angle = Angle::new(theta);
-        let tilt = Tilt::new(&self.ground, angle)?;
-        let v_minus = (w * w + tilt.before.rise()).sqrt();
-        let v_plus = (w * w + tilt.after.rise()).sqrt();
-        Some((angle, tilt, v_minus, v_plus))
-    }
-
     /// T₀ = T½(w, θ − γ) + T½(w, θ + γ), when defined.
     fn time(&self, w: f64, theta: f64) -> Option<f64> {
         let tilt = Tilt::new(&self.ground, Angle::new(theta))?;
@@ -818,6 +816,17 @@ impl Slope {
 
     /// The gait (θ₀, w₀) on the slope, P₀ from the closed form unless given, checked.
     fn assemble(&self, theta: f64, w: f64, push_off: Option<f64>) -> Result<SteadyGait, GaitError> {
+        self.assemble_at(theta, w, push_off, None)
+    }
+
+    /// [`Slope::assemble`], with θ's [`Angle`] and [`Tilt`] when the caller has them already.
+    fn assemble_at(
+        &self,
+        theta: f64,
+        w: f64,
+        push_off: Option<f64>,
+        at: Option<(Angle, Tilt)>,
+    ) -> Result<SteadyGait, GaitError> {
         if !(theta >= tol::MIN_HALF_ANGLE) {
             return Err(GaitError::no_solution(format!(
                 "the steady gait would need a half-angle of {theta:e} rad, below the shortest step (1e-12)"
@@ -839,9 +848,18 @@ impl Slope {
                 None,
             ));
         }
-        let Some((angle, tilt, v_minus, v_plus)) = self.speeds(w, theta) else {
-            return Err(too_steep(theta, &self.ground));
+        let (angle, tilt) = match at {
+            Some(at) => at,
+            None => {
+                let angle = Angle::new(theta);
+                let Some(tilt) = Tilt::new(&self.ground, angle) else {
+                    return Err(too_steep(theta, &self.ground));
+                };
+                (angle, tilt)
+            }
         };
+        let v_minus = (w * w + tilt.before.rise()).sqrt();
+        let v_plus = (w * w + tilt.after.rise()).sqrt();
         let p =
             push_off.unwrap_or_else(|| snap(push_off_tilted(w, w, angle, &tilt), f64::INFINITY));
         let ground_force = GroundForce {
@@ -923,8 +941,12 @@ impl Slope {
 
     /// (θ₀, P₀) on the slope.
     fn by_angle_push_off(&self, theta: f64, p: f64) -> Result<SteadyGait, GaitError> {
-        match self.push_off_branch(theta, p) {
-            Ok(w) => self.assemble(theta, w, Some(p)),
+        let angle = Angle::new(theta);
+        let Some(tilt) = Tilt::new(&self.ground, angle) else {
+            return Err(too_steep(theta, &self.ground));
+        };
+        match push_off_branch_tilted(angle, &tilt, p) {
+            Ok(w) => self.assemble_at(theta, w, Some(p), Some((angle, tilt))),
             Err(Reason::StepTooSteep) => Err(too_steep(theta, &self.ground)),
             Err(reason) => Err(GaitError::physical(
                 reason,
@@ -948,7 +970,7 @@ impl Slope {
                 "no steady gait has step time {t}"
             )));
         }
-        if self.speeds(1.0, theta).is_none() {
+        if Tilt::new(&self.ground, Angle::new(theta)).is_none() {
             return Err(too_steep(theta, &self.ground));
         }
         let f = |u: f64| self.time(u.exp(), theta).map_or(f64::INFINITY, |h| h - t);
@@ -986,11 +1008,11 @@ impl Slope {
     fn by_speed_time(&self, w: f64, t: f64) -> Result<SteadyGait, GaitError> {
         let top = FRAC_PI_2 * (1.0 - f64::EPSILON);
         let f = |th: f64| self.time(w, th).map_or(f64::INFINITY, |h| h - t);
-        let (f_lo, f_hi) = (f(self.lo), f(top));
+        let (f_lo, f_hi) = (f(self.lo()), f(top));
         if !(f_lo <= 0.0) {
             return Err(GaitError::no_solution(format!(
                 "on this slope every steady gait at w₀ = {w} takes longer than T₀ = {t} (the shortest step, θ₀ = {:.6}, takes {:.6})",
-                self.lo,
+                self.lo(),
                 f_lo + t
             )));
         }
@@ -999,7 +1021,7 @@ impl Slope {
                 "a steady gait at w₀ = {w} with T₀ = {t} would need legs past horizontal (θ₀ ≥ π/2)"
             )));
         }
-        let theta = brent_with(f, self.lo, f_lo, top, f_hi).map_err(|_| numeric_failure("θ₀"))?;
+        let theta = brent_with(f, self.lo(), f_lo, top, f_hi).map_err(|_| numeric_failure("θ₀"))?;
         self.assemble(theta, w, None)
     }
 
@@ -1027,7 +1049,7 @@ impl Slope {
             f,
             f,
             |th| defined_or_not(f(th)),
-            (self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+            (self.lo(), FRAC_PI_2 * (1.0 - f64::EPSILON)),
             self.feasible_hi(),
             |th| self.assemble(th, w, None),
             || no_speed_gait(w, v),
@@ -1046,7 +1068,7 @@ impl Slope {
             return None;
         }
         let top = (cos_f.acos() - gamma.abs()).min(FRAC_PI_2 * (1.0 - f64::EPSILON));
-        (top > self.lo).then_some(top)
+        (top > self.lo()).then_some(top)
     }
 
     /// The (w₀, V₀) gait from one bracketed root of `f` = V(θ) − V₀, when the ends of the
@@ -1061,11 +1083,11 @@ impl Slope {
     /// two about the minimum), the scan decides, as before.
     fn speed_speed_bracketed(&self, w: f64, f: impl Fn(f64) -> f64) -> Option<SteadyGait> {
         let top = self.margin_top(w)?;
-        let (f_lo, f_top) = (f(self.lo), f(top));
+        let (f_lo, f_top) = (f(self.lo()), f(top));
         if !(f_lo.is_finite() && f_top.is_finite() && f_lo * f_top < 0.0) {
             return None;
         }
-        let theta = brent_with(f, self.lo, f_lo, top, f_top).ok()?;
+        let theta = brent_with(f, self.lo(), f_lo, top, f_top).ok()?;
         self.assemble(theta, w, None).ok()
     }
 
@@ -1136,7 +1158,7 @@ impl Slope {
     /// longest that can be a gait. When that root is refused, or the signs agree, the scan
     /// decides, as before.
     fn push_off_bracketed(&self, p: f64, exact: impl Fn(f64) -> f64) -> Option<SteadyGait> {
-        let (lo, b) = (self.lo, self.feasible_hi());
+        let (lo, b) = (self.lo(), self.feasible_hi());
         if !(b > lo) {
             return None;
         }
@@ -1214,7 +1236,7 @@ impl Slope {
             scan,
             exact,
             depth,
-            (self.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+            (self.lo(), FRAC_PI_2 * (1.0 - f64::EPSILON)),
             self.feasible_hi(),
             |th| self.push_off_gait_at(p, th),
             || no_push_off_gait(p),
@@ -1773,7 +1795,7 @@ mod tests {
             let f = |th: f64| slope.push_off_value(p, value, th);
             // Every root of the whole scan, longest first.
             slope.longest(
-                every_root_of_the_whole_scan(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+                every_root_of_the_whole_scan(f, slope.lo(), FRAC_PI_2 * (1.0 - f64::EPSILON)),
                 |th| slope.push_off_gait_at(p, th),
                 || no_push_off_gait(p),
             )
@@ -1828,7 +1850,7 @@ mod tests {
         });
         for gamma in slopes.filter(|g| g.abs() < 0.84) {
             let slope = Slope::new(gamma).unwrap();
-            let (lo, b) = (slope.lo, slope.feasible_hi());
+            let (lo, b) = (slope.lo(), slope.feasible_hi());
             if !(b > lo) {
                 continue;
             }
@@ -1909,7 +1931,11 @@ mod tests {
                             .map_or(f64::NAN, |h| slope.length(th) / h - v)
                     };
                     let every_root = slope.longest(
-                        every_root_of_the_whole_scan(f, slope.lo, FRAC_PI_2 * (1.0 - f64::EPSILON)),
+                        every_root_of_the_whole_scan(
+                            f,
+                            slope.lo(),
+                            FRAC_PI_2 * (1.0 - f64::EPSILON),
+                        ),
                         |th| slope.assemble(th, w, None),
                         || no_speed_gait(w, v),
                     );
@@ -1968,7 +1994,7 @@ mod tests {
                 let Some(top) = slope.margin_top(w) else {
                     continue;
                 };
-                let (lo, n) = (slope.lo, 600);
+                let (lo, n) = (slope.lo(), 600);
                 // Log-spaced from 1e-9 of the range to 1/n of it, then evenly spaced.
                 let points = (1..60)
                     .map(|i| 1e-9 * (1e9 / n as f64).powf(f64::from(i) / 60.0))

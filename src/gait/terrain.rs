@@ -238,6 +238,14 @@ pub(crate) struct Tilt {
 }
 
 impl Tilt {
+    /// cos δ on a slope, exactly as [`Tilt::new`] computes it (1 − 2 sin²(γ/2)); 1 elsewhere.
+    pub(crate) fn cos_slope(ground: &Ground) -> f64 {
+        match ground.kind {
+            Kind::Slope { s, .. } => 1.0 - 2.0 * s * s,
+            _ => 1.0,
+        }
+    }
+
     /// The tilt of a step of half-angle θ (given by its [`Angle`]) on `ground`; `None` when the
     /// step is too steep: |δ| ≥ θ, to rounding (the computed sin((θ ∓ δ)/2) is not positive).
     ///
