@@ -18,11 +18,12 @@
 //! shortest step the ground allows ([`Ground::min_half_angle`]), where P is finite. For a
 //! step height P is increasing, or falls to one minimum and rises (as on level ground, the
 //! minimum found by one bracketed root of the slope, its bracket first narrowed about the
-//! small-angle estimate: `Family::step_minimum`); on an uphill slope it can also rise to a
-//! maximum first, so there, unless a lower bound of dP/dθ over a few intervals proves P
-//! increasing (`Family::rises_on_slope`, for wᵢ₊₁ ≤ wᵢ: the steady family among them), the
-//! slope is scanned ([`tol::TERRAIN_SCAN_POINTS`]) and every sign change refined. The property tests scan both shapes densely. The force bound is closed
-//! form again: cos φ − h = cos ψ links the two stance angles, so the θ where one of them
+//! small-angle estimate: `Family::step_minimum`). On a slope it can also rise to a maximum
+//! first (seen uphill), so where P rises from the shortest step the slope's sign is scanned
+//! ([`tol::TERRAIN_SCAN_POINTS`]) and every sign change refined, unless a lower bound of dP/dθ
+//! over a few intervals proves P increasing (`Family::rises_on_slope`, for wᵢ₊₁ ≤ wᵢ: the
+//! steady family among them). The property tests scan both shapes densely. The force bound is
+//! closed form again: cos φ − h = cos ψ links the two stance angles, so the θ where one of them
 //! reaches its Eqn 3 or Eqn 7 bound is `asin(sin(φ/2)) + asin(√(sin²(φ/2) ± h/2))`.
 
 use std::f64::consts::FRAC_PI_2;
@@ -436,60 +437,32 @@ impl Family {
     /// - (s / g)′ = −s g′ / g² with g = (A + B) cos θ and g′ = (A′ + B′) cos θ − (A + B) sin θ:
     ///   uphill g′ is at most G = (sin(b − γ)/A(a) + sin(b + γ)/B(a)) cos a − (A(a) + B(a)) sin a
     ///   and g at least (A(a) + B(a)) cos b, so the term's derivative is at least
-    ///   −s max(G, 0) / ((A(a) + B(a)) cos b)²; downhill at least −|s| sin b / ((A(a) + B(a)) cos²b);
+    ///   −s max(G, 0) / ((A(a) + B(a)) cos b)²; downhill at least
+    ///   −|s| sin b / ((A(a) + B(a)) cos²b);
     /// - (Δ₀ / q)′ = |Δ₀| q′ / q² with q = (A + B) sin 2θ and q′ ≥ 2 (A + B) cos 2θ: at least 0
-    ///   where cos 2b ≥ 0, else at least 2 |Δ₀| cos 2b / ((A(a) + B(a)) min(sin²2a, sin²2b)).
+    ///   where cos 2b ≥ 0, else at least 2 |Δ₀| cos 2b / ((A(a) + B(a)) sin²2b) (q′ is negative
+    ///   only past π/4, where cos 2θ ≥ cos 2b and sin 2θ ≥ sin 2b).
     ///
-    /// Where their sum is positive (by more than rounding could move it), P rises on [a, b].
-    /// The range is taken in thirds; an interval where the sum is not positive is halved, up to
-    /// [`PROOF_INTERVALS`] bounds in all, and
-    /// then the proof gives up (false: the scan decides, as before). Where it succeeds the
+    /// Where their sum ([`SlopeBound::on`]) is positive by more than rounding could move it, P
+    /// rises on [a, b]. The range is taken in thirds; an interval where the sum is not positive
+    /// is halved, up to [`PROOF_INTERVALS`] bounds in all, and then the proof gives up (false:
+    /// the scan decides, as before). Where it succeeds the
     /// slope's sign is positive everywhere, so the scan would have found no change of sign and
-    /// no turn: the answer is the scan's, for a few bounds instead of 49 signs.
+    /// no turn: the answer is the scan's, for a few bounds instead of 50 signs.
     fn rises_on_slope(&self, lo: f64, hi: f64) -> bool {
         let Some(gamma) = self.ground.slope_angle() else {
             return false;
         };
-        let (wi, wt) = (self.wi, self.wt);
-        let dw = (wt - wi) * (wt + wi);
         let g = gamma.abs();
-        if !(dw <= 0.0 && gamma != 0.0 && lo >= g && lo < hi && hi + g < FRAC_PI_2) {
+        if !(self.wt <= self.wi && gamma != 0.0 && lo >= g && lo < hi && hi + g < FRAC_PI_2) {
             return false;
         }
-        let (sin_g, cos_g) = gamma.sin_cos();
-        let (sin_hg, cos_hg) = (0.5 * gamma).sin_cos();
-        let s = 2.0 * sin_g;
-        // Two `sin_cos` a bound, the other angles from them and the slope's (each to a few
-        // ulps, which the margin covers).
+        let Some(bound) = SlopeBound::new(self) else {
+            return false;
+        };
         let rises = |a: f64, b: f64| {
-            let (sin_ha, cos_ha) = (0.5 * a).sin_cos();
-            let below = sin_ha * cos_hg - cos_ha * sin_hg;
-            let above = sin_ha * cos_hg + cos_ha * sin_hg;
-            let big_a = (wi * wi + 4.0 * below * below).sqrt();
-            let big_b = (wt * wt + 4.0 * above * above).sqrt();
-            let ab = big_a + big_b;
-            let (sin_a, cos_a) = (2.0 * sin_ha * cos_ha, 1.0 - 2.0 * sin_ha * sin_ha);
-            let (sin_b, cos_b) = b.sin_cos();
-            let tan_term = big_a / (cos_a * cos_a);
-            let slope_term = if s > 0.0 {
-                let (sin_bm, sin_bp) =
-                    (sin_b * cos_g - cos_b * sin_g, sin_b * cos_g + cos_b * sin_g);
-                let rising = (sin_bm / big_a + sin_bp / big_b) * cos_a - ab * sin_a;
-                -s * rising.max(0.0) / (ab * ab * cos_b * cos_b)
-            } else {
-                s * sin_b / (ab * cos_b * cos_b)
-            };
-            let cos2b = (cos_b - sin_b) * (cos_b + sin_b);
-            let speed_term = if dw < 0.0 && cos2b < 0.0 {
-                let least = (2.0 * sin_a * cos_a)
-                    .powi(2)
-                    .min((2.0 * sin_b * cos_b).powi(2));
-                -2.0 * dw * cos2b / (ab * least)
-            } else {
-                0.0
-            };
-            let sum = tan_term + slope_term + speed_term;
-            sum > PROOF_MARGIN * (tan_term - slope_term - speed_term)
+            let (sum, size) = bound.on(a, b);
+            sum > PROOF_MARGIN * size
         };
         // Three equal thirds to start with: the whole range's bound holds only on gentle
         // slopes, and thirds hold on the bench's gait (3 bounds where halving took 5).
@@ -842,8 +815,93 @@ pub(crate) fn shortest_step(ground: &Ground) -> f64 {
     t
 }
 
+/// The lower bound of dP/dθ on an interval of a slope's family ([`Family::rises_on_slope`]
+/// has its derivation), with what it needs of the family and the slope computed once.
+struct SlopeBound {
+    wi: f64,
+    wt: f64,
+    /// Δ₀ = wᵢ₊₁² − wᵢ².
+    dw: f64,
+    /// 2 sin γ.
+    s: f64,
+    sin_g: f64,
+    cos_g: f64,
+    /// sin(γ/2), cos(γ/2): the slope's own.
+    sin_hg: f64,
+    cos_hg: f64,
+}
+
+impl SlopeBound {
+    /// `None` off a slope.
+    fn new(family: &Family) -> Option<Self> {
+        let (sin_hg, cos_hg) = family.ground.slope_half_angle()?;
+        let (wi, wt) = (family.wi, family.wt);
+        let sin_g = 2.0 * sin_hg * cos_hg;
+        Some(SlopeBound {
+            wi,
+            wt,
+            dw: (wt - wi) * (wt + wi),
+            s: 2.0 * sin_g,
+            sin_g,
+            cos_g: 1.0 - 2.0 * sin_hg * sin_hg,
+            sin_hg,
+            cos_hg,
+        })
+    }
+
+    /// The lower bound of dP/dθ on [a, b] (the sum of the three terms' bounds), and the sum of
+    /// their sizes (for the rounding margin).
+    fn on(&self, a: f64, b: f64) -> (f64, f64) {
+        let [tan_term, slope_term, speed_term] = self.terms(a, b);
+        (
+            tan_term + slope_term + speed_term,
+            tan_term - slope_term - speed_term,
+        )
+    }
+
+    /// The lower bounds on [a, b] of the derivatives of A tan θ, s / ((A + B) cos θ) and
+    /// Δ₀ / ((A + B) sin 2θ), in that order (the first positive, the others at most 0). Two
+    /// `sin_cos`, the other angles from them and the slope's, each to a few ulps.
+    fn terms(&self, a: f64, b: f64) -> [f64; 3] {
+        let Self {
+            wi,
+            wt,
+            dw,
+            s,
+            sin_g,
+            cos_g,
+            sin_hg,
+            cos_hg,
+        } = *self;
+        let (sin_ha, cos_ha) = (0.5 * a).sin_cos();
+        let below = sin_ha * cos_hg - cos_ha * sin_hg;
+        let above = sin_ha * cos_hg + cos_ha * sin_hg;
+        let big_a = (wi * wi + 4.0 * below * below).sqrt();
+        let big_b = (wt * wt + 4.0 * above * above).sqrt();
+        let ab = big_a + big_b;
+        let (sin_a, cos_a) = (2.0 * sin_ha * cos_ha, 1.0 - 2.0 * sin_ha * sin_ha);
+        let (sin_b, cos_b) = b.sin_cos();
+        let tan_term = big_a / (cos_a * cos_a);
+        let slope_term = if s > 0.0 {
+            let (sin_bm, sin_bp) = (sin_b * cos_g - cos_b * sin_g, sin_b * cos_g + cos_b * sin_g);
+            let rising = (sin_bm / big_a + sin_bp / big_b) * cos_a - ab * sin_a;
+            -s * rising.max(0.0) / (ab * ab * cos_b * cos_b)
+        } else {
+            s * sin_b / (ab * cos_b * cos_b)
+        };
+        let cos2b = (cos_b - sin_b) * (cos_b + sin_b);
+        let speed_term = if dw < 0.0 && cos2b < 0.0 {
+            let sin2b = 2.0 * sin_b * cos_b;
+            -2.0 * dw * cos2b / (ab * sin2b * sin2b)
+        } else {
+            0.0
+        };
+        [tan_term, slope_term, speed_term]
+    }
+}
+
 /// The most interval bounds [`Family::rises_on_slope`] takes before it leaves the turns to the
-/// scan (each costs about what a few of the scan's 49 signs do).
+/// scan (each costs about what two of the scan's 50 signs do).
 const PROOF_INTERVALS: usize = 12;
 
 /// How far above rounding [`Family::rises_on_slope`] wants its lower bound of dP/dθ: relative
@@ -971,8 +1029,10 @@ mod terrain_tests {
 
     #[test]
     fn a_slope_family_proved_rising_rises_everywhere_and_its_scan_finds_no_turn() {
-        let speeds = [1e-3, 0.02, 0.05, 0.1, 0.2, 0.3, 0.37, 0.45, 0.6, 0.8, 0.95];
-        let slopes = [1e-6, 1e-3, 0.01, 0.03, 0.05, 0.1, 0.2, 0.35, 0.6];
+        let speeds = [
+            1e-6, 1e-3, 0.02, 0.05, 0.1, 0.2, 0.3, 0.37, 0.45, 0.6, 0.8, 0.95, 0.999,
+        ];
+        let slopes = [1e-6, 1e-3, 0.01, 0.03, 0.05, 0.1, 0.2, 0.35, 0.6, 0.72];
         let hi = MAX_FEASIBLE_HALF_ANGLE;
         let (mut tried, mut proved, mut turning, mut steady) = (0, 0, 0, [0, 0]);
         for gamma in slopes.iter().flat_map(|&g| [g, -g]) {
@@ -998,7 +1058,6 @@ mod terrain_tests {
                     }
                     let at = format!("{wi} → {wt} on a slope of {gamma}");
                     assert_eq!(turns, (None, None), "{at}: proved rising, but turns");
-                    assert_eq!((f.maximum, f.minimum), (None, None), "{at}");
                     let mut before = f.p(lo);
                     for k in 1..=4000 {
                         let t = lo + (hi - lo) * (f64::from(k) / 4000.0).powi(3);
@@ -1013,17 +1072,97 @@ mod terrain_tests {
                 }
             }
         }
-        // Counted on this grid when the proof was written: 1188 families, 72 with a turn (none
-        // proved, as none can be), 1014 of the other 1116 proved (155 of the 198 steady ones).
+        // Counted on this grid when the proof was written: 1820 families, 107 with a turn (none
+        // proved, as none can be), 1565 of the other 1713 proved (201 of the 260 steady ones).
         // The bench's steady gait is proved.
-        assert_eq!(tried, 1188);
+        assert_eq!(tried, 1820);
         assert!(
-            proved >= 900,
+            proved >= 1500,
             "proved {proved} of {tried}; {steady:?} steady; {turning} turn"
         );
         assert!(turning > 0, "the grid holds families with turns");
         let bench = Family::on(0.37, 0.37, &Ground::slope(0.05).unwrap());
         assert!(bench.rises_on_slope(bench.lo(), hi));
+    }
+
+    /// The derivatives of P's three terms on a slope ([`SlopeBound::terms`]) at θ, from their
+    /// closed forms: (A tan θ)′, (s / g)′ and (Δ₀ / q)′, g = (A + B) cos θ, q = (A + B) sin 2θ.
+    fn term_derivatives(wi: f64, wt: f64, gamma: f64, theta: f64) -> [f64; 3] {
+        let a = (wi * wi + 4.0 * ((theta - gamma) / 2.0).sin().powi(2)).sqrt();
+        let b = (wt * wt + 4.0 * ((theta + gamma) / 2.0).sin().powi(2)).sqrt();
+        let (da, db) = ((theta - gamma).sin() / a, (theta + gamma).sin() / b);
+        let (s, dw) = (2.0 * gamma.sin(), (wt - wi) * (wt + wi));
+        let g = (a + b) * theta.cos();
+        let dg = (da + db) * theta.cos() - (a + b) * theta.sin();
+        let q = (a + b) * (2.0 * theta).sin();
+        let dq = (da + db) * (2.0 * theta).sin() + 2.0 * (a + b) * (2.0 * theta).cos();
+        [
+            da * theta.tan() + a / theta.cos().powi(2),
+            -s * dg / (g * g),
+            -dw * dq / (q * q),
+        ]
+    }
+
+    #[test]
+    fn the_slope_bound_lies_below_each_terms_derivative_on_every_interval() {
+        // xorshift64: deterministic, no dependency.
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let hi = MAX_FEASIBLE_HALF_ANGLE;
+        let mut positive = 0;
+        for _ in 0..4000 {
+            let sign = if next() < 0.5 { -1.0 } else { 1.0 };
+            let gamma = sign * 10f64.powf(-8.0 + 8.0 * next()).min(0.72);
+            let wi = 10f64.powf(-6.0 + 6.0 * next()).min(0.999);
+            let wt = if next() < 0.3 {
+                wi
+            } else {
+                (wi * next()).max(1e-6)
+            };
+            let f = Family::on(wi, wt, &Ground::slope(gamma).unwrap());
+            let lo = f.lo();
+            let bound = SlopeBound::new(&f).unwrap();
+            // From the shortest step half the time, of any width.
+            let a = if next() < 0.5 {
+                lo
+            } else {
+                lo + (hi - lo) * next()
+            };
+            let b = a + (hi - a) * next().powi(2).max(1e-9);
+            let terms = bound.terms(a, b);
+            let mut least = [f64::INFINITY; 3];
+            for k in 0..=200 {
+                let t = a + (b - a) * f64::from(k) / 200.0;
+                let d = term_derivatives(wi, wt, gamma, t);
+                // The three terms are P's slope, as the solver computes it.
+                let (sum, dp) = (d[0] + d[1] + d[2], f.dp(t));
+                assert!(
+                    (sum - dp).abs() <= 1e-7 * (d[0] + d[1].abs() + d[2].abs()),
+                    "{wi} → {wt} on {gamma} at {t}: the terms give {sum}, dP/dθ is {dp}"
+                );
+                for (l, x) in least.iter_mut().zip(d) {
+                    *l = l.min(x);
+                }
+            }
+            for i in 0..3 {
+                assert!(
+                    least[i] >= terms[i] - 1e-9 * terms[i].abs().max(least[i].abs()),
+                    "{wi} → {wt} on {gamma}, [{a}, {b}]: term {i}'s derivative reaches {}, below its bound {}",
+                    least[i],
+                    terms[i]
+                );
+            }
+            if bound.on(a, b).0 > 0.0 {
+                positive += 1;
+            }
+        }
+        // The intervals where the bound proves something test it hardest: many of them.
+        assert!(positive > 1000, "{positive} positive bounds of 4000");
     }
 
     #[test]

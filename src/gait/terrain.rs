@@ -208,6 +208,14 @@ impl Ground {
         }
     }
 
+    /// sin(γ/2) and cos(γ/2) on a slope, as the ground keeps them; `None` elsewhere.
+    pub(crate) fn slope_half_angle(&self) -> Option<(f64, f64)> {
+        match self.kind {
+            Kind::Slope { s, c, .. } => Some((s, c)),
+            _ => None,
+        }
+    }
+
     /// Whether this is a step height (not level, not a slope): δ then depends on θ.
     pub(crate) fn is_step(&self) -> bool {
         matches!(self.kind, Kind::Step { .. })
