@@ -8,12 +8,14 @@
 #   bench/cpu_per_request.sh                  # GET /healthz and POST /gait (bare: /echo and /gait), 2 rounds
 #   ROUNDS=3 DURATION=8 bench/cpu_per_request.sh
 #   BIN=/tmp/old/compass-gait bench/cpu_per_request.sh
+#   CONNECTIONS=1 bench/cpu_per_request.sh    # one connection: what a lone caller's request costs
 #
 # Servers on CPU 0, wrk on CPU 1 (as bench/load.sh). Needs `perf` (Debian: linux-perf) and
 # access to the syscalls tracepoints (root, or kernel.perf_event_paranoid ≤ 1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 DURATION=${DURATION:-5}
+CONNECTIONS=${CONNECTIONS:-64}
 ROUNDS=${ROUNDS:-2}
 if [ -z "${BIN:-}" ] || [ -z "${BASE_BIN:-}" ]; then
     cargo build --release --locked --quiet --bin compass-gait --example bare-axum
@@ -48,7 +50,7 @@ for name in bare warn info; do
 done
 
 events=task-clock,context-switches,syscalls:sys_enter_recvfrom,syscalls:sys_enter_writev,syscalls:sys_enter_write,syscalls:sys_enter_epoll_wait,syscalls:sys_enter_futex
-printf 'wrk -t1 -c64 -d%ss, servers on CPU 0, wrk on CPU 1, load %s\n\n' "$DURATION" "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf 'wrk -t1 -c%s -d%ss, servers on CPU 0, wrk on CPU 1, load %s\n\n' "$CONNECTIONS" "$DURATION" "$(cut -d' ' -f1-3 /proc/loadavg)"
 printf '| round | route | server | req/s | CPU µs / request | recvfrom | writev | write | epoll_wait | futex | context switches |\n'
 printf '| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n'
 for round in $(seq "$ROUNDS"); do
@@ -67,7 +69,7 @@ for round in $(seq "$ROUNDS"); do
             perf stat -x, -e "$events" -p "${pid[$server]}" -o "$stat" -- sleep "$DURATION" &
             perf_pid=$!
             out=$(BODY='{"step_length": 0.73, "speed": 0.41}' taskset -c 1 \
-                wrk -t1 -c64 -d"${DURATION}s" "${lua[@]}" "http://127.0.0.1:${port[$server]}$path")
+                wrk -t1 -c"$CONNECTIONS" -d"${DURATION}s" "${lua[@]}" "http://127.0.0.1:${port[$server]}$path")
             wait "$perf_pid"
             requests=$(echo "$out" | awk '/requests in/ {print $1}')
             python3 - "$stat" "$requests" "$DURATION" "$round" "$route" "$name" <<'PY'

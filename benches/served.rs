@@ -16,7 +16,9 @@
 //!   warn`;
 //! - `gait/…`: `POST /gait`, the service's own handler on a bare router (the work, as
 //!   `bench/baseline.rs` serves it), then the service's whole router (`compass_gait::app`, at
-//!   `--log warn`).
+//!   `--log warn`);
+//! - `echo/5` and `gait/5`: the whole stack with the service's subscriber at `info` (text):
+//!   the access line, formatted on the request's thread, queued for the writer thread.
 //!
 //! `cargo bench --bench served`, then `bench/criterion_summary.py served`.
 
@@ -219,6 +221,21 @@ fn served(c: &mut Criterion) {
             &app,
             gait,
         );
+    });
+    // The access line at info (health checks are logged at debug: no line).
+    let (writer, guard) = telemetry::log_writer(std::io::sink(), 8192);
+    std::mem::forget(guard);
+    let info = telemetry::log_subscriber(LogFormat::Text, EnvFilter::new("info"), writer, false);
+    tracing::subscriber::with_default(info, || {
+        for (route, call) in [("echo", echo), ("gait", gait)] {
+            run(
+                &mut group,
+                &rt,
+                &format!("{route}/5 whole stack, info text"),
+                &full,
+                call,
+            );
+        }
     });
     group.finish();
 }
