@@ -159,6 +159,14 @@ fn run(
     });
 }
 
+/// The service's text log subscriber at `filter`, writing through its queue to a sink.
+fn subscriber(filter: &str) -> impl tracing::Subscriber + Send + Sync {
+    let (writer, guard) = telemetry::log_writer(std::io::sink(), 8192);
+    // The writer thread must outlive the benchmark.
+    std::mem::forget(guard);
+    telemetry::log_subscriber(LogFormat::Text, EnvFilter::new(filter), writer, false)
+}
+
 fn served(c: &mut Criterion) {
     let rt = tokio::runtime::Builder::new_current_thread()
         .enable_all()
@@ -193,10 +201,7 @@ fn served(c: &mut Criterion) {
             call,
         );
     }
-    let (writer, guard) = telemetry::log_writer(std::io::sink(), 8192);
-    std::mem::forget(guard);
-    let warn = telemetry::log_subscriber(LogFormat::Text, EnvFilter::new("warn"), writer, false);
-    tracing::subscriber::with_default(warn, || {
+    tracing::subscriber::with_default(subscriber("warn"), || {
         for (route, call) in [("healthz", healthz), ("echo", echo), ("gait", gait)] {
             run(
                 &mut group,
@@ -223,10 +228,7 @@ fn served(c: &mut Criterion) {
         );
     });
     // The access line at info (health checks are logged at debug: no line).
-    let (writer, guard) = telemetry::log_writer(std::io::sink(), 8192);
-    std::mem::forget(guard);
-    let info = telemetry::log_subscriber(LogFormat::Text, EnvFilter::new("info"), writer, false);
-    tracing::subscriber::with_default(info, || {
+    tracing::subscriber::with_default(subscriber("info"), || {
         for (route, call) in [("echo", echo), ("gait", gait)] {
             run(
                 &mut group,
