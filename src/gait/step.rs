@@ -2,7 +2,7 @@
 //!
 //! [`take_step`] is the level step map; [`take_step_on`] takes a [`Ground`] and, off level
 //! ground, evaluates the same map with the two stance angles θ − δ and θ + δ of a
-//! `Tilt` (`take_step_tilted`, `half_step_times_tilted`).
+//! `Tilt` (`take_step_with_tilt`, `half_step_times_tilted`).
 
 use super::numeric::{carlson_rf_from_roots, carlson_rf_pair_from_roots, rf_from_roots_unchecked};
 use super::terrain::{Ground, Tilt};
@@ -573,7 +573,24 @@ pub fn take_step_on(
     }
     let wi = positive("measured_speed", measured_speed)?;
     let theta = half_angle("half_angle", theta)?;
-    take_step_tilted(wi, theta, Angle::new(theta), push_off, ground, limits)
+    let p = not_nan_push_off(push_off)?;
+    let a = Angle::new(theta);
+    let Some(tilt) = Tilt::new(ground, a) else {
+        return Err(too_steep(theta, ground));
+    };
+    step_with_tilt(wi, theta, a, &tilt, p, limits)
+}
+
+/// The push-off, refused when it is not a number.
+#[inline]
+fn not_nan_push_off(p: f64) -> Result<f64, GaitError> {
+    if p.is_nan() {
+        return Err(GaitError::InvalidInput {
+            quantity: "push_off",
+            detail: "must be a number",
+        });
+    }
+    Ok(p)
 }
 
 /// The error for a step of half-angle `theta` that `ground` makes too steep.
@@ -593,30 +610,8 @@ pub(crate) fn too_steep(theta: f64, ground: &Ground) -> GaitError {
     GaitError::physical(Reason::StepTooSteep, detail, None)
 }
 
-/// [`take_step_on`] off level ground, θ validated and its [`Angle`] known.
-pub(crate) fn take_step_tilted(
-    measured_speed: f64,
-    theta: f64,
-    a: Angle,
-    push_off: f64,
-    ground: &Ground,
-    limits: &Limits,
-) -> Result<Step, GaitError> {
-    let wi = positive("measured_speed", measured_speed)?;
-    let p = push_off;
-    if p.is_nan() {
-        return Err(GaitError::InvalidInput {
-            quantity: "push_off",
-            detail: "must be a number",
-        });
-    }
-    let Some(tilt) = Tilt::new(ground, a) else {
-        return Err(too_steep(theta, ground));
-    };
-    take_step_with_tilt(wi, theta, a, &tilt, p, limits)
-}
-
-/// [`take_step_tilted`] with the step's [`Tilt`] known (push-off control computed it for P).
+/// [`take_step_on`] with θ validated and the step's [`Tilt`] known (push-off control computed
+/// it for P).
 pub(crate) fn take_step_with_tilt(
     measured_speed: f64,
     theta: f64,
@@ -626,13 +621,20 @@ pub(crate) fn take_step_with_tilt(
     limits: &Limits,
 ) -> Result<Step, GaitError> {
     let wi = positive("measured_speed", measured_speed)?;
-    let p = push_off;
-    if p.is_nan() {
-        return Err(GaitError::InvalidInput {
-            quantity: "push_off",
-            detail: "must be a number",
-        });
-    }
+    let p = not_nan_push_off(push_off)?;
+    step_with_tilt(wi, theta, a, tilt, p, limits)
+}
+
+/// The step map off level ground, the speed, θ and P checked (a positive speed, P a number).
+#[inline]
+fn step_with_tilt(
+    wi: f64,
+    theta: f64,
+    a: Angle,
+    tilt: &Tilt,
+    p: f64,
+    limits: &Limits,
+) -> Result<Step, GaitError> {
     if p.abs() > tol::INPUT_CEILING {
         let reason = if p < 0.0 {
             Reason::NegativePushOff
