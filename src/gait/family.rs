@@ -446,9 +446,9 @@ impl Family {
     /// Where their sum ([`SlopeBound::on`]) is positive by more than rounding could move it, P
     /// rises on [a, b]. The range is taken in thirds; an interval where the sum is not positive
     /// is halved, up to [`PROOF_INTERVALS`] bounds in all, and then the proof gives up (false:
-    /// the scan decides, as before). Where it succeeds the
-    /// slope's sign is positive everywhere, so the scan would have found no change of sign and
-    /// no turn: the answer is the scan's, for a few bounds instead of 50 signs.
+    /// the scan decides, as before). Where it succeeds the slope's sign is positive everywhere,
+    /// so the scan would have found no change of sign and no turn: the answer is the scan's,
+    /// for a few bounds instead of 50 signs.
     fn rises_on_slope(&self, lo: f64, hi: f64) -> bool {
         let Some(gamma) = self.ground.slope_angle() else {
             return false;
@@ -843,7 +843,7 @@ impl SlopeBound {
             dw: (wt - wi) * (wt + wi),
             s: 2.0 * sin_g,
             sin_g,
-            cos_g: 1.0 - 2.0 * sin_hg * sin_hg,
+            cos_g: Tilt::cos_slope(&family.ground),
             sin_hg,
             cos_hg,
         })

@@ -14,10 +14,9 @@
 //! among them is the answer (P(θ) at w₀ is scanned only where a lower bound of its slope over a
 //! few intervals does not prove it increasing: `Family::rises_on_slope`). The scans of V(θ)
 //! and of the push-off branch ([`RootScan`]; P(θ) is the push-off family's, `Family::levels`)
-//! go from the top down and stop at the
-//! first root that is a gait, starting at the bound arccos(2/3) − |γ| above which no steady gait
-//! keeps both margins (both stance angles must stay below arccos(2/3)); only when no root below
-//! it is a gait do they scan above it, for the longest root's error. Before any scan, the
+//! go from the top down and stop at the first root that is a gait, starting at the bound
+//! arccos(2/3) − |γ| above which no steady gait keeps both margins (both stance angles must stay
+//! below arccos(2/3)); only when no root below it is a gait do they scan above it, for the longest root's error. Before any scan, the
 //! (w₀, V₀) route and the push-off branch's routes try one bracket whose ends are those of the
 //! range a gait can lie in (for V(θ) at w₀, [shortest step, arccos((w₀² + 2 + floor)/3) − |γ|];
 //! for the branch, [shortest step, the bound or the branch's end]): on those ranges V(θ) has no
@@ -948,7 +947,6 @@ impl Slope {
         };
         match push_off_branch_tilted(angle, &tilt, p) {
             Ok(w) => self.assemble_at(theta, w, Some(p), Some((angle, tilt))),
-            Err(Reason::StepTooSteep) => Err(too_steep(theta, &self.ground)),
             Err(reason) => Err(GaitError::physical(
                 reason,
                 format!(

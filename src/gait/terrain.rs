@@ -248,10 +248,9 @@ pub(crate) struct Tilt {
 impl Tilt {
     /// cos δ on a slope, exactly as [`Tilt::new`] computes it (1 − 2 sin²(γ/2)); 1 elsewhere.
     pub(crate) fn cos_slope(ground: &Ground) -> f64 {
-        match ground.kind {
-            Kind::Slope { s, .. } => 1.0 - 2.0 * s * s,
-            _ => 1.0,
-        }
+        ground
+            .slope_half_angle()
+            .map_or(1.0, |(s, _)| 1.0 - 2.0 * s * s)
     }
 
     /// The tilt of a step of half-angle θ (given by its [`Angle`]) on `ground`; `None` when the
