@@ -10,7 +10,9 @@
 //!
 //! - `stack/…`: the layers added one at a time, without a log subscriber, then the whole stack
 //!   with the service's own subscriber (`telemetry::log_subscriber`, writing through
-//!   `telemetry::log_writer` to a sink) at `--log warn`, `info` text and `info` JSON, then
+//!   `telemetry::log_writer` to a sink) at `--log warn`, `info` text and `info` JSON (and row
+//!   9b: the `info` text line by tracing-subscriber's own formatter, as the service wrote it
+//!   up to `8abcc37`, beside row 9's `telemetry::TextLine`, the same bytes), then
 //!   with CORS configured, for requests without and with `Origin`; and load shedding (the
 //!   heavy routes' admission: the body read into memory, a slot taken) alone on the bare
 //!   routes (row 13, against row 1).
@@ -123,11 +125,27 @@ fn run(
 }
 
 /// The service's log subscriber at `filter`, writing through the service's queue to a sink.
-fn subscriber(format: LogFormat, filter: &str) -> impl tracing::Subscriber + Send + Sync {
+fn subscriber(format: LogFormat, filter: &str) -> Box<dyn tracing::Subscriber + Send + Sync> {
     let (writer, guard) = telemetry::log_writer(std::io::sink(), 8192);
     // The writer thread must outlive the benchmark.
     std::mem::forget(guard);
     telemetry::log_subscriber(format, EnvFilter::new(filter), writer, false)
+}
+
+/// The service's text subscriber at `info` as it was up to `8abcc37`: tracing-subscriber's own
+/// formatter for the line, which `telemetry::TextLine` now writes byte for byte.
+fn stock_text_subscriber() -> Box<dyn tracing::Subscriber + Send + Sync> {
+    let (writer, guard) = telemetry::log_writer(std::io::sink(), 8192);
+    std::mem::forget(guard);
+    Box::new(
+        tracing_subscriber::fmt()
+            .with_env_filter(EnvFilter::new("info"))
+            .with_target(false)
+            .with_ansi(false)
+            .log_internal_errors(false)
+            .with_writer(writer)
+            .finish(),
+    )
 }
 
 /// The runtime every group drives its requests on, with the process's metrics registry
@@ -214,12 +232,25 @@ fn stack(c: &mut Criterion) {
             post_to("/echo")
         });
     }
-    for (name, format, filter) in [
-        ("8 whole stack, --log warn", LogFormat::Text, "warn"),
-        ("9 whole stack, info text", LogFormat::Text, "info"),
-        ("10 whole stack, info json", LogFormat::Json, "info"),
+    for (name, subscriber) in [
+        (
+            "8 whole stack, --log warn",
+            subscriber(LogFormat::Text, "warn"),
+        ),
+        (
+            "9 whole stack, info text",
+            subscriber(LogFormat::Text, "info"),
+        ),
+        (
+            "9b whole stack, info text by tracing-subscriber's formatter",
+            stock_text_subscriber(),
+        ),
+        (
+            "10 whole stack, info json",
+            subscriber(LogFormat::Json, "info"),
+        ),
     ] {
-        tracing::subscriber::with_default(subscriber(format, filter), || {
+        tracing::subscriber::with_default(subscriber, || {
             run(&mut group, &rt, &format!("healthz/{name}"), &full, healthz);
             run(&mut group, &rt, &format!("echo/{name}"), &full, || {
                 post_to("/echo")

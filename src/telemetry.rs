@@ -1,5 +1,8 @@
 //! Logs (tracing, text or JSON) and the Prometheus metrics registry.
 //!
+//! A text line is tracing-subscriber's default line (without colour: [`TextLine`], the same
+//! bytes without its general formatter), a JSON line its JSON line ([`JsonLine`]).
+//!
 //! Logging never blocks a request, whatever standard output does. A request's thread formats
 //! its line and appends it to a bounded in-memory queue under a lock held for the copy only
 //! ([`LogWriter`]); it makes no system call, but for the one line that fills half the queue
@@ -28,6 +31,9 @@ use tracing_subscriber::EnvFilter;
 use tracing_subscriber::fmt::MakeWriter;
 
 use crate::config::LogFormat;
+
+mod text;
+pub use text::{TextFields, TextLine};
 
 /// Latency histogram buckets, seconds: 10 µs to 10 s.
 const LATENCY_BUCKETS: [f64; 13] = [
@@ -114,7 +120,14 @@ where
         .log_internal_errors(false)
         .with_writer(writer);
     match format {
-        LogFormat::Text => Box::new(builder.finish()),
+        // Colour on: tracing-subscriber's own line. Off: the same line by [`TextLine`].
+        LogFormat::Text if ansi => Box::new(builder.finish()),
+        LogFormat::Text => Box::new(
+            builder
+                .fmt_fields(TextFields)
+                .event_format(TextLine::new())
+                .finish(),
+        ),
         // The request's span once, under `span` (`span.request_id`): not again in `spans`, the
         // list of every span the event is in, which here is the same one. [`JsonLine`] writes
         // tracing-subscriber's `json().flatten_event(true).with_current_span(true)
