@@ -9,6 +9,11 @@
 #   ROUNDS=3 DURATION=8 bench/cpu_per_request.sh
 #   BIN=/tmp/old/compass-gait bench/cpu_per_request.sh
 #   CONNECTIONS=1 bench/cpu_per_request.sh    # one connection: what a lone caller's request costs
+#   BEFORE_BIN=/tmp/old/compass-gait bench/cpu_per_request.sh   # an older build too, at --log
+#                                             # info (before), in the same rounds
+#   LOOP=1 bench/cpu_per_request.sh           # also bare axum's routes under compass-gait's own
+#                                             # accept loop ("bare+loop": connection cap, header-read
+#                                             # and write timeouts, TCP_NODELAY), between bare and warn
 #
 # Servers on CPU 0, wrk on CPU 1 (as bench/load.sh). Needs `perf` (Debian: linux-perf) and
 # access to the syscalls tracepoints (root, or kernel.perf_event_paranoid ≤ 1).
@@ -31,18 +36,34 @@ free_port() {
 pids=()
 trap 'for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true' EXIT
 declare -A port pid
-start() { # name command...
-    local name=$1 p
+start() { # name command... (the address last, or in place of an argument `@ADDR`)
+    local name=$1 p a args=()
     shift
     p=$(free_port)
-    taskset -c 0 "$@" "127.0.0.1:$p" >/dev/null 2>&1 &
+    for a in "$@"; do
+        [ "$a" = @ADDR ] && a="127.0.0.1:$p"
+        args+=("$a")
+    done
+    [[ " $* " == *" @ADDR "* ]] || args+=("127.0.0.1:$p")
+    taskset -c 0 "${args[@]}" >/dev/null 2>&1 &
     pids+=($!)
     port[$name]=$p pid[$name]=$!
 }
+LOOP=${LOOP:-0}
 start bare "$BASE_BIN"
+names=(bare)
+if [ "$LOOP" = 1 ]; then
+    start bare+loop "$BASE_BIN" @ADDR --accept-loop
+    names+=(bare+loop)
+fi
 start warn "$BIN" --log warn --addr
 start info "$BIN" --log info --addr
-for name in bare warn info; do
+names+=(warn info)
+if [ -n "${BEFORE_BIN:-}" ]; then
+    start before "$BEFORE_BIN" --log info --addr
+    names+=(before)
+fi
+for name in "${names[@]}"; do
     for _ in $(seq 100); do
         curl -sf "http://127.0.0.1:${port[$name]}/healthz" >/dev/null && break
         sleep 0.1
@@ -55,7 +76,11 @@ printf '| round | route | server | req/s | CPU µs / request | recvfrom | writev
 printf '| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n'
 for round in $(seq "$ROUNDS"); do
     for route in "GET /healthz" "POST /gait"; do
-        for name in bare bare+work warn info; do
+        rows=(bare bare+work warn info)
+        # Its POST is the service's /gait handler, as bare+work's, under the service's loop.
+        [ "$LOOP" = 1 ] && rows=(bare bare+work bare+loop warn info)
+        [ -n "${BEFORE_BIN:-}" ] && rows+=(before)
+        for name in "${rows[@]}"; do
             server=$name path=/healthz lua=()
             if [ "$name" = bare+work ]; then
                 [ "$route" = "POST /gait" ] || continue
