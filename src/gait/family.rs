@@ -261,7 +261,13 @@ impl Family {
     /// P(θ) and dP/dθ together ([`Self::p`], [`Self::dp`]), off level ground from one tilt.
     pub(crate) fn p_and_dp(&self, theta: f64) -> (f64, f64) {
         if self.ground.is_level() {
-            return (self.p(theta), self.dp(theta));
+            if theta == 0.0 {
+                return (self.p(theta), self.dp(theta));
+            }
+            // One angle for both: the bits of `p` and `dp`, without a second sine and cosine
+            // and square roots.
+            let (n, dn, sin2, cos2) = self.level_terms(Angle::new(theta));
+            return (n / sin2, (dn * sin2 - n * 2.0 * cos2) / (sin2 * sin2));
         }
         let angle = Angle::new(theta);
         let Some(t) = Tilt::new(&self.ground, angle) else {
@@ -527,8 +533,15 @@ impl Family {
         if !self.ground.is_level() {
             return self.slope_sign_tilted(theta);
         }
+        let (n, dn, sin2, cos2) = self.level_terms(Angle::new(theta));
+        dn * sin2 - n * 2.0 * cos2
+    }
+
+    /// On level ground, P's numerator N (P = N / sin 2θ, as [`push_off_with`] writes it), its
+    /// derivative N′, and (sin 2θ, cos 2θ).
+    #[inline]
+    fn level_terms(&self, angle: Angle) -> (f64, f64, f64, f64) {
         let (wi, wt) = (self.wi, self.wt);
-        let angle = Angle::new(theta);
         let r = angle.rise();
         let a = (wi * wi + r).sqrt();
         let b = (wt * wt + r).sqrt();
@@ -537,7 +550,7 @@ impl Family {
         let n = (wt - wi) * (wt + wi) / (a + b) + 2.0 * a * sin_t * sin_t;
         // dA/dθ = sin θ / A, dB/dθ = sin θ / B.
         let dn = sin_t / b - sin_t / a * cos2 + 2.0 * a * sin2;
-        dn * sin2 - n * 2.0 * cos2
+        (n, dn, sin2, cos2)
     }
 
     /// dP/dθ.
@@ -935,6 +948,27 @@ pub(crate) fn snap(p: f64, top: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::gait::step::margin;
+
+    #[test]
+    fn on_level_ground_p_and_dp_together_are_p_and_dp_to_the_bit() {
+        let speeds = [0.0, 1e-9, 0.05, 0.3, 0.369, 0.37, 0.371, 0.6, 0.95];
+        let mut checked = 0;
+        for &wi in &speeds {
+            for &wt in &speeds {
+                let f = Family::new(wi, wt);
+                for k in 0..=200 {
+                    let theta = MAX_FEASIBLE_HALF_ANGLE * f64::from(k) / 200.0;
+                    for t in [theta, theta * 1e-7] {
+                        let (p, dp) = f.p_and_dp(t);
+                        assert_eq!(p.to_bits(), f.p(t).to_bits(), "P, {wi} {wt} {t}");
+                        assert_eq!(dp.to_bits(), f.dp(t).to_bits(), "dP, {wi} {wt} {t}");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(checked, 81 * 201 * 2);
+    }
 
     #[test]
     fn p_is_monotone_on_each_piece() {

@@ -105,9 +105,11 @@ async fn a_client_that_stalls_in_its_headers_is_disconnected_while_healthz_keeps
         }
         stalled.push((tcp, opened));
     }
-    // The stalled sockets take nothing from other clients.
+    // The stalled sockets take nothing from other clients. Each check on a connection of its
+    // own: a pooled keep-alive connection idle past the 300 ms would be closed by the server
+    // as the client reused it (the race this test once lost through the client's pool).
     for _ in 0..5 {
-        s.get("/healthz").await.ok();
+        healthz_on(&mut connect(&s).await).await;
     }
     for (mut tcp, opened) in stalled {
         let sent = read_until_closed(&mut tcp, Duration::from_millis(300) + SLACK)
@@ -122,7 +124,7 @@ async fn a_client_that_stalls_in_its_headers_is_disconnected_while_healthz_keeps
         let sent = String::from_utf8_lossy(&sent);
         assert!(sent.is_empty() || sent.starts_with("HTTP/1.1 4"), "{sent}");
     }
-    s.get("/healthz").await.ok();
+    healthz_on(&mut connect(&s).await).await;
 }
 
 #[tokio::test]
