@@ -131,20 +131,21 @@ fn write_utc(secs: u64, micros: u32, out: &mut [u8; 28]) {
     let (year, month, day) = civil_from_days(secs / 86_400);
     let in_day = secs % 86_400;
     let (hour, minute, second) = (in_day / 3600, in_day / 60 % 60, in_day % 60);
-    digits(&mut out[0..4], year);
-    out[4] = b'-';
-    digits(&mut out[5..7], month);
-    out[7] = b'-';
-    digits(&mut out[8..10], day);
-    out[10] = b'T';
-    digits(&mut out[11..13], hour);
-    out[13] = b':';
-    digits(&mut out[14..16], minute);
-    out[16] = b':';
-    digits(&mut out[17..19], second);
-    out[19] = b'.';
-    digits(&mut out[20..26], u64::from(micros));
-    out[26] = b'Z';
+    // Each field's digits and the character after them.
+    let fields = [
+        (0..4, year, b'-'),
+        (5..7, month, b'-'),
+        (8..10, day, b'T'),
+        (11..13, hour, b':'),
+        (14..16, minute, b':'),
+        (17..19, second, b'.'),
+        (20..26, u64::from(micros), b'Z'),
+    ];
+    for (at, value, after) in fields {
+        let end = at.end;
+        digits(&mut out[at], value);
+        out[end] = after;
+    }
     out[27] = b' ';
 }
 
@@ -553,6 +554,34 @@ mod tests {
         tracing::error!("");
     }
 
+    /// tracing-subscriber's text subscriber as the service configures it (every level), into
+    /// `theirs`, and the same with our formatter, into `ours`.
+    fn subscribers(
+        ansi: bool,
+        sanitize: bool,
+        theirs: &Captured,
+        ours: &Captured,
+    ) -> (
+        impl tracing::Subscriber + Send + Sync,
+        impl tracing::Subscriber + Send + Sync,
+    ) {
+        let builder = || {
+            tracing_subscriber::fmt()
+                .with_max_level(tracing::Level::TRACE)
+                .with_target(false)
+                .with_ansi(ansi)
+                .with_ansi_sanitization(sanitize)
+        };
+        (
+            builder().with_writer(theirs.clone()).finish(),
+            builder()
+                .with_writer(ours.clone())
+                .fmt_fields(TextFields)
+                .event_format(TextLine::new())
+                .finish(),
+        )
+    }
+
     fn lines(subscriber: impl tracing::Subscriber + Send + Sync, out: &Captured) -> String {
         tracing::subscriber::with_default(subscriber, events);
         String::from_utf8(out.0.lock().unwrap().clone()).unwrap()
@@ -562,22 +591,7 @@ mod tests {
     fn the_text_line_is_tracing_subscribers_text_line_byte_for_byte() {
         let (theirs, ours) = (Captured::default(), Captured::default());
         for sanitize in [true, false] {
-            let them = tracing_subscriber::fmt()
-                .with_max_level(tracing::Level::TRACE)
-                .with_target(false)
-                .with_ansi(false)
-                .with_ansi_sanitization(sanitize)
-                .with_writer(theirs.clone())
-                .finish();
-            let us = tracing_subscriber::fmt()
-                .with_max_level(tracing::Level::TRACE)
-                .with_target(false)
-                .with_ansi(false)
-                .with_ansi_sanitization(sanitize)
-                .with_writer(ours.clone())
-                .fmt_fields(TextFields)
-                .event_format(TextLine::new())
-                .finish();
+            let (them, us) = subscribers(false, sanitize, &theirs, &ours);
             let (want, got) = (lines(them, &theirs), lines(us, &ours));
             theirs.0.lock().unwrap().clear();
             ours.0.lock().unwrap().clear();
@@ -607,20 +621,7 @@ mod tests {
     #[test]
     fn with_colour_on_the_line_is_tracing_subscribers_own() {
         let (theirs, ours) = (Captured::default(), Captured::default());
-        let them = tracing_subscriber::fmt()
-            .with_max_level(tracing::Level::TRACE)
-            .with_target(false)
-            .with_ansi(true)
-            .with_writer(theirs.clone())
-            .finish();
-        let us = tracing_subscriber::fmt()
-            .with_max_level(tracing::Level::TRACE)
-            .with_target(false)
-            .with_ansi(true)
-            .with_writer(ours.clone())
-            .fmt_fields(TextFields)
-            .event_format(TextLine::new())
-            .finish();
+        let (them, us) = subscribers(true, true, &theirs, &ours);
         let (want, got) = (lines(them, &theirs), lines(us, &ours));
         assert!(want.contains('\u{1b}'));
         let strip = |s: &str| -> Vec<String> {
