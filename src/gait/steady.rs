@@ -16,14 +16,14 @@
 //! and of the push-off branch ([`RootScan`]; P(θ) is the push-off family's, `Family::levels`)
 //! go from the top down and stop at the first root that is a gait, starting at the bound
 //! arccos(2/3) − |γ| above which no steady gait keeps both margins (both stance angles must stay
-//! below arccos(2/3)); only when no root below it is a gait do they scan above it, for the longest root's error. Before any scan, the
-//! (w₀, V₀) route and the push-off branch's routes try one bracket whose ends are those of the
-//! range a gait can lie in (for V(θ) at w₀, [shortest step, arccos((w₀² + 2 + floor)/3) − |γ|];
-//! for the branch, [shortest step, the bound or the branch's end]): on those ranges V(θ) has no
-//! interior maximum, and along the branch T₀ rises and V₀ falls (sampled by unit tests, not
-//! proved), so opposite signs at the ends mean one root, the longest that can be a gait. Where
-//! the ends agree or the root is refused, the scan decides. A slope of 0 is level ground: the
-//! level code, the same bits.
+//! below arccos(2/3)); only when no root below it is a gait do they scan above it, for the
+//! longest root's error. Before any scan, the (w₀, V₀) route and the push-off branch's routes
+//! try one bracket whose ends are those of the range a gait can lie in (for V(θ) at w₀,
+//! [shortest step, arccos((w₀² + 2 + floor)/3) − |γ|]; for the branch, [shortest step, the
+//! bound or the branch's end]): on those ranges V(θ) has no interior maximum, and along the
+//! branch T₀ rises and V₀ falls (sampled by unit tests, not proved), so opposite signs at the
+//! ends mean one root, the longest that can be a gait. Where the ends agree or the root is
+//! refused, the scan decides. A slope of 0 is level ground: the level code, the same bits.
 
 use std::f64::consts::FRAC_PI_2;
 
