@@ -9,7 +9,7 @@
 use super::family::{Family, HalfAngleInterval, push_off_tilted, push_off_with, snap};
 use super::numeric::brent_with;
 use super::step::{Angle, take_step_at, take_step_with_tilt, too_steep};
-use super::terrain::{Ground, Tilt};
+use super::terrain::{Ground, Surface, Tilt};
 use super::{
     GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, Reason, SteadyGait, Step, half_angle, positive,
     target, tol,
@@ -274,7 +274,7 @@ fn step_length_control(
     nominal: &SteadyGait,
     wi: f64,
     wt: f64,
-    family: &Family,
+    family: &Family<impl Surface>,
     limits: &Limits,
 ) -> Result<Control, GaitError> {
     let (theta0, p0) = (nominal.half_angle, nominal.push_off);
@@ -364,7 +364,7 @@ pub(crate) fn optimal_control_on(
 
 /// The optimal step over known feasible `intervals` of `family` (see [`optimal_control`]).
 pub(crate) fn choose(
-    family: &Family,
+    family: &Family<impl Surface>,
     intervals: &[HalfAngleInterval],
     wi: f64,
     wt: f64,
@@ -437,7 +437,11 @@ pub(crate) fn choose(
 
 /// The half-angles of least push-off over the intervals (several when they tie); empty when
 /// the least is approached only as θ → 0 and never reached.
-fn least_work_candidates(family: &Family, intervals: &[HalfAngleInterval], top: f64) -> Vec<f64> {
+fn least_work_candidates(
+    family: &Family<impl Surface>,
+    intervals: &[HalfAngleInterval],
+    top: f64,
+) -> Vec<f64> {
     let mut points = Vec::new();
     for i in intervals {
         points.extend(
@@ -470,7 +474,7 @@ fn least_work_candidates(family: &Family, intervals: &[HalfAngleInterval], top: 
 /// P = P₀ (so it never does worse than push-off or step-length control), and the stationary
 /// points of the objective found by scanning its derivative.
 fn nearest_nominal_candidates(
-    family: &Family,
+    family: &Family<impl Surface>,
     intervals: &[HalfAngleInterval],
     theta0: f64,
     p0: f64,
@@ -512,7 +516,12 @@ fn nearest_nominal_candidates(
 
 /// Why no step reaches `wt` from `wi` within `limits`, as the error to report: first what
 /// the physics forbids, then which limit excludes what the physics allows.
-pub(crate) fn unreachable(family: &Family, wi: f64, wt: f64, limits: &Limits) -> GaitError {
+pub(crate) fn unreachable(
+    family: &Family<impl Surface>,
+    wi: f64,
+    wt: f64,
+    limits: &Limits,
+) -> GaitError {
     let ground = *family.ground();
     if !ground.is_level() && family.lo() >= MAX_FEASIBLE_HALF_ANGLE {
         return too_steep(family.lo(), &ground);

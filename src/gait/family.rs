@@ -25,12 +25,21 @@
 //! steady family among them). The property tests scan both shapes densely. The force bound is
 //! closed form again: cos φ − h = cos ψ links the two stance angles, so the θ where one of them
 //! reaches its Eqn 3 or Eqn 7 bound is `asin(sin(φ/2)) + asin(√(sin²(φ/2) ± h/2))`.
+//!
+//! # Level ground when compiled
+//! `Family<S>` is generic over its `Surface`. `Family::new` makes a `Family<Level>`: every
+//! `is_level` check is then a constant, the terrain branches are not compiled in, and the level
+//! solver (optimal control, reachability, the plans, step-length control) runs the code it ran
+//! before terrain, without a check per evaluation of P. `Family::on` makes a
+//! `Family<Ground>`, which decides at run time; on level ground its answers are those of
+//! `Family::new` to the bit (its level branches are the same code; a unit test holds them
+//! equal). The entry points with a [`Ground`] send level ground to the level functions first.
 
 use std::f64::consts::FRAC_PI_2;
 
 use super::numeric::brent_with;
 use super::step::Angle;
-use super::terrain::{Ground, Rises, Tilt};
+use super::terrain::{Ground, Level, Rises, Surface, Tilt};
 use super::{GaitError, Limits, MAX_FEASIBLE_HALF_ANGLE, half_angle, tol};
 
 /// The push-off that takes a walker from mid-stance speed `wi` to `wt` in one step of
@@ -154,11 +163,12 @@ pub struct HalfAngleInterval {
 /// (0, arccos(2/3)) found once (on level ground there is one only when wᵢ₊₁ > wᵢ), and on
 /// terrain the maximum before it, if any, and the shortest step the ground allows.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Family {
+pub(crate) struct Family<S> {
     wi: f64,
     wt: f64,
     minimum: Option<f64>,
-    ground: Ground,
+    /// The ground, as a [`Surface`]: [`Level`] or a run-time [`Ground`].
+    surface: S,
     /// Terrain only: a local maximum before the minimum (uphill slopes).
     maximum: Option<f64>,
     /// The shortest half-angle of the family: [`tol::MIN_HALF_ANGLE`] on level ground, else the
@@ -168,26 +178,17 @@ pub(crate) struct Family {
     deferred: bool,
 }
 
-impl Family {
+impl Family<Level> {
+    /// The family on level ground, every is-level branch compiled away.
     pub(crate) fn new(wi: f64, wt: f64) -> Self {
-        let mut family = Family {
-            wi,
-            wt,
-            minimum: None,
-            ground: Ground::LEVEL,
-            maximum: None,
-            lo: tol::MIN_HALF_ANGLE,
-            deferred: false,
-        };
-        family.minimum = family.find_minimum();
-        family
+        Family::level(wi, wt, Level)
     }
+}
 
-    /// The family on `ground`: [`Self::new`] on level ground.
+impl Family<Ground> {
+    /// The family on `ground`, decided at run time: on level ground the fields of
+    /// [`Family::new`], and the same answers (each method's level branch).
     pub(crate) fn on(wi: f64, wt: f64, ground: &Ground) -> Self {
-        if ground.is_level() {
-            return Family::new(wi, wt);
-        }
         let mut family = Family::on_deferred(wi, wt, ground);
         family.undefer();
         family
@@ -195,15 +196,16 @@ impl Family {
 
     /// [`Self::on`], but for a step height without searching the minimum yet: enough for
     /// [`Self::levels`] and [`Self::take_step`], which search it only when they need it.
+    #[inline(always)]
     pub(crate) fn on_deferred(wi: f64, wt: f64, ground: &Ground) -> Self {
         if ground.is_level() {
-            return Family::new(wi, wt);
+            return Family::level(wi, wt, Ground::LEVEL);
         }
         let mut family = Family {
             wi,
             wt,
             minimum: None,
-            ground: *ground,
+            surface: *ground,
             maximum: None,
             lo: shortest_step(ground),
             deferred: true,
@@ -211,6 +213,23 @@ impl Family {
         if !ground.is_step() {
             family.undefer();
         }
+        family
+    }
+}
+
+impl<S: Surface> Family<S> {
+    /// The level family on `surface` (level ground): the minimum found now.
+    fn level(wi: f64, wt: f64, surface: S) -> Self {
+        let mut family = Family {
+            wi,
+            wt,
+            minimum: None,
+            surface,
+            maximum: None,
+            lo: tol::MIN_HALF_ANGLE,
+            deferred: false,
+        };
+        family.minimum = family.find_minimum();
         family
     }
 
@@ -223,8 +242,9 @@ impl Family {
     }
 
     /// The ground the family's steps land on.
+    #[inline]
     pub(crate) fn ground(&self) -> &Ground {
-        &self.ground
+        self.surface.ground()
     }
 
     /// The shortest half-angle of the family (see the field).
@@ -239,20 +259,20 @@ impl Family {
         p: f64,
         limits: &Limits,
     ) -> Result<super::Step, GaitError> {
-        if self.ground.is_level() {
+        if self.surface.is_level() {
             super::take_step(self.wi, theta, p, limits)
         } else {
-            super::take_step_on(self.wi, theta, p, &self.ground, limits)
+            super::take_step_on(self.wi, theta, p, self.ground(), limits)
         }
     }
 
     /// P(θ); at θ = 0 its limit (level ground), NaN where the ground makes θ too steep.
     pub(crate) fn p(&self, theta: f64) -> f64 {
-        if self.ground.is_level() {
+        if self.surface.is_level() {
             return push_off_at(self.wi, self.wt, theta);
         }
         let angle = Angle::new(theta);
-        match Rises::new(&self.ground, angle) {
+        match Rises::new(self.ground(), angle) {
             Some(rises) => push_off_rises(self.wi, self.wt, angle, &rises),
             None => f64::NAN,
         }
@@ -260,7 +280,7 @@ impl Family {
 
     /// P(θ) and dP/dθ together ([`Self::p`], [`Self::dp`]), off level ground from one tilt.
     pub(crate) fn p_and_dp(&self, theta: f64) -> (f64, f64) {
-        if self.ground.is_level() {
+        if self.surface.is_level() {
             if theta == 0.0 {
                 return (self.p(theta), self.dp(theta));
             }
@@ -270,7 +290,7 @@ impl Family {
             return (n / sin2, (dn * sin2 - n * 2.0 * cos2) / (sin2 * sin2));
         }
         let angle = Angle::new(theta);
-        let Some(t) = Tilt::new(&self.ground, angle) else {
+        let Some(t) = Tilt::new(self.ground(), angle) else {
             return (f64::NAN, f64::NAN);
         };
         let (n, sign) = self.numerator_and_slope_sign(angle, &t);
@@ -288,7 +308,7 @@ impl Family {
         let (sin2, cos2) = angle.double();
         let (sin_t, cos_t) = (angle.sin(), angle.cos());
         let dw = (wt - wi) * (wt + wi);
-        match (self.ground.step_height(), self.ground.is_step()) {
+        match (self.ground().step_height(), self.ground().is_step()) {
             (Some(h), true) => {
                 let big_s = 2.0 * sin_t;
                 if !(h.abs() < 0.5 * big_s * big_s) {
@@ -302,7 +322,7 @@ impl Family {
                 if !(before.min(after) > tol::RISE_CONDITIONED * h.abs()) {
                     // Near the steep limit: the half-angle form, scaled alike (continuous for
                     // the root finder).
-                    let Some(t) = Tilt::new(&self.ground, angle) else {
+                    let Some(t) = Tilt::new(self.ground(), angle) else {
                         return f64::NAN;
                     };
                     let a = (wi * wi + t.before.rise()).sqrt();
@@ -322,7 +342,7 @@ impl Family {
                 dn * ab * sin2 - n_ab * a * b * 2.0 * cos2 * big_s * sr
             }
             _ => {
-                let Some(t) = Tilt::new(&self.ground, angle) else {
+                let Some(t) = Tilt::new(self.ground(), angle) else {
                     return f64::NAN;
                 };
                 let a = (wi * wi + t.before.rise()).sqrt();
@@ -340,7 +360,7 @@ impl Family {
     /// step height (sin δ = h/(2 sin θ)), 0 on a slope.
     fn slope_sign_tilted(&self, theta: f64) -> f64 {
         let angle = Angle::new(theta);
-        let Some(t) = Tilt::new(&self.ground, angle) else {
+        let Some(t) = Tilt::new(self.ground(), angle) else {
             return f64::NAN;
         };
         self.numerator_and_slope_sign(angle, &t).1
@@ -354,7 +374,7 @@ impl Family {
         let (sin_t, cos_t) = (angle.sin(), angle.cos());
         let (sin2, cos2) = angle.double();
         let n = ((wt - wi) * (wt + wi) + 2.0 * t.rise) / (a + b) + 2.0 * a * sin_t * sin_t;
-        let d_delta = if self.ground.is_step() {
+        let d_delta = if self.ground().is_step() {
             -t.sin_delta * cos_t / (t.cos_delta * sin_t)
         } else {
             0.0
@@ -373,8 +393,8 @@ impl Family {
         if !(lo < hi) {
             return (None, None);
         }
-        if self.ground.is_step()
-            && let Some(h) = self.ground.step_height()
+        if self.ground().is_step()
+            && let Some(h) = self.ground().step_height()
         {
             return (None, self.step_minimum(|t| self.turn_sign(t), lo, hi, h));
         }
@@ -456,7 +476,7 @@ impl Family {
     /// so the scan would have found no change of sign and no turn: the answer is the scan's,
     /// for a few bounds instead of 50 signs.
     fn rises_on_slope(&self, lo: f64, hi: f64) -> bool {
-        let Some(gamma) = self.ground.slope_angle() else {
+        let Some(gamma) = self.ground().slope_angle() else {
             return false;
         };
         let g = gamma.abs();
@@ -530,7 +550,7 @@ impl Family {
 
     /// A function with the sign of dP/dθ: `N′S − NS′` for P = N/S.
     fn slope_sign(&self, theta: f64) -> f64 {
-        if !self.ground.is_level() {
+        if !self.surface.is_level() {
             return self.slope_sign_tilted(theta);
         }
         let (n, dn, sin2, cos2) = self.level_terms(Angle::new(theta));
@@ -658,7 +678,7 @@ impl Family {
     /// form: `3 cos θ − 2 − max(wᵢ, wᵢ₊₁)² = required`. `None` when no θ > 0 satisfies it.
     /// On terrain the smaller of the two bounds of [`Self::force_bounds`].
     pub(crate) fn force_bound(&self, required: f64) -> Option<f64> {
-        if self.ground.is_level() {
+        if self.surface.is_level() {
             return force_bound(self.wi.max(self.wt), required);
         }
         match self.force_bounds(required) {
@@ -679,7 +699,7 @@ impl Family {
         let s_sq = |w: f64| (1.0 - w * w - floor) / 6.0;
         let (before, after) = (s_sq(self.wi), s_sq(self.wt));
         let half = |x: f64| (x.sqrt().min(1.0)).asin();
-        let (b, a) = match (self.ground.step_height(), self.ground.slope_angle()) {
+        let (b, a) = match (self.ground().step_height(), self.ground().slope_angle()) {
             (Some(h), _) => (
                 (before > 0.0 && before + 0.5 * h >= 0.0)
                     .then(|| half(before) + half(before + 0.5 * h)),
@@ -846,8 +866,8 @@ struct SlopeBound {
 
 impl SlopeBound {
     /// `None` off a slope.
-    fn new(family: &Family) -> Option<Self> {
-        let (sin_hg, cos_hg) = family.ground.slope_half_angle()?;
+    fn new<S: Surface>(family: &Family<S>) -> Option<Self> {
+        let (sin_hg, cos_hg) = family.ground().slope_half_angle()?;
         let (wi, wt) = (family.wi, family.wt);
         let sin_g = 2.0 * sin_hg * cos_hg;
         Some(SlopeBound {
@@ -856,7 +876,7 @@ impl SlopeBound {
             dw: (wt - wi) * (wt + wi),
             s: 2.0 * sin_g,
             sin_g,
-            cos_g: Tilt::cos_slope(&family.ground),
+            cos_g: Tilt::cos_slope(family.ground()),
             sin_hg,
             cos_hg,
         })
@@ -968,6 +988,67 @@ mod tests {
             }
         }
         assert_eq!(checked, 81 * 201 * 2);
+    }
+
+    #[test]
+    fn a_run_time_level_ground_family_is_the_compiled_level_family_to_the_bit() {
+        let speeds = [0.0, 1e-9, 0.05, 0.3, 0.369, 0.37, 0.371, 0.6, 0.95];
+        let limits = [
+            Limits::NONE,
+            Limits {
+                max_push_off: Some(0.2),
+                min_ground_force: Some(0.1),
+                ..Limits::NONE
+            },
+        ];
+        let bits = |x: Option<f64>| x.map(f64::to_bits);
+        let interval_bits = |i: &HalfAngleInterval| {
+            [
+                i.min_half_angle,
+                i.max_half_angle,
+                i.min_push_off,
+                i.max_push_off,
+            ]
+            .map(f64::to_bits)
+        };
+        for &wi in &speeds {
+            for &wt in &speeds {
+                let (level, run_time) = (Family::new(wi, wt), Family::on(wi, wt, &Ground::LEVEL));
+                let deferred = Family::on_deferred(wi, wt, &Ground::LEVEL);
+                assert!(run_time.ground().is_level() && deferred.ground().is_level());
+                assert_eq!(bits(level.minimum), bits(run_time.minimum), "{wi} → {wt}");
+                assert_eq!(bits(level.minimum), bits(deferred.minimum), "{wi} → {wt}");
+                assert_eq!(level.lo.to_bits(), run_time.lo.to_bits());
+                assert_eq!(
+                    bits(level.force_bound(0.0)),
+                    bits(run_time.force_bound(0.0))
+                );
+                for k in 0..=100 {
+                    let t = MAX_FEASIBLE_HALF_ANGLE * f64::from(k) / 100.0;
+                    let ((p, dp), (q, dq)) = (level.p_and_dp(t), run_time.p_and_dp(t));
+                    assert_eq!(
+                        [p, dp].map(f64::to_bits),
+                        [q, dq].map(f64::to_bits),
+                        "θ = {t}"
+                    );
+                    assert_eq!(level.p(t).to_bits(), run_time.p(t).to_bits(), "θ = {t}");
+                }
+                for level_p in [-0.1, 0.0, 0.05, 0.2] {
+                    let (a, b) = (level.levels(1.0, level_p), deferred.levels(1.0, level_p));
+                    assert_eq!(a.len(), b.len(), "{wi} → {wt}, P = {level_p}");
+                    for (x, y) in a.iter().zip(&b) {
+                        assert_eq!(x.to_bits(), y.to_bits(), "{wi} → {wt}, P = {level_p}");
+                    }
+                }
+                for l in &limits {
+                    let (a, b) = (level.feasible_intervals(l), run_time.feasible_intervals(l));
+                    assert_eq!(a.len(), b.len(), "{wi} → {wt}");
+                    for (x, y) in a.iter().zip(&b) {
+                        assert_eq!(interval_bits(x), interval_bits(y), "{wi} → {wt}");
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -237,6 +237,9 @@ fn stuck(w: f64, target: f64) -> GaitError {
 
 /// Whether one step on `ground` takes `wi` to `wt` within `limits`.
 fn reachable_on(wi: f64, wt: f64, ground: &Ground, limits: &Limits) -> bool {
+    if ground.is_level() {
+        return reachable(wi, wt, limits);
+    }
     !Family::on(wi, wt, ground)
         .feasible_intervals(limits)
         .is_empty()

@@ -2,7 +2,7 @@
 
 use super::control::{Objective, choose, unreachable};
 use super::family::Family;
-use super::terrain::Ground;
+use super::terrain::{Ground, Surface};
 use super::{GaitError, HalfAngleInterval, Limits, Step, positive, target};
 
 /// Which half-angles take the walker from one mid-stance speed to another in one step.
@@ -95,7 +95,12 @@ pub fn reachability_on(
 }
 
 /// Reachability by `family`'s intervals, with the least-work choice.
-fn reach(family: &Family, wi: f64, wt: f64, limits: &Limits) -> Result<Reachability, GaitError> {
+fn reach(
+    family: &Family<impl Surface>,
+    wi: f64,
+    wt: f64,
+    limits: &Limits,
+) -> Result<Reachability, GaitError> {
     let family = *family;
     let intervals = family.feasible_intervals(limits);
     if intervals.is_empty() {

@@ -13,7 +13,7 @@
 //! push-off branch) the roots of a log-spaced scan are refined and the longest feasible gait
 //! among them is the answer (P(θ) at w₀ is scanned only where a lower bound of its slope over a
 //! few intervals does not prove it increasing: `Family::rises_on_slope`). The scans of V(θ)
-//! and of the push-off branch ([`RootScan`]; P(θ) is the push-off family's, `Family::levels`)
+//! and of the push-off branch (`RootScan`; P(θ) is the push-off family's, `Family::levels`)
 //! go from the top down and stop at the first root that is a gait, starting at the bound
 //! arccos(2/3) − |γ| above which no steady gait keeps both margins (both stance angles must stay
 //! below arccos(2/3)); only when no root below it is a gait do they scan above it, for the

@@ -229,6 +229,45 @@ impl Ground {
     }
 }
 
+/// The ground a computation runs on, as a type, so that level ground can be known when the
+/// code is compiled: with [`Level`] every `is_level` check is a constant and the terrain
+/// branches are dead code, so the level solver is the code it was before terrain, at its cost;
+/// a [`Ground`] decides at run time (and on level ground takes the same level branches, to the
+/// bit).
+pub(crate) trait Surface: Copy + std::fmt::Debug {
+    /// The ground itself.
+    fn ground(&self) -> &Ground;
+
+    /// Whether the ground is level.
+    #[inline]
+    fn is_level(&self) -> bool {
+        self.ground().is_level()
+    }
+}
+
+/// Level ground known as such when compiled (see [`Surface`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Level;
+
+impl Surface for Level {
+    #[inline(always)]
+    fn ground(&self) -> &Ground {
+        &Ground::LEVEL
+    }
+
+    #[inline(always)]
+    fn is_level(&self) -> bool {
+        true
+    }
+}
+
+impl Surface for Ground {
+    #[inline(always)]
+    fn ground(&self) -> &Ground {
+        self
+    }
+}
+
 /// The two stance angles of one step, θ − δ before heel-strike and θ + δ after, as [`Angle`]s
 /// (sines and cosines of their halves), with the step's rise h and sin δ, cos δ.
 #[derive(Debug, Clone, Copy)]
