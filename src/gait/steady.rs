@@ -326,17 +326,28 @@ impl GaitSpec {
     /// assert_eq!(e.reason(), Some(Reason::TakeoffBeforeHeelStrike));
     /// ```
     pub fn solve(&self) -> Result<SteadyGait, GaitError> {
-        let gait = if self.slope == 0.0 {
-            self.solve_level()?
+        // The answer is made where it is returned and checked by value: moved through a local,
+        // or lent to a call, a gait (about 200 bytes since terrain) is copied by a memcpy.
+        let solved = if self.slope == 0.0 {
+            self.solve_level()
         } else {
-            self.solve_on_slope()?
+            self.solve_on_slope()
         };
-        // A root search that ended on the edge of what doubles can hold (a w₀ below ~1e-300)
-        // finds a gait that does not have the given values: say so rather than return it.
-        for q in [self.first, self.second] {
-            let (given, got) = (q.value(), q.of(&gait));
+        if let Ok(g) = &solved {
+            let got = [self.first.of(g), self.second.of(g)];
+            self.check(got, g.midstance_speed)?;
+        }
+        solved
+    }
+
+    /// A root search that ended on the edge of what doubles can hold (a w₀ below ~1e-300)
+    /// finds a gait that does not have the given values (`got`, for the first and the second
+    /// quantity; `w` its mid-stance speed): say so rather than return it.
+    fn check(&self, got: [f64; 2], w: f64) -> Result<(), GaitError> {
+        for (q, got) in [self.first, self.second].into_iter().zip(got) {
+            let given = q.value();
             if !((got - given).abs() <= tol::SOLVE_CHECK * given) {
-                let reason = if gait.midstance_speed < 1e-100 {
+                let reason = if w < 1e-100 {
                     Reason::AtRest
                 } else {
                     Reason::NoSolution
@@ -344,15 +355,14 @@ impl GaitSpec {
                 return Err(GaitError::physical(
                     reason,
                     format!(
-                        "no steady gait with these values can be computed: the closest found has {} = {got:e}, not {given:e} (mid-stance speed {:e})",
+                        "no steady gait with these values can be computed: the closest found has {} = {got:e}, not {given:e} (mid-stance speed {w:e})",
                         q.name(),
-                        gait.midstance_speed
                     ),
                     None,
                 ));
             }
         }
-        Ok(gait)
+        Ok(())
     }
 
     /// The level routes (the code of every release before slopes).

@@ -223,35 +223,6 @@ fn nearly_at_rest(w: f64, v: f64, a: Angle) -> Option<f64> {
     (w > 0.0 && w <= 1e-9 * v).then(|| 2.0 * a.s * (4f64.ln() + v.ln() - w.ln() - a.c.ln_1p()) / v)
 }
 
-/// T½(w₁, θ) and T½(w₂, θ) together, given v₁ = √(w₁² + 4 sin²(θ/2)) and v₂ likewise (the
-/// speeds at θ, which the step map has already): R_F's arguments are (w c)², v², w², so their
-/// square roots are known and the first duplication is free.
-#[inline]
-pub(crate) fn half_step_times_at(
-    w1: f64,
-    v1: f64,
-    w2: f64,
-    v2: f64,
-    a: Angle,
-) -> (Option<f64>, Option<f64>) {
-    let ok = |w: f64| w.is_finite() && w > 0.0;
-    if typical(w1, v1) && typical(w2, v2) {
-        let [r1, r2] = rf_from_roots_unchecked([(w1 * a.c, v1, w1), (w2 * a.c, v2, w2)]);
-        let t = |r: f64| Some(2.0 * a.s * r).filter(|t| t.is_finite());
-        return (t(r1), t(r2));
-    }
-    if nearly_at_rest(w1, v1, a).is_some() || nearly_at_rest(w2, v2, a).is_some() {
-        return (half_step_time_at(w1, a), half_step_time_at(w2, a));
-    }
-    let (r1, r2) = carlson_rf_pair_from_roots((w1 * a.c, v1, w1), (w2 * a.c, v2, w2));
-    let t = |w: f64, r: Option<f64>| {
-        r.filter(|_| ok(w))
-            .map(|r| 2.0 * a.s * r)
-            .filter(|t| t.is_finite())
-    };
-    (t(w1, r1), t(w2, r2))
-}
-
 /// A half-angle θ with sin(θ/2) and cos(θ/2), from which every other function of θ the step
 /// needs follows by double-angle identities: one `sin_cos` a step.
 #[derive(Debug, Clone, Copy)]
@@ -446,7 +417,7 @@ pub(crate) fn take_step_at(
     }
     let next_speed = next_sq.sqrt();
     let (Some(first_half_time), Some(second_half_time)) =
-        half_step_times_at(wi, v_minus, next_speed, v_plus, a)
+        half_step_times_tilted((wi, v_minus, a), (next_speed, v_plus, a))
     else {
         return fail(
             Reason::AtRest,
@@ -501,9 +472,12 @@ pub(crate) fn take_step_at(
     }
 }
 
-/// T½(w₁, θ₁) and T½(w₂, θ₂) together for two stance angles (a terrain step: θ₁ = θ − δ,
-/// θ₂ = θ + δ), given v₁ = √(w₁² + 4 sin²(θ₁/2)) and v₂ likewise: [`half_step_times_at`] with
-/// one angle per lane, the pair still in lock-step where both are typical.
+/// T½(w₁, θ₁) and T½(w₂, θ₂) together, given v₁ = √(w₁² + 4 sin²(θ₁/2)) and v₂ likewise (the
+/// speeds at the stance angles, which the step map has already): R_F's arguments are (w c)², v²,
+/// w², so their square roots are known and the first duplication is free; where both lanes are
+/// typical they run in lock-step. A level step passes θ twice; a terrain step θ₁ = θ − δ and
+/// θ₂ = θ + δ. (One function for both: with a level copy beside it, the lock-step R_F had two
+/// callers and was inlined into neither, about 50 instructions a step.)
 #[inline]
 pub(crate) fn half_step_times_tilted(
     (w1, v1, a1): (f64, f64, Angle),
