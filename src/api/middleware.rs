@@ -5,10 +5,10 @@
 //! [`wrap`] and [`shed_load`] are public so that tests (and anyone embedding the service) can
 //! put routes of their own behind exactly the layers the service uses: [`crate::api::router`]
 //! is `wrap(light.merge(shed_load(heavy)))`, and [`layers`] is what `wrap` puts on them. Each
-//! layer has its own constructor
-//! ([`request_ids`], [`access_log`], [`record_metrics`], [`catch_panic`], [`admission`],
-//! [`request_timeout`], [`cors`]), which `wrap` uses and `benches/layers.rs` adds one at a
-//! time, so that what is measured is what runs.
+//! layer has its own constructor ([`request_ids`], [`access_log`](fn@access_log),
+//! [`record_metrics`], [`catch_panic`](fn@catch_panic), [`admission`](fn@admission),
+//! [`request_timeout`], [`cors`](fn@cors)), which `wrap` uses and `benches/layers.rs` adds one
+//! at a time, so that what is measured is what runs.
 //!
 //! What a request costs here, and why (BENCHMARKS.md has the figures): the layers are one
 //! `tower::ServiceBuilder`, put on the routes with one `Router::layer` (each `Router::layer`

@@ -28,12 +28,15 @@
 //!
 //! # Level ground when compiled
 //! `Family<S>` is generic over its `Surface`. `Family::new` makes a `Family<Level>`: every
-//! `is_level` check is then a constant, the terrain branches are not compiled in, and the level
-//! solver (optimal control, reachability, the plans, step-length control) runs the code it ran
-//! before terrain, without a check per evaluation of P. `Family::on` makes a
-//! `Family<Ground>`, which decides at run time; on level ground its answers are those of
-//! `Family::new` to the bit (its level branches are the same code; a unit test holds them
-//! equal). The entry points with a [`Ground`] send level ground to the level functions first.
+//! `is_level` check is then a constant, the terrain branches and terrain's fields (the
+//! shortest step, the maximum, the deferred search) are not read, and the level solver
+//! (optimal control, reachability, the plans, step-length control) runs without a check per
+//! evaluation of P. What level ground still costs over the build before terrain (the answers
+//! carry terrain's fields, the family is larger) is counted in BENCHMARKS.md, "Level ground at
+//! the cost before terrain". `Family::on` makes a `Family<Ground>`, which decides at run
+//! time; on level ground its answers are those of `Family::new` to the bit (its level branches
+//! are the same code; a unit test holds them equal). The entry points with a [`Ground`] send
+//! level ground to the level functions first.
 
 use std::f64::consts::FRAC_PI_2;
 
@@ -181,7 +184,7 @@ pub(crate) struct Family<S> {
 impl Family<Level> {
     /// The family on level ground, every is-level branch compiled away.
     pub(crate) fn new(wi: f64, wt: f64) -> Self {
-        Family::level(wi, wt, Level)
+        Family::on_level(wi, wt, Level)
     }
 }
 
@@ -196,10 +199,12 @@ impl Family<Ground> {
 
     /// [`Self::on`], but for a step height without searching the minimum yet: enough for
     /// [`Self::levels`] and [`Self::take_step`], which search it only when they need it.
+    // Always inlined: out of line, building the family cost the terrain plan about 1 % more
+    // instructions than where `on` was one function (`bench/solver_counts.sh`).
     #[inline(always)]
     pub(crate) fn on_deferred(wi: f64, wt: f64, ground: &Ground) -> Self {
         if ground.is_level() {
-            return Family::level(wi, wt, Ground::LEVEL);
+            return Family::on_level(wi, wt, Ground::LEVEL);
         }
         let mut family = Family {
             wi,
@@ -219,7 +224,7 @@ impl Family<Ground> {
 
 impl<S: Surface> Family<S> {
     /// The level family on `surface` (level ground): the minimum found now.
-    fn level(wi: f64, wt: f64, surface: S) -> Self {
+    fn on_level(wi: f64, wt: f64, surface: S) -> Self {
         let mut family = Family {
             wi,
             wt,
@@ -247,9 +252,21 @@ impl<S: Surface> Family<S> {
         self.surface.ground()
     }
 
-    /// The shortest half-angle of the family (see the field).
+    /// The shortest half-angle of the family (see the field). On level ground the constant
+    /// itself, as the turns' fields below: a `Family<Level>` reads none of terrain's fields.
+    #[inline]
     pub(crate) fn lo(&self) -> f64 {
-        self.lo
+        if self.surface.is_level() {
+            tol::MIN_HALF_ANGLE
+        } else {
+            self.lo
+        }
+    }
+
+    /// Whether the turns are not searched yet (never on level ground: see [`Self::lo`]).
+    #[inline]
+    fn is_deferred(&self) -> bool {
+        !self.surface.is_level() && self.deferred
     }
 
     /// The step map for a step of this family's start speed and ground.
@@ -601,15 +618,25 @@ impl<S: Surface> Family<S> {
 
     /// The half-angle of P's minimum, when it lies in (lo, hi).
     pub(crate) fn critical(&self, lo: f64, hi: f64) -> Option<f64> {
-        debug_assert!(!self.deferred, "the turns of a deferred family are unknown");
+        debug_assert!(
+            !self.is_deferred(),
+            "the turns of a deferred family are unknown"
+        );
         self.minimum.filter(|&c| lo < c && c < hi)
     }
 
     /// Splits [lo, hi] at P's minimum (and, on terrain, the maximum before it) into pieces on
     /// which P is monotone.
     pub(crate) fn monotone_pieces(&self, lo: f64, hi: f64) -> Vec<(f64, f64)> {
-        debug_assert!(!self.deferred, "the turns of a deferred family are unknown");
-        let top = self.maximum.filter(|&c| lo < c && c < hi);
+        debug_assert!(
+            !self.is_deferred(),
+            "the turns of a deferred family are unknown"
+        );
+        let top = if self.surface.is_level() {
+            None
+        } else {
+            self.maximum.filter(|&c| lo < c && c < hi)
+        };
         match (top, self.critical(lo, hi)) {
             (None, Some(c)) => vec![(lo, c), (c, hi)],
             (None, None) => vec![(lo, hi)],
@@ -652,13 +679,13 @@ impl<S: Surface> Family<S> {
 
     /// Every θ in [1e-12, hi] (on terrain [shortest step, hi]) with P(θ) = level.
     pub(crate) fn levels(&self, hi: f64, level: f64) -> Vec<f64> {
-        if self.deferred {
+        if self.is_deferred() {
             // A step height's P is increasing or U-shaped: with the level between its values
             // at the ends it is crossed once, and the minimum is not needed to find where.
-            let (fa, fb) = (self.p(self.lo) - level, self.p(hi) - level);
+            let (fa, fb) = (self.p(self.lo()) - level, self.p(hi) - level);
             if fa * fb < 0.0 {
                 return self
-                    .level_in_with(self.lo, fa, hi, fb, level)
+                    .level_in_with(self.lo(), fa, hi, fb, level)
                     .into_iter()
                     .filter(|&t| t > 0.0)
                     .collect();
@@ -667,7 +694,7 @@ impl<S: Surface> Family<S> {
             family.undefer();
             return family.levels(hi, level);
         }
-        self.monotone_pieces(self.lo, hi)
+        self.monotone_pieces(self.lo(), hi)
             .into_iter()
             .filter_map(|(a, b)| self.level_in(a, b, level))
             .filter(|&t| t > 0.0)
@@ -712,7 +739,7 @@ impl<S: Surface> Family<S> {
             ),
             (None, None) => (None, None),
         };
-        let keep = |t: f64| (t > self.lo).then_some(t.min(MAX_FEASIBLE_HALF_ANGLE));
+        let keep = |t: f64| (t > self.lo()).then_some(t.min(MAX_FEASIBLE_HALF_ANGLE));
         (b.and_then(keep), a.and_then(keep))
     }
 
@@ -721,7 +748,7 @@ impl<S: Surface> Family<S> {
     pub(crate) fn admissible_range(&self, limits: &Limits) -> Option<(f64, f64)> {
         let bound = self.force_bound(limits.required_margin())?;
         let (lo, hi) = limits.half_angle_range();
-        let (lo, hi) = (lo.max(self.lo), hi.min(bound));
+        let (lo, hi) = (lo.max(self.lo()), hi.min(bound));
         (hi > lo).then_some((lo, hi))
     }
 

@@ -424,8 +424,9 @@ pub struct Controllers {
 ///   below w*, `P₀ − min P(θ)` over θ up to the Eqn 7 bound (no root: the walker falls back).
 ///
 /// Each is scanned for sign changes and refined by Brent's method; between consecutive edges
-/// whether a controller answers is decided by the solver itself ([`control`](mod@super::control)) at the middle,
-/// so the ranges are exactly those where `POST /control` answers.
+/// whether a controller answers is decided by the solver itself
+/// ([`control`](mod@super::control)) at the middle, so the ranges are exactly those where
+/// `POST /control` answers.
 ///
 /// # Errors
 /// [`GaitError::InvalidInput`] for a resolution outside [2, 10001].

@@ -16,8 +16,10 @@
 //! - [`steady`]: steady (periodic) gaits from any two quantities (§5.1, §5.2, Eqn 13).
 //! - [`family`]: the push-off family P(θ) that takes wᵢ to wᵢ₊₁, its monotone pieces and the
 //!   feasible half-angle intervals (§5.4).
-//! - [`control`](mod@control): push-off, step-length, switching and optimal one-step control (§5.3).
-//! - [`reach`]: one-step reachability (§5.4, Fig 5) and [`capture`](mod@capture): the capture point (§5.5).
+//! - [`control`](mod@control): push-off, step-length, switching and optimal one-step control
+//!   (§5.3).
+//! - [`reach`]: one-step reachability (§5.4, Fig 5) and [`capture`](mod@capture): the capture
+//!   point (§5.5).
 //! - [`horizon`]: N-step plans of least energy over terrain, on time and over a distance
 //!   (dynamic programming over speeds, then Newton on the KKT conditions).
 //! - [`plan`]: the fewest-step recovery within limits; [`simulate`]: many steps with pushes and

@@ -3,8 +3,11 @@
 //!
 //! Terrain is a list of step heights in the [`Schedule`]: step k lands `height_at(k)` above
 //! its stance foot (level past the list). The controller of each step sees that step's
-//! height ([`control_on`]); a recovery plan the heights from its step on ([`plan_on`](super::plan::plan_on)); a fall
-//! reports the height of the step it fell on; the hip's path follows the feet up and down.
+//! height ([`control_on`]); a recovery plan the heights from its step on ([`plan_on`]); a
+//! fall reports the height of the step it fell on; the hip's path follows the feet up and
+//! down.
+//!
+//! [`plan_on`]: super::plan::plan_on
 //!
 //! # Receding horizon
 //! With [`Stepper::Plan`] no one-step controller is used: at every step the walker plans the
@@ -36,7 +39,10 @@ pub enum Recovery {
     /// It does not: the walk ends there (`fell`).
     #[default]
     None,
-    /// It re-plans every step (the fewest-step plan of [`plan_on`](super::plan::plan_on)) and takes the plan's first step.
+    /// It re-plans every step (the fewest-step plan of [`plan_on`]) and takes the plan's first
+    /// step.
+    ///
+    /// [`plan_on`]: super::plan::plan_on
     Plan {
         /// The longest plan considered ([`super::plan::DEFAULT_MAX_STEPS`] unless said).
         max_steps: usize,

@@ -29,7 +29,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use super::family::{Family, push_off_tilted, shortest_step, snap};
 use super::numeric::{brent, brent_with, golden_min};
-use super::step::{Angle, half_step_times_tilted, margin, rise, too_steep};
+use super::step::{Angle, half_step_times, margin, rise, too_steep};
 use super::terrain::{Ground, Tilt};
 use super::units::Units;
 use super::{
@@ -326,8 +326,8 @@ impl GaitSpec {
     /// assert_eq!(e.reason(), Some(Reason::TakeoffBeforeHeelStrike));
     /// ```
     pub fn solve(&self) -> Result<SteadyGait, GaitError> {
-        // The answer is made where it is returned and checked by value: moved through a local,
-        // or lent to a call, a gait (about 200 bytes since terrain) is copied by a memcpy.
+        // The result is checked where it lies and returned as it is: unwrapped into a gait and
+        // wrapped again, the gait (136 bytes since terrain) was copied twice more, by memcpy.
         let solved = if self.slope == 0.0 {
             self.solve_level()
         } else {
@@ -908,7 +908,7 @@ impl Slope {
             ));
         }
         let (Some(t1), Some(t2)) =
-            half_step_times_tilted((w, v_minus, tilt.before), (w, v_plus, tilt.after))
+            half_step_times((w, v_minus, tilt.before), (w, v_plus, tilt.after))
         else {
             return Err(GaitError::physical(
                 Reason::AtRest,
@@ -1343,7 +1343,7 @@ fn defined_or_not(v: f64) -> f64 {
 fn time_tilted(w: f64, tilt: &Tilt) -> Option<f64> {
     let v_minus = (w * w + tilt.before.rise()).sqrt();
     let v_plus = (w * w + tilt.after.rise()).sqrt();
-    let (t1, t2) = half_step_times_tilted((w, v_minus, tilt.before), (w, v_plus, tilt.after));
+    let (t1, t2) = half_step_times((w, v_minus, tilt.before), (w, v_plus, tilt.after));
     Some(t1? + t2?)
 }
 

@@ -2,7 +2,8 @@
 //!
 //! [`take_step`] is the level step map; [`take_step_on`] takes a [`Ground`] and, off level
 //! ground, evaluates the same map with the two stance angles θ − δ and θ + δ of a
-//! `Tilt` (`take_step_with_tilt`, `half_step_times_tilted`).
+//! `Tilt` (`take_step_with_tilt`). Both take their half-step times from `half_step_times`, the
+//! level map with the same angle twice.
 
 use super::numeric::{carlson_rf_from_roots, carlson_rf_pair_from_roots, rf_from_roots_unchecked};
 use super::terrain::{Ground, Tilt};
@@ -417,7 +418,7 @@ pub(crate) fn take_step_at(
     }
     let next_speed = next_sq.sqrt();
     let (Some(first_half_time), Some(second_half_time)) =
-        half_step_times_tilted((wi, v_minus, a), (next_speed, v_plus, a))
+        half_step_times((wi, v_minus, a), (next_speed, v_plus, a))
     else {
         return fail(
             Reason::AtRest,
@@ -476,10 +477,11 @@ pub(crate) fn take_step_at(
 /// speeds at the stance angles, which the step map has already): R_F's arguments are (w c)², v²,
 /// w², so their square roots are known and the first duplication is free; where both lanes are
 /// typical they run in lock-step. A level step passes θ twice; a terrain step θ₁ = θ − δ and
-/// θ₂ = θ + δ. (One function for both: with a level copy beside it, the lock-step R_F had two
-/// callers and was inlined into neither, about 50 instructions a step.)
+/// θ₂ = θ + δ. One function serves both so that the lock-step R_F has one caller, into which
+/// it is inlined (a level copy of this function beside it made two, and it was inlined into
+/// neither: BENCHMARKS.md, "Level ground at the cost before terrain").
 #[inline]
-pub(crate) fn half_step_times_tilted(
+pub(crate) fn half_step_times(
     (w1, v1, a1): (f64, f64, Angle),
     (w2, v2, a2): (f64, f64, Angle),
 ) -> (Option<f64>, Option<f64>) {
@@ -687,7 +689,7 @@ fn step_with_tilt(
     }
     let next_speed = next_sq.sqrt();
     let (Some(first_half_time), Some(second_half_time)) =
-        half_step_times_tilted((wi, v_minus, before), (next_speed, v_plus, after))
+        half_step_times((wi, v_minus, before), (next_speed, v_plus, after))
     else {
         return fail(
             Reason::AtRest,

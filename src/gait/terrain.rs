@@ -231,9 +231,8 @@ impl Ground {
 
 /// The ground a computation runs on, as a type, so that level ground can be known when the
 /// code is compiled: with [`Level`] every `is_level` check is a constant and the terrain
-/// branches are dead code, so the level solver is the code it was before terrain, at its cost;
-/// a [`Ground`] decides at run time (and on level ground takes the same level branches, to the
-/// bit).
+/// branches are dead code, so level ground pays no check per evaluation; a [`Ground`] decides
+/// at run time (and on level ground takes the same level branches, to the bit).
 pub(crate) trait Surface: Copy + std::fmt::Debug {
     /// The ground itself.
     fn ground(&self) -> &Ground;
