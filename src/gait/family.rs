@@ -1045,26 +1045,43 @@ mod tests {
                 assert!(run_time.ground().is_level() && deferred.ground().is_level());
                 assert_eq!(bits(level.minimum), bits(run_time.minimum), "{wi} → {wt}");
                 assert_eq!(bits(level.minimum), bits(deferred.minimum), "{wi} → {wt}");
-                assert_eq!(level.lo.to_bits(), run_time.lo.to_bits());
+                for f in [&run_time, &deferred] {
+                    assert_eq!(level.lo().to_bits(), f.lo().to_bits());
+                }
+                for required in [0.0, 0.3] {
+                    let (a, b) = (level.force_bound(required), run_time.force_bound(required));
+                    assert_eq!(bits(a), bits(b), "{wi} → {wt}, F ≥ {required}");
+                }
+                let whole = (0.0, MAX_FEASIBLE_HALF_ANGLE);
                 assert_eq!(
-                    bits(level.force_bound(0.0)),
-                    bits(run_time.force_bound(0.0))
+                    format!("{:?}", level.monotone_pieces(whole.0, whole.1)),
+                    format!("{:?}", run_time.monotone_pieces(whole.0, whole.1)),
+                    "{wi} → {wt}"
                 );
                 for k in 0..=100 {
-                    let t = MAX_FEASIBLE_HALF_ANGLE * f64::from(k) / 100.0;
-                    let ((p, dp), (q, dq)) = (level.p_and_dp(t), run_time.p_and_dp(t));
-                    assert_eq!(
-                        [p, dp].map(f64::to_bits),
-                        [q, dq].map(f64::to_bits),
-                        "θ = {t}"
-                    );
-                    assert_eq!(level.p(t).to_bits(), run_time.p(t).to_bits(), "θ = {t}");
+                    let theta = MAX_FEASIBLE_HALF_ANGLE * f64::from(k) / 100.0;
+                    for t in [theta, theta * 1e-7] {
+                        let ((p, dp), (q, dq)) = (level.p_and_dp(t), run_time.p_and_dp(t));
+                        assert_eq!(
+                            [p, dp, level.p(t), level.dp(t)].map(f64::to_bits),
+                            [q, dq, run_time.p(t), run_time.dp(t)].map(f64::to_bits),
+                            "θ = {t}"
+                        );
+                        // Debug prints each f64 so that it reads back to the same bits.
+                        assert_eq!(
+                            format!("{:?}", level.take_step(t, p, &limits[0])),
+                            format!("{:?}", run_time.take_step(t, p, &limits[0])),
+                            "θ = {t}, P = {p}"
+                        );
+                    }
                 }
                 for level_p in [-0.1, 0.0, 0.05, 0.2] {
-                    let (a, b) = (level.levels(1.0, level_p), deferred.levels(1.0, level_p));
-                    assert_eq!(a.len(), b.len(), "{wi} → {wt}, P = {level_p}");
-                    for (x, y) in a.iter().zip(&b) {
-                        assert_eq!(x.to_bits(), y.to_bits(), "{wi} → {wt}, P = {level_p}");
+                    let a = level.levels(1.0, level_p);
+                    for b in [run_time.levels(1.0, level_p), deferred.levels(1.0, level_p)] {
+                        assert_eq!(a.len(), b.len(), "{wi} → {wt}, P = {level_p}");
+                        for (x, y) in a.iter().zip(&b) {
+                            assert_eq!(x.to_bits(), y.to_bits(), "{wi} → {wt}, P = {level_p}");
+                        }
                     }
                 }
                 for l in &limits {
